@@ -1,0 +1,44 @@
+# One-command set-up: `make all` runs the pipeline on the built-in corpus,
+# `make test` runs the test suite. Both create .venv from requirements.lock first.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+UV_VERSION := 0.13.15
+STAMP := $(VENV)/.installed
+CORES ?= all
+export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
+
+.PHONY: all test venv lock lint dvc-yaml report clean
+
+all: $(STAMP)
+	$(BIN)/snakemake all --cores $(CORES)
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -q
+
+venv: $(STAMP)
+
+# Re-installs only when the lock or the package metadata change.
+$(STAMP): requirements.lock pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check uv==$(UV_VERSION)
+	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements.lock
+	$(BIN)/uv pip install --quiet --python $(BIN)/python --no-deps -e .
+	touch $@
+
+# Re-resolve the pinned versions (needs the package registry).
+lock: $(STAMP)
+	$(BIN)/uv pip compile pyproject.toml -p 3.11 --no-header -o requirements.lock
+
+lint: $(STAMP)
+	$(BIN)/snakemake --lint --cores 1
+
+# Regenerate dvc.yaml from the workflow (tests fail while it is stale).
+dvc-yaml: $(STAMP)
+	$(BIN)/python -m speechmorph.workflow_tools.dvc_yaml --write dvc.yaml
+
+report: $(STAMP)
+	$(BIN)/snakemake all --cores 1 --report report.zip
+
+clean:
+	rm -rf results .snakemake report.zip

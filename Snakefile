@@ -1,0 +1,18 @@
+# speechmorph: Ezzat (2002), Trainable Videorealistic Speech Animation, as a workflow.
+#   snakemake all --cores all                                      # built-in synthetic corpus
+#   snakemake all --cores all --configfile configs/grid_s1.yaml    # real GRID speaker 1
+# Parameters: params.yaml (validated against workflow/schemas/params.schema.yaml).
+
+configfile: "params.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/corpus.smk"
+include: "workflow/rules/report.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        rules.corpus.input,
+        rules.report.input,

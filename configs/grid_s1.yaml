@@ -1,0 +1,8 @@
+# The real GRID corpus, speaker 1: the 300-utterance subset shared beside the
+# repository (../shared/corpora/grid_s1; see its README for the citation).
+#   snakemake all --cores all --configfile configs/grid_s1.yaml
+corpus:
+  name: grid_s1
+  kind: grid
+  path: ../shared/corpora/grid_s1
+  fps: 25

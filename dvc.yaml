@@ -1,0 +1,46 @@
+# Generated from the Snakemake workflow by `make dvc-yaml`; do not edit by hand.
+# A test fails while this file is stale.
+stages:
+  corpus:
+    cmd: .venv/bin/snakemake corpus --cores all --rerun-triggers code input params software-env
+    deps:
+    - workflow/rules/corpus.smk
+    - workflow/scripts/generate_synthetic_face.py
+    - workflow/scripts/generate_synthetic_utterance.py
+    - workflow/scripts/ingest_utterance.py
+    - workflow/scripts/write_manifest.py
+    - src/speechmorph/corpus
+    - src/speechmorph/synthetic
+    - src/speechmorph/media.py
+    - src/speechmorph/alignment.py
+    - src/speechmorph/workflow_tools/corpus_ids.py
+    params:
+    - seed
+    - corpus
+    outs:
+    - results/synthetic/corpus/source
+    - results/synthetic/corpus/truth
+    - results/synthetic/corpus/utterances
+    - results/synthetic/corpus/manifest.tsv
+    - results/synthetic/corpus/validation.json
+    - results/synthetic/corpus/validation.md
+    metrics:
+    - results/synthetic/metrics/corpus.json:
+        cache: false
+  report:
+    cmd: .venv/bin/snakemake report --cores all --rerun-triggers code input params software-env
+    deps:
+    - workflow/rules/report.smk
+    - workflow/scripts/plot_contact_sheet.py
+    - src/speechmorph/report
+    - results/synthetic/corpus/source
+    - results/synthetic/corpus/truth
+    - results/synthetic/corpus/utterances
+    - results/synthetic/corpus/manifest.tsv
+    - results/synthetic/corpus/validation.json
+    - results/synthetic/corpus/validation.md
+    - results/synthetic/metrics/corpus.json
+    params:
+    - report
+    outs:
+    - results/synthetic/report/corpus_contact_sheet.png

@@ -1,0 +1,79 @@
+# speechmorph parameters: every tunable value of the pipeline, with the thesis'
+# defaults (section and equation numbers refer to Ezzat 2002). Validated against
+# workflow/schemas/params.schema.yaml before any job runs; the schema documents
+# every key. Overlays in configs/ change a few keys (e.g. configs/grid_s1.yaml).
+# Stages marked "(later stage)" are specified here but not built yet.
+
+seed: 20020606              # seeds every random choice of the pipeline
+
+corpus:
+  name: synthetic           # outputs land in results/<name>/
+  kind: synthetic           # synthetic | grid | folder
+  path: null                # grid/folder: the corpus folder (relative to the repository)
+  ids: null                 # optional subset: a list of ids, or a file (one id per line, or a SHA256SUMS)
+  fps: 25                   # frame rate every clip must have
+  on_error: fail            # fail: stop at the first bad utterance; skip: report it and go on
+  fetch:                    # grid: get the corpus before ingesting it
+    enabled: false
+    source: null            # a folder, a file:// URL, or http(s) URLs of archives
+    archives: []            # archive file names under source (zip or tar), e.g. [s1.zip, alignments.zip]
+    checksums: null         # sha256sum listing that the fetched files must match
+  synthetic:
+    n_utterances: 24
+    height: 240
+    width: 200
+    audio_rate: 16000
+    noise_sigma: 0.008      # sensor noise, standard deviation on the [0, 1] scale
+    head_motion_px: 1.5     # typical head translation (px); rotation and scale follow
+    blink_rate_hz: 0.3
+    mix:                    # relative frequencies of the kinds of utterance (chapter 4)
+      one_syllable: 0.35
+      two_syllable: 0.35
+      sentence: 0.30
+
+align:                      # 5.1 (later stage)
+  dictionary_extra: null    # pronunciation file for out-of-vocabulary words
+
+masks:                      # figure 5-1 (later stage)
+  source: auto              # auto | files
+  files: null
+  feather_px: 4
+
+stabilize:                  # 5.2 (later stage)
+  flow_backend: dis         # dis | ilk
+  crop_margin_px: null      # null: chosen from the measured motion
+
+pca:                        # 6.2.1 (later stage)
+  components: 15            # D
+  em_iterations: 10
+  region: mouth             # mouth | face
+
+prototypes:                 # 6.2.2 (later stage)
+  count: 46                 # N
+
+flows:                      # 6.2.3 (later stage)
+  neighbours: 20            # k of the corpus graph
+
+synthesis:                  # 6.3, chapter 9 (later stage)
+  top_k_beta: 10
+
+trajectory:                 # chapter 7 (later stage)
+  lambda: 1000
+  order: 4
+  learning_rate: 1.0e-5     # eta
+  iterations: 10
+  sweep:
+    lambdas: [10, 100, 1000, 10000]
+    orders: [1, 2, 3, 4]
+    folds: 5
+
+render:                     # chapter 8 (later stage)
+  noise_images: 200
+
+turing:                     # chapter 10 (later stage)
+  utterances: 16            # M
+
+report:
+  contact_sheet:
+    utterances: 8           # rows of the contact sheet
+    frames_per_utterance: 5

@@ -1,0 +1,98 @@
+"""Loading and validating the parameters (params.yaml plus overlays) against the JSON schema."""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+from .errors import ParamsError
+
+REPO = Path(__file__).resolve().parents[2]
+SCHEMA = REPO / "workflow" / "schemas" / "params.schema.yaml"
+
+
+def _with_defaults(validator_class):
+    """A validator that also fills in the schema's defaults (as snakemake.utils.validate does)."""
+    validate_props = validator_class.VALIDATORS["properties"]
+
+    def set_defaults(validator, properties, instance, schema):
+        if isinstance(instance, dict):
+            for key, sub in properties.items():
+                if "default" in sub and key not in instance:
+                    instance[key] = copy.deepcopy(sub["default"])
+        yield from validate_props(validator, properties, instance, schema)
+
+    return jsonschema.validators.extend(validator_class, {"properties": set_defaults})
+
+
+_Validator = _with_defaults(jsonschema.Draft202012Validator)
+
+
+def _key(path) -> str:
+    return ".".join(str(p) for p in path) or "<top level>"
+
+
+def validate(config: dict, root: str | Path = ".", schema: str | Path = SCHEMA) -> dict:
+    """Check ``config`` against the schema and the file system; fill in defaults in place.
+
+    Parameters
+    ----------
+    root : folder that relative paths in the config are relative to (the repository).
+
+    Raises
+    ------
+    ParamsError
+        Naming every offending key and why, e.g.
+        ``params: corpus.synthetic.n_utterances: -1 is less than the minimum of 1``.
+    """
+    schema_doc = yaml.safe_load(Path(schema).read_text())
+    errors = sorted(_Validator(schema_doc).iter_errors(config), key=lambda e: list(e.absolute_path))
+    problems = [f"{_key(e.absolute_path)}: {e.message}" for e in errors]
+    if not problems:
+        problems = _check_paths(config, Path(root))
+    if problems:
+        raise ParamsError("invalid parameters:\n  " + "\n  ".join(f"params: {p}" for p in problems))
+    return config
+
+
+def _check_paths(config: dict, root: Path) -> list[str]:
+    corpus = config["corpus"]
+    out = []
+    if corpus["kind"] in ("grid", "folder"):
+        if not corpus.get("path"):
+            out.append(f"corpus.path: required for corpus.kind {corpus['kind']!r}")
+        elif not (root / corpus["path"]).is_dir() and not corpus["fetch"]["enabled"]:
+            out.append(f"corpus.path: folder {corpus['path']} does not exist (relative to {root.resolve()})")
+    if corpus["kind"] == "synthetic" and corpus["fetch"]["enabled"]:
+        out.append("corpus.fetch.enabled: a synthetic corpus is generated, not fetched")
+    if corpus["fetch"]["enabled"]:
+        if not corpus["fetch"]["source"]:
+            out.append("corpus.fetch.source: required when corpus.fetch.enabled is true")
+        if not corpus["fetch"]["checksums"]:
+            out.append("corpus.fetch.checksums: required when corpus.fetch.enabled is true")
+        elif not (root / corpus["fetch"]["checksums"]).is_file():
+            out.append(f"corpus.fetch.checksums: file {corpus['fetch']['checksums']} does not exist")
+    if isinstance(corpus.get("ids"), str) and not (root / corpus["ids"]).is_file():
+        out.append(f"corpus.ids: file {corpus['ids']} does not exist")
+    if corpus["kind"] == "synthetic" and sum(corpus["synthetic"]["mix"].values()) <= 0:
+        out.append("corpus.synthetic.mix: the frequencies must not all be zero")
+    return out
+
+
+def load(paths: list[str | Path], root: str | Path = ".") -> dict:
+    """Load params.yaml and overlays (later files update earlier ones, nested keys merged) and validate."""
+    config: dict = {}
+    for p in paths:
+        _merge(config, yaml.safe_load(Path(p).read_text()) or {})
+    return validate(config, root)
+
+
+def _merge(base: dict, update: dict) -> None:
+    for k, v in update.items():
+        if isinstance(v, dict) and isinstance(base.get(k), dict):
+            _merge(base[k], v)
+        else:
+            base[k] = v

@@ -1,0 +1,131 @@
+"""Decode one utterance, check it, and write its entry in the frame cache.
+
+Per utterance the ingest folder ``<out>/`` holds
+
+- ``frames.mkv``: every video frame, lossless (FFV1, 8-bit RGB), no audio;
+- ``audio_16k.wav``: 16 kHz mono 16-bit PCM, for the aligner;
+- ``audio_orig.wav``: the original audio (its rate and channels), for export;
+- ``alignment.TextGrid``: the corpus' own alignment, when it ships one
+  (GRID: a ``words`` tier; synthetic: ``words`` and ``phones`` tiers);
+- ``record.json``: the utterance's manifest entry (see :func:`ingest`).
+
+A skipped utterance's folder holds ``record.json`` alone, with ``status: skipped``
+and the reason. The folder appears only once complete.
+"""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+from .. import media
+from ..alignment import Segment, read_grid_align, read_textgrid, words_of, write_textgrid
+from ..atomic import atomic_dir, write_json
+from ..errors import InputError
+from .sources import SourceUtterance
+
+log = logging.getLogger(__name__)
+
+#: The video may end at most this many frame periods before the alignment does.
+MAX_SHORTFALL_FRAMES = 2.0
+#: Audio and video durations may differ by at most this much (s).
+MAX_AV_MISMATCH_S = 0.25
+FPS_TOLERANCE = 0.01
+
+
+def _transcript_and_alignment(src: SourceUtterance) -> tuple[str, dict[str, list[Segment]] | None, float | None]:
+    """The utterance's transcript, its shipped alignment tiers (or None) and the alignment's end (s)."""
+    if src.transcript is not None and src.transcript.suffix == ".align":
+        words = read_grid_align(src.transcript)
+        text = " ".join(words_of(words))
+        tiers, end = {"words": words}, words[-1].end
+    else:
+        try:
+            text = " ".join(src.transcript.read_text().split())
+        except (OSError, UnicodeDecodeError) as err:
+            raise InputError(src.transcript, f"unreadable transcript: {err}") from err
+        tiers, end = None, None
+        if src.alignment is not None:
+            tiers, end = read_textgrid(src.alignment)
+            if not tiers:
+                raise InputError(src.alignment, "TextGrid has no interval tier")
+    if not text:
+        raise InputError(src.transcript, "transcript is empty")
+    return text, tiers, end
+
+
+def _check_clip(src: SourceUtterance, clip: media.Clip, fps: float, alignment_end: float | None) -> None:
+    if abs(clip.fps - fps) > FPS_TOLERANCE:
+        raise InputError(src.video, f"frame rate {clip.fps:g} fps differs from the corpus' {fps:g} fps (corpus.fps)")
+    if abs(clip.audio_duration - clip.duration) > MAX_AV_MISMATCH_S:
+        raise InputError(src.video, f"audio lasts {clip.audio_duration:.2f} s but video {clip.duration:.2f} s "
+                                    f"({len(clip.frames)} frames): truncated or out of sync")
+    if alignment_end is not None and clip.duration < alignment_end - MAX_SHORTFALL_FRAMES / fps:
+        raise InputError(src.video, f"truncated: the alignment runs to {alignment_end:.2f} s but the video "
+                                    f"has {len(clip.frames)} frames ({clip.duration:.2f} s)")
+
+
+def ingest(src: SourceUtterance, fps: float, out_dir: str | Path) -> dict:
+    """Decode and check ``src``, then write its ingest folder ``out_dir``.
+
+    Parameters
+    ----------
+    src : the utterance as found by :func:`speechmorph.corpus.sources.scan`
+    fps : the corpus frame rate (``corpus.fps``); a clip at another rate is an error
+
+    Returns
+    -------
+    dict
+        The record: ``id, status="ok", frames, fps, duration_s, height, width,
+        audio_rate, audio_channels, audio_duration_s, transcript, source_video,
+        has_alignment``.
+
+    Raises
+    ------
+    InputError
+        Any problem with the files, naming the file and the reason.
+    """
+    if src.problem:
+        raise InputError(src.problem_path, src.problem)
+    text, tiers, alignment_end = _transcript_and_alignment(src)
+    clip = media.decode_clip(src.video)
+    _check_clip(src, clip, fps, alignment_end)
+    audio_16k = media.to_mono_16k(src.video)
+    height, width = clip.frames.shape[1:3]
+    record = {
+        "id": src.uid,
+        "status": "ok",
+        "frames": int(len(clip.frames)),
+        "fps": clip.fps,
+        "duration_s": round(clip.duration, 6),
+        "height": int(height),
+        "width": int(width),
+        "audio_rate": clip.audio_rate,
+        "audio_channels": int(clip.audio.shape[0]),
+        "audio_duration_s": round(clip.audio_duration, 6),
+        "transcript": text,
+        "source_video": str(src.video),
+        "has_alignment": tiers is not None,
+    }
+    with atomic_dir(out_dir) as tmp:
+        media.write_video(tmp / "frames.mkv", clip.frames, clip.fps, (height, width))
+        media.write_wav(tmp / "audio_16k.wav", audio_16k, 16000)
+        media.write_wav(tmp / "audio_orig.wav", clip.audio, clip.audio_rate)
+        if tiers is not None:
+            write_textgrid(tmp / "alignment.TextGrid", tiers, max(clip.duration, max(s[-1].end for s in tiers.values())))
+        write_json(tmp / "record.json", record)
+    return record
+
+
+def ingest_or_skip(src: SourceUtterance, fps: float, out_dir: str | Path, on_error: str) -> dict:
+    """:func:`ingest`, but with ``on_error == "skip"`` a bad utterance gets a skipped record instead of an error."""
+    try:
+        return ingest(src, fps, out_dir)
+    except InputError as err:
+        if on_error != "skip":
+            raise
+        log.warning("skipping %s: %s", src.uid, err)
+        record = {"id": src.uid, "status": "skipped", "path": err.path, "reason": err.reason}
+        with atomic_dir(out_dir) as tmp:
+            write_json(tmp / "record.json", record)
+        return record

@@ -1,0 +1,114 @@
+"""The corpus manifest and validation report, from the per-utterance ingest records."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from collections import Counter
+from pathlib import Path
+
+from ..atomic import write_json, write_text
+from ..errors import InputError
+
+MANIFEST_COLUMNS = ("id", "frames", "fps", "duration_s", "height", "width",
+                    "audio_rate", "audio_channels", "transcript")
+
+
+def read_records(paths: list[str | Path]) -> list[dict]:
+    """Load ingest ``record.json`` files, in the given order."""
+    return [json.loads(Path(p).read_text()) for p in paths]
+
+
+def check_frame_sizes(records: list[dict], on_error: str) -> list[dict]:
+    """Every usable utterance must share one frame size (the most common one).
+
+    With ``on_error == "skip"`` the others become skipped records; otherwise an
+    :class:`InputError` names them.
+    """
+    ok = [r for r in records if r["status"] == "ok"]
+    if not ok:
+        return records
+    sizes = Counter((r["height"], r["width"]) for r in ok)
+    (h, w), _ = sizes.most_common(1)[0]
+    odd = [r for r in ok if (r["height"], r["width"]) != (h, w)]
+    if odd and on_error != "skip":
+        shown = ", ".join(f"{r['source_video']} ({r['width']}x{r['height']})" for r in odd[:5])
+        raise InputError(odd[0]["source_video"], f"frame size differs from the corpus' {w}x{h}: {shown}")
+    out = []
+    for r in records:
+        if r in odd:
+            r = {"id": r["id"], "status": "skipped", "path": r["source_video"],
+                 "reason": f"frame size {r['width']}x{r['height']} differs from the corpus' {w}x{h}"}
+        out.append(r)
+    return out
+
+
+def manifest_tsv(records: list[dict]) -> str:
+    """The manifest of the usable utterances as TSV text, one row per utterance."""
+    buf = io.StringIO()
+    writer = csv.writer(buf, delimiter="\t", lineterminator="\n")
+    writer.writerow(MANIFEST_COLUMNS)
+    for r in records:
+        if r["status"] == "ok":
+            writer.writerow([r[c] for c in MANIFEST_COLUMNS])
+    return buf.getvalue()
+
+
+def read_manifest(path: str | Path) -> list[dict]:
+    """Rows of a manifest TSV as dicts, numbers converted."""
+    rows = []
+    with open(path, newline="") as fh:
+        for row in csv.DictReader(fh, delimiter="\t"):
+            for key in ("frames", "height", "width", "audio_rate", "audio_channels"):
+                row[key] = int(row[key])
+            for key in ("fps", "duration_s"):
+                row[key] = float(row[key])
+            rows.append(row)
+    return rows
+
+
+def summary(records: list[dict]) -> dict:
+    """Counts and totals for the validation report and the DVC metrics."""
+    ok = [r for r in records if r["status"] == "ok"]
+    skipped = [r for r in records if r["status"] != "ok"]
+    return {
+        "utterances": len(records),
+        "ok": len(ok),
+        "skipped": len(skipped),
+        "frames": sum(r["frames"] for r in ok),
+        "duration_s": round(sum(r["duration_s"] for r in ok), 3),
+        "frame_size": sorted({f"{r['width']}x{r['height']}" for r in ok}),
+        "fps": sorted({r["fps"] for r in ok}),
+    }
+
+
+def report_markdown(corpus_name: str, records: list[dict]) -> str:
+    """The human-readable validation report."""
+    s = summary(records)
+    lines = [f"# Corpus validation: {corpus_name}", "",
+             f"- utterances found: {s['utterances']}",
+             f"- ingested: {s['ok']}, skipped: {s['skipped']}",
+             f"- frames: {s['frames']} ({s['duration_s'] / 60:.2f} min); frame size {', '.join(s['frame_size']) or '-'}; "
+             f"fps {', '.join(f'{f:g}' for f in s['fps']) or '-'}", ""]
+    skipped = [r for r in records if r["status"] != "ok"]
+    if skipped:
+        lines += ["## Skipped", "", "| id | file | reason |", "|---|---|---|"]
+        lines += [f"| {r['id']} | {r['path']} | {r['reason'].replace('|', '/')} |" for r in skipped]
+        lines.append("")
+    return "\n".join(lines)
+
+
+def write_outputs(corpus_name: str, records: list[dict], on_error: str, manifest: str | Path,
+                  report_json: str | Path, report_md: str | Path, metrics: str | Path) -> dict:
+    """Check frame sizes and write the manifest, the validation report (JSON, Markdown) and the metrics."""
+    records = check_frame_sizes(records, on_error)
+    s = summary(records)
+    if s["ok"] == 0:
+        raise InputError(corpus_name, "no utterance could be ingested; see the reasons in the log")
+    write_text(manifest, manifest_tsv(records))
+    write_json(report_json, {"corpus": corpus_name, "summary": s,
+                             "skipped": [r for r in records if r["status"] != "ok"]})
+    write_text(report_md, report_markdown(corpus_name, records))
+    write_json(metrics, {k: v for k, v in s.items() if isinstance(v, (int, float))})
+    return s

@@ -1,0 +1,188 @@
+"""Video and audio I/O through PyAV (FFmpeg): decoding corpora, the lossless frame cache, WAV.
+
+Frames are uint8 RGB arrays shaped (T, H, W, 3). Audio is float32 shaped
+(channels, samples) in [-1, 1].
+"""
+
+from __future__ import annotations
+
+import wave
+from dataclasses import dataclass
+from fractions import Fraction
+from pathlib import Path
+from typing import Iterable, Iterator
+
+import av
+import numpy as np
+
+from .atomic import atomic_file
+from .errors import InputError
+
+#: Lossless codec of the frame cache: FFV1 on 8-bit RGB in Matroska (~75 MB per
+#: minute of 360x288 GRID video, measured; raw arrays would take 466 MB).
+CACHE_CODEC = "ffv1"
+CACHE_PIX_FMT = "bgr0"
+
+
+@dataclass
+class Clip:
+    """A decoded audiovisual clip.
+
+    Attributes
+    ----------
+    frames : (T, H, W, 3) uint8 RGB
+    fps : float, frames per second (from the stream's average rate)
+    audio : (C, N) float32 in [-1, 1], at ``audio_rate``
+    audio_rate : int, samples per second
+    """
+
+    frames: np.ndarray
+    fps: float
+    audio: np.ndarray
+    audio_rate: int
+
+    @property
+    def duration(self) -> float:
+        """Video duration in seconds (frames / fps)."""
+        return len(self.frames) / self.fps
+
+    @property
+    def audio_duration(self) -> float:
+        return self.audio.shape[1] / self.audio_rate
+
+
+def _open(path: Path):
+    if not path.exists():
+        raise InputError(path, "file does not exist")
+    if path.stat().st_size == 0:
+        raise InputError(path, "file is empty")
+    try:
+        return av.open(str(path))
+    except av.FFmpegError as err:
+        raise InputError(path, f"unreadable video: {err}") from err
+
+
+def decode_clip(path: str | Path) -> Clip:
+    """Decode all video frames and the first audio stream of ``path``.
+
+    Raises
+    ------
+    InputError
+        The file is missing, empty, unreadable, has no video or no audio
+        stream, has no frames, or fails to decode part-way (truncated).
+    """
+    path = Path(path)
+    with _open(path) as container:
+        if not container.streams.video:
+            raise InputError(path, "no video stream")
+        if not container.streams.audio:
+            raise InputError(path, "no audio stream")
+        vstream = container.streams.video[0]
+        rate = vstream.average_rate or vstream.guessed_rate
+        if not rate:
+            raise InputError(path, "video stream declares no frame rate")
+        frames = []
+        try:
+            for frame in container.decode(video=0):
+                frames.append(frame.to_ndarray(format="rgb24"))
+        except av.FFmpegError as err:
+            raise InputError(path, f"video decoding failed after {len(frames)} frames (truncated or corrupt): {err}") from err
+    if not frames:
+        raise InputError(path, "video stream has no frames")
+    audio, audio_rate = _decode_audio(path)
+    return Clip(np.stack(frames), float(Fraction(rate)), audio, audio_rate)
+
+
+def _decode_audio(path: Path, rate: int | None = None, layout: str | None = None) -> tuple[np.ndarray, int]:
+    """Decode the first audio stream as float32 (C, N), resampled when ``rate``/``layout`` are given."""
+    chunks = []
+    with _open(path) as container:
+        stream = container.streams.audio[0]
+        out_rate = rate or stream.rate
+        out_layout = layout or stream.layout.name
+        resampler = av.AudioResampler(format="fltp", layout=out_layout, rate=out_rate)
+        try:
+            for frame in container.decode(audio=0):
+                chunks.extend(f.to_ndarray() for f in resampler.resample(frame))
+            chunks.extend(f.to_ndarray() for f in resampler.resample(None))
+        except av.FFmpegError as err:
+            raise InputError(path, f"audio decoding failed (truncated or corrupt): {err}") from err
+    if not chunks:
+        raise InputError(path, "audio stream has no samples")
+    return np.concatenate(chunks, axis=1).astype(np.float32), int(out_rate)
+
+
+def to_mono_16k(path: str | Path) -> np.ndarray:
+    """The first audio stream of ``path`` at 16 kHz (FFmpeg's resampler), channels averaged; float32 (N,)."""
+    audio, _ = _decode_audio(Path(path), rate=16000)
+    return audio.mean(axis=0)
+
+
+def write_video(path: str | Path, frames: Iterable[np.ndarray], fps: float, size: tuple[int, int],
+                audio: np.ndarray | None = None, audio_rate: int | None = None) -> None:
+    """Write uint8 RGB frames losslessly (FFV1 in Matroska), with optional PCM audio, atomically.
+
+    Parameters
+    ----------
+    frames : iterable of (H, W, 3) uint8 RGB
+    fps : frames per second
+    size : (height, width) of every frame
+    audio : (C, N) float32 in [-1, 1], optional; stored as 16-bit PCM
+    """
+    height, width = size
+    with atomic_file(path) as tmp, av.open(str(tmp), "w", format="matroska") as out:
+        vs = out.add_stream(CACHE_CODEC, rate=Fraction(fps).limit_denominator(1001))
+        vs.width, vs.height, vs.pix_fmt = width, height, CACHE_PIX_FMT
+        astream = None
+        if audio is not None:
+            layout = "mono" if audio.shape[0] == 1 else "stereo"
+            astream = out.add_stream("pcm_s16le", rate=audio_rate, layout=layout)
+        for img in frames:
+            if img.shape != (height, width, 3) or img.dtype != np.uint8:
+                raise ValueError(f"frame of shape {img.shape} {img.dtype}, expected {(height, width, 3)} uint8")
+            for packet in vs.encode(av.VideoFrame.from_ndarray(img, format="rgb24")):
+                out.mux(packet)
+        for packet in vs.encode():
+            out.mux(packet)
+        if astream is not None:
+            pcm = np.clip(np.round(audio.T * 32767), -32768, 32767).astype(np.int16)
+            for start in range(0, len(pcm), 1024):
+                block = np.ascontiguousarray(pcm[start:start + 1024]).reshape(1, -1)
+                frame = av.AudioFrame.from_ndarray(block, format="s16", layout=astream.layout.name)
+                frame.rate = audio_rate
+                for packet in astream.encode(frame):
+                    out.mux(packet)
+            for packet in astream.encode():
+                out.mux(packet)
+
+
+def iter_frames(path: str | Path) -> Iterator[np.ndarray]:
+    """Yield the (H, W, 3) uint8 RGB frames of a video file one at a time."""
+    path = Path(path)
+    with _open(path) as container:
+        for frame in container.decode(video=0):
+            yield frame.to_ndarray(format="rgb24")
+
+
+def read_frames(path: str | Path) -> np.ndarray:
+    """All frames of a video file as (T, H, W, 3) uint8 RGB."""
+    return np.stack(list(iter_frames(path)))
+
+
+def write_wav(path: str | Path, audio: np.ndarray, rate: int) -> None:
+    """Write float audio, (N,) or (C, N) in [-1, 1], as 16-bit PCM WAV, atomically."""
+    audio = np.atleast_2d(audio)
+    pcm = np.clip(np.round(audio.T * 32767), -32768, 32767).astype("<i2")
+    with atomic_file(path) as tmp, wave.open(str(tmp), "wb") as w:
+        w.setnchannels(audio.shape[0])
+        w.setsampwidth(2)
+        w.setframerate(int(rate))
+        w.writeframes(pcm.tobytes())
+
+
+def read_wav(path: str | Path) -> tuple[np.ndarray, int]:
+    """Read a 16-bit PCM WAV as float32 (C, N) in [-1, 1] and its sample rate."""
+    with wave.open(str(path), "rb") as w:
+        n, c, rate = w.getnframes(), w.getnchannels(), w.getframerate()
+        data = np.frombuffer(w.readframes(n), dtype="<i2").reshape(n, c)
+    return (data.T.astype(np.float32) / 32767.0), rate

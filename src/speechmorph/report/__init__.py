@@ -1,0 +1,1 @@
+"""Figures and tables regenerated from results (the thesis' figures, per stage)."""

@@ -1,0 +1,1 @@
+"""Glue between the Snakemake workflow and the package: corpus id discovery, logging, dvc.yaml."""

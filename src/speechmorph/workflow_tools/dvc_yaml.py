@@ -1,0 +1,113 @@
+"""Generate dvc.yaml from the Snakemake workflow: one DVC stage per pipeline stage.
+
+Each stage runs its Snakemake target (``snakemake <stage>``) with mtime left out
+of the rerun triggers (DVC restores files with new mtimes). Its outs are the
+output folders of the stage's rules (the path up to the first wildcard), its
+metrics the JSON files they write under ``results/<corpus>/metrics/``, its deps
+the rules file, the rule scripts, the declared package code and the outs of the
+stages it runs after; its params the declared params.yaml keys.
+
+    python -m speechmorph.workflow_tools.dvc_yaml --write dvc.yaml   # regenerate
+    python -m speechmorph.workflow_tools.dvc_yaml --check dvc.yaml   # exit 1 if stale
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+import yaml
+
+from ..config import REPO
+
+HEADER = ("# Generated from the Snakemake workflow by `make dvc-yaml`; do not edit by hand.\n"
+          "# A test fails while this file is stale.\n")
+SNAKEMAKE = ".venv/bin/snakemake"
+RERUN_TRIGGERS = "code input params software-env"
+
+
+def render_workflow(snakefile: Path = REPO / "Snakefile") -> str:
+    """Parse the workflow with the default params.yaml and render its dvc.yaml."""
+    from snakemake.api import SnakemakeApi
+    from snakemake.settings.types import OutputSettings, Quietness, ResourceSettings
+
+    cwd = os.getcwd()
+    try:
+        with SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as api:
+            wapi = api.workflow(resource_settings=ResourceSettings(cores=1), snakefile=snakefile,
+                                workdir=snakefile.parent)
+            return render(wapi._workflow)
+    finally:
+        os.chdir(cwd)
+
+
+def _out_root(path: str) -> str:
+    """The fixed part of an output path: up to its first wildcard, as a folder."""
+    if "{" not in path:
+        return path
+    return os.path.dirname(path.split("{", 1)[0].rstrip("/") + "/x")
+
+
+def _collapse(paths: list[str]) -> list[str]:
+    """Drop paths that lie inside another path of the list; keep order."""
+    out = []
+    for p in dict.fromkeys(paths):
+        if not any(p != q and p.startswith(q.rstrip("/") + "/") for q in paths):
+            out.append(p)
+    return out
+
+
+def stages(workflow) -> dict:
+    """The dvc.yaml ``stages`` mapping."""
+    declared = workflow.globals["DVC_STAGES"]
+    metrics_dir = workflow.globals["RESULTS"] + "/metrics/"
+    result: dict = {}
+    outs_of: dict[str, list[str]] = {}
+    for name, decl in declared.items():
+        rules = [workflow.get_rule(r) for r in decl["rules"] if workflow.is_rule(r)]
+        outputs = [str(f) for r in rules for f in r.output]
+        metrics = sorted(p for p in outputs if p.startswith(metrics_dir))
+        outs = _collapse([_out_root(p) for p in outputs if p not in metrics])
+        outs_of[name] = outs + metrics
+        rule_files = sorted({os.path.relpath(r.snakefile, REPO) for r in rules})
+        scripts = sorted({os.path.normpath(os.path.join(os.path.relpath(r.basedir, REPO), r.script))
+                          for r in rules if r.script})
+        deps = rule_files + scripts + decl["code"] + [o for s in decl["after"] for o in outs_of[s]]
+        stage = {
+            "cmd": f"{SNAKEMAKE} {name} --cores all --rerun-triggers {RERUN_TRIGGERS}",
+            "deps": deps,
+            "params": decl["params"],
+            "outs": outs,
+        }
+        if metrics:
+            stage["metrics"] = [{m: {"cache": False}} for m in metrics]
+        result[name] = stage
+    return result
+
+
+def render(workflow) -> str:
+    """dvc.yaml as text."""
+    return HEADER + yaml.safe_dump({"stages": stages(workflow)}, sort_keys=False, width=120)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    group = ap.add_mutually_exclusive_group(required=True)
+    group.add_argument("--write", metavar="PATH", help="write dvc.yaml to PATH")
+    group.add_argument("--check", metavar="PATH", help="exit 1 if PATH differs from what the workflow generates")
+    args = ap.parse_args(argv)
+    text = render_workflow()
+    if args.write:
+        Path(args.write).write_text(text)
+        return 0
+    current = Path(args.check).read_text() if Path(args.check).exists() else ""
+    if current != text:
+        print(f"{args.check} is stale: run `make dvc-yaml` and commit it", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

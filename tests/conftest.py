@@ -1,0 +1,50 @@
+"""Shared fixtures: the repository, a few real GRID clips from ../shared, small synthetic media."""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+GRID = (REPO.parent / "shared" / "corpora" / "grid_s1").resolve()
+GRID_IDS = ("bbaf3s", "bbal6n", "bgaa6n")
+
+os.environ.setdefault("NUMBA_CACHE_DIR", str(REPO / ".numba_cache"))
+
+
+@pytest.fixture(scope="session")
+def grid_root() -> Path:
+    if not (GRID / "video").is_dir():
+        pytest.skip(f"the shared GRID corpus is not at {GRID}")
+    return GRID
+
+
+@pytest.fixture
+def grid_subset(tmp_path, grid_root) -> Path:
+    """A GRID-layout folder with three real utterances (copied, so that tests may damage them)."""
+    root = tmp_path / "grid"
+    for sub, ext in (("video", "mpg"), ("align", "align")):
+        (root / sub).mkdir(parents=True)
+        for uid in GRID_IDS:
+            shutil.copy(grid_root / sub / f"{uid}.{ext}", root / sub / f"{uid}.{ext}")
+    return root
+
+
+def make_clip(path: Path, n_frames: int = 10, fps: float = 25, size=(48, 64), audio: bool = True,
+              seed: int = 0, audio_s: float | None = None) -> np.ndarray:
+    """Write a small lossless clip (random frames; a tone of ``audio_s`` s, default the video's
+    length) and return its frames (T, H, W, 3) uint8."""
+    from speechmorph import media
+
+    rng = np.random.default_rng(seed)
+    frames = rng.integers(0, 256, (n_frames, *size, 3), dtype=np.uint8)
+    sound = None
+    if audio:
+        t = np.arange(int(round((n_frames / fps if audio_s is None else audio_s) * 16000))) / 16000
+        sound = (0.3 * np.sin(2 * np.pi * 440 * t))[None].astype(np.float32)
+    media.write_video(path, frames, fps, size, audio=sound, audio_rate=16000 if audio else None)
+    return frames

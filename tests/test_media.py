@@ -1,0 +1,54 @@
+"""Video and audio I/O: the lossless frame cache, WAV files, decoding real GRID clips."""
+
+import numpy as np
+import pytest
+
+from speechmorph import media
+from speechmorph.errors import InputError
+
+from conftest import make_clip
+
+
+def test_frame_cache_is_lossless(tmp_path):
+    frames = make_clip(tmp_path / "c.mkv", n_frames=7, size=(30, 44))
+    back = media.read_frames(tmp_path / "c.mkv")
+    assert back.dtype == np.uint8 and back.shape == frames.shape
+    assert np.array_equal(back, frames)
+
+
+def test_decode_clip_reports_rate_and_audio(tmp_path):
+    make_clip(tmp_path / "c.mkv", n_frames=25, fps=25)
+    clip = media.decode_clip(tmp_path / "c.mkv")
+    assert clip.fps == 25 and len(clip.frames) == 25
+    assert clip.audio_rate == 16000 and clip.audio.shape[0] == 1
+    assert abs(clip.audio_duration - 1.0) < 0.07
+
+
+def test_wav_round_trip(tmp_path):
+    audio = (0.5 * np.sin(np.linspace(0, 200, 8000)))[None].astype(np.float32)
+    media.write_wav(tmp_path / "a.wav", audio, 8000)
+    back, rate = media.read_wav(tmp_path / "a.wav")
+    assert rate == 8000 and back.shape == audio.shape
+    assert np.abs(back - audio).max() < 1 / 32767 + 1e-6
+
+
+def test_real_grid_clip_decodes(grid_root):
+    clip = media.decode_clip(grid_root / "video" / "bbaf3s.mpg")
+    assert clip.frames.shape == (75, 288, 360, 3)
+    assert clip.fps == 25 and clip.audio_rate == 44100 and clip.audio.shape[0] == 2
+    mono = media.to_mono_16k(grid_root / "video" / "bbaf3s.mpg")
+    assert mono.ndim == 1 and abs(len(mono) / 16000 - clip.audio_duration) < 0.01
+
+
+@pytest.mark.parametrize("content, reason", [(b"", "file is empty"), (b"not a video" * 50, "unreadable video")])
+def test_bad_files_name_the_file(tmp_path, content, reason):
+    path = tmp_path / "bad.mp4"
+    path.write_bytes(content)
+    with pytest.raises(InputError) as err:
+        media.decode_clip(path)
+    assert err.value.path == str(path) and reason in err.value.reason
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(InputError, match="file does not exist"):
+        media.decode_clip(tmp_path / "none.mpg")

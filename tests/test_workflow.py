@@ -1,0 +1,151 @@
+"""The Snakemake workflow end to end on small corpora, in a scratch copy of the repository."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from speechmorph.corpus.manifest import read_manifest
+from speechmorph.workflow_tools import dvc_yaml
+
+from conftest import GRID_IDS, REPO, make_clip
+
+pytestmark = pytest.mark.workflow
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+
+
+@pytest.fixture
+def repo(tmp_path) -> Path:
+    """A scratch copy of the workflow (the package itself is imported from the installed tree)."""
+    dst = tmp_path / "repo"
+    dst.mkdir()
+    for name in ("Snakefile", "params.yaml", "requirements.lock"):
+        shutil.copy(REPO / name, dst / name)
+    for name in ("workflow", "configs"):
+        shutil.copytree(REPO / name, dst / name, ignore=shutil.ignore_patterns("__pycache__"))
+    return dst
+
+
+def run(repo: Path, *args: str, overlay: dict | None = None, check: bool = True) -> subprocess.CompletedProcess:
+    cmd = SNAKEMAKE + list(args) + ["--cores", "2"]
+    if overlay is not None:
+        (repo / "overlay.yaml").write_text(yaml.safe_dump(overlay))
+        cmd += ["--configfile", "overlay.yaml"]
+    proc = subprocess.run(cmd, cwd=repo, capture_output=True, text=True, timeout=900)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-5000:]}")
+    return proc
+
+
+def test_synthetic_corpus_end_to_end(repo):
+    run(repo, "all", "--configfile", "configs/ci.yaml")
+    out = repo / "results" / "ci"
+    rows = read_manifest(out / "corpus" / "manifest.tsv")
+    assert [r["id"] for r in rows] == ["syn0000", "syn0001", "syn0002"]
+    assert all(r["width"] == 100 and r["height"] == 120 and r["fps"] == 25 and r["frames"] > 10 for r in rows)
+    metrics = json.loads((out / "metrics" / "corpus.json").read_text())
+    assert metrics["ok"] == 3 and metrics["skipped"] == 0 and metrics["frames"] == sum(r["frames"] for r in rows)
+    sheet = out / "report" / "corpus_contact_sheet.png"
+    assert sheet.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and sheet.stat().st_size > 20_000
+    for uid in ("syn0000", "syn0001", "syn0002"):
+        assert (out / "corpus" / "truth" / f"{uid}.npz").is_file()
+        assert (out / "corpus" / "utterances" / uid / "alignment.TextGrid").is_file()
+    again = run(repo, "all", "--configfile", "configs/ci.yaml", "--dry-run")
+    assert "Nothing to be done" in again.stdout + again.stderr
+
+
+def test_same_seed_same_outputs(repo, tmp_path):
+    run(repo, "corpus", "--configfile", "configs/ci.yaml")
+    first = {p.name: hashlib.sha256(p.read_bytes()).hexdigest()
+             for p in (repo / "results" / "ci" / "corpus" / "truth").iterdir()}
+    shutil.rmtree(repo / "results")
+    run(repo, "corpus", "--configfile", "configs/ci.yaml")
+    second = {p.name: hashlib.sha256(p.read_bytes()).hexdigest()
+              for p in (repo / "results" / "ci" / "corpus" / "truth").iterdir()}
+    assert first == second and len(first) == 4
+
+
+def test_real_grid_clips(repo, grid_subset):
+    run(repo, "all", overlay={"corpus": {"name": "grid3", "kind": "grid", "path": str(grid_subset)}})
+    rows = read_manifest(repo / "results" / "grid3" / "corpus" / "manifest.tsv")
+    assert [r["id"] for r in rows] == sorted(GRID_IDS)
+    assert all(r["width"] == 360 and r["height"] == 288 and r["audio_rate"] == 44100 for r in rows)
+    assert rows[0]["transcript"] == "bin blue at f three soon"
+
+
+def test_fetch_rule_then_ingest(repo, grid_subset):
+    rels = [f"video/{u}.mpg" for u in GRID_IDS] + [f"align/{u}.align" for u in GRID_IDS]
+    sums = "".join(f"{hashlib.sha256((grid_subset / r).read_bytes()).hexdigest()}  {r}\n" for r in rels)
+    (repo / "configs" / "sums.txt").write_text(sums)
+    overlay = {"corpus": {"name": "fetched", "kind": "grid", "path": "data/fetched", "ids": "configs/sums.txt",
+                          "fetch": {"enabled": True, "source": grid_subset.as_uri(), "checksums": "configs/sums.txt"}}}
+    run(repo, "corpus", overlay=overlay)
+    assert (repo / "data" / "fetched" / "SHA256SUMS").read_text() == sums
+    assert len(read_manifest(repo / "results" / "fetched" / "corpus" / "manifest.tsv")) == 3
+
+
+def _folder_corpus(root: Path) -> None:
+    root.mkdir()
+    make_clip(root / "good.mkv")
+    (root / "good.txt").write_text("hello world")
+    make_clip(root / "mute.mkv", audio=False)
+    (root / "mute.txt").write_text("no sound here")
+    make_clip(root / "orphan.mkv")
+
+
+def test_skip_mode_reports_bad_utterances(repo, tmp_path):
+    _folder_corpus(tmp_path / "clips")
+    overlay = {"corpus": {"name": "clips", "kind": "folder", "path": str(tmp_path / "clips"), "on_error": "skip"}}
+    run(repo, "corpus", overlay=overlay)
+    out = repo / "results" / "clips" / "corpus"
+    assert [r["id"] for r in read_manifest(out / "manifest.tsv")] == ["good"]
+    skipped = {s["id"]: s for s in json.loads((out / "validation.json").read_text())["skipped"]}
+    assert skipped["mute"]["reason"] == "no audio stream" and skipped["mute"]["path"].endswith("mute.mkv")
+    assert skipped["orphan"]["reason"].startswith("missing transcript")
+    assert "orphan" in (out / "validation.md").read_text()
+
+
+def test_fail_mode_stops_before_any_job_and_names_the_files(repo, tmp_path):
+    _folder_corpus(tmp_path / "clips")
+    proc = run(repo, "corpus", overlay={"corpus": {"name": "clips", "kind": "folder", "path": str(tmp_path / "clips")}},
+               check=False)
+    assert proc.returncode != 0
+    assert f"{tmp_path / 'clips' / 'orphan.mkv'}: missing transcript" in proc.stderr
+    assert not (repo / "results").exists()
+
+
+def test_a_bad_parameter_fails_before_any_job(repo):
+    proc = run(repo, "all", overlay={"corpus": {"synthetic": {"n_utterances": -1}}}, check=False)
+    assert proc.returncode != 0
+    assert "params: corpus.synthetic.n_utterances: -1 is less than the minimum of 1" in proc.stderr
+    assert not (repo / "results").exists()
+
+
+def test_a_missing_corpus_folder_fails_with_its_name(repo):
+    proc = run(repo, "all", overlay={"corpus": {"name": "g", "kind": "grid", "path": "no/such/grid"}}, check=False)
+    assert proc.returncode != 0 and "corpus.path: folder no/such/grid does not exist" in proc.stderr
+
+
+def test_lint_is_clean():
+    proc = subprocess.run(SNAKEMAKE + ["--lint", "--cores", "1"], cwd=REPO, capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+def test_committed_dvc_yaml_is_current():
+    assert (REPO / "dvc.yaml").read_text() == dvc_yaml.render_workflow(), \
+        "dvc.yaml is stale: run `make dvc-yaml` and commit it"
+
+
+def test_dvc_reads_the_pipeline():
+    proc = subprocess.run([str(Path(sys.executable).parent / "dvc"), "dag", "--md"], cwd=REPO,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert "corpus" in proc.stdout and "report" in proc.stdout and "-->" in proc.stdout

@@ -1,0 +1,68 @@
+# Helpers shared by every rules file: parameter validation, paths, the utterance ids.
+
+import sys
+from pathlib import Path
+
+from snakemake.exceptions import WorkflowError
+
+from speechmorph import config as params_schema
+from speechmorph.errors import InputError, ParamsError
+from speechmorph.workflow_tools import corpus_ids
+
+REPO = Path(workflow.basedir)
+ENV = "../envs/speechmorph.yaml"
+
+try:
+    params_schema.validate(config, root=REPO)
+except ParamsError as err:
+    raise WorkflowError(str(err))
+
+CORPUS = config["corpus"]
+RESULTS = f"results/{CORPUS['name']}"
+
+try:
+    UTTERANCES = corpus_ids.ids_for(CORPUS, REPO)
+except InputError as err:
+    raise WorkflowError(f"corpus: {err}")
+
+
+wildcard_constraints:
+    uid="[A-Za-z0-9_.-]+",
+
+
+def is_synthetic():
+    return CORPUS["kind"] == "synthetic"
+
+
+def ingest_inputs(wildcards):
+    """The source files of one utterance, so that a changed file re-ingests it."""
+    if is_synthetic():
+        return {k: v.format(uid=wildcards.uid) for k, v in rules.generate_synthetic_utterance.output.items()
+                if k != "truth"}
+    if CORPUS["fetch"]["enabled"]:
+        return {"listing": rules.fetch_corpus.output.listing}
+    root = REPO / CORPUS["path"]
+    if CORPUS["kind"] == "grid":
+        candidates = {"video": f"video/{wildcards.uid}.mpg", "align": f"align/{wildcards.uid}.align"}
+    else:
+        candidates = {f"source_{i}": p.name for i, p in enumerate(sorted(root.glob(f"{wildcards.uid}.*")))}
+    return {k: str(Path(CORPUS["path"]) / v) for k, v in candidates.items() if (root / v).is_file()}
+
+
+def utterance_dirs(wildcards=None):
+    """The ingest folders of every utterance of the run."""
+    return expand(f"{RESULTS}/corpus/utterances/{{uid}}", uid=UTTERANCES)
+
+
+# DVC stages: one per pipeline stage, each running that stage's Snakemake target.
+# `make dvc-yaml` writes dvc.yaml from these declarations and the rules' outputs.
+DVC_STAGES = {}
+
+
+def dvc_stage(name, *, rules, params, code, after=()):
+    """Declare pipeline stage ``name`` for dvc.yaml.
+
+    rules: the rules whose outputs the stage owns; params: params.yaml keys it reads;
+    code: package folders/files it runs; after: stages whose outputs it reads.
+    """
+    DVC_STAGES[name] = {"rules": list(rules), "params": list(params), "code": list(code), "after": list(after)}

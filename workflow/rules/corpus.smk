@@ -1,0 +1,111 @@
+# Corpus stage (thesis ch. 4): generate or fetch the corpus, ingest every utterance
+# into the frame cache, write the manifest and the validation report.
+
+
+if is_synthetic():
+
+    rule generate_synthetic_face:
+        output:
+            face=f"{RESULTS}/corpus/truth/face.npz",
+        params:
+            synthetic=CORPUS["synthetic"],
+            seed=config["seed"],
+        log:
+            f"{RESULTS}/logs/corpus/generate_synthetic_face.log",
+        conda:
+            ENV
+        script:
+            "../scripts/generate_synthetic_face.py"
+
+    rule generate_synthetic_utterance:
+        input:
+            face=rules.generate_synthetic_face.output.face,
+        output:
+            video=f"{RESULTS}/corpus/source/{{uid}}.mkv",
+            transcript=f"{RESULTS}/corpus/source/{{uid}}.txt",
+            textgrid=f"{RESULTS}/corpus/source/{{uid}}.TextGrid",
+            truth=f"{RESULTS}/corpus/truth/{{uid}}.npz",
+        params:
+            synthetic=CORPUS["synthetic"],
+            fps=CORPUS["fps"],
+            seed=config["seed"],
+        log:
+            f"{RESULTS}/logs/corpus/generate/{{uid}}.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/corpus/generate/{{uid}}.tsv"
+        conda:
+            ENV
+        script:
+            "../scripts/generate_synthetic_utterance.py"
+
+
+if CORPUS["fetch"]["enabled"]:
+
+    rule fetch_corpus:
+        output:
+            listing=f"{CORPUS['path']}/SHA256SUMS",
+        params:
+            fetch=CORPUS["fetch"],
+            dest=CORPUS["path"],
+        log:
+            f"{RESULTS}/logs/corpus/fetch_corpus.log",
+        conda:
+            ENV
+        script:
+            "../scripts/fetch_corpus.py"
+
+
+rule ingest_utterance:
+    input:
+        unpack(ingest_inputs),
+    output:
+        utterance=directory(f"{RESULTS}/corpus/utterances/{{uid}}"),
+    params:
+        corpus=CORPUS,
+        source_root=(f"{RESULTS}/corpus/source" if is_synthetic() else CORPUS["path"]),
+    log:
+        f"{RESULTS}/logs/corpus/ingest/{{uid}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/corpus/ingest/{{uid}}.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/ingest_utterance.py"
+
+
+rule write_manifest:
+    input:
+        utterances=utterance_dirs,
+    output:
+        manifest=f"{RESULTS}/corpus/manifest.tsv",
+        validation=f"{RESULTS}/corpus/validation.json",
+        validation_md=report(
+            f"{RESULTS}/corpus/validation.md",
+            caption="../report/corpus_validation.rst",
+            category="Corpus",
+        ),
+        metrics=f"{RESULTS}/metrics/corpus.json",
+    params:
+        corpus=CORPUS,
+    log:
+        f"{RESULTS}/logs/corpus/write_manifest.log",
+    conda:
+        ENV
+    script:
+        "../scripts/write_manifest.py"
+
+
+rule corpus:
+    input:
+        rules.write_manifest.output,
+    default_target: False
+
+
+dvc_stage(
+    "corpus",
+    rules=["generate_synthetic_face", "generate_synthetic_utterance", "fetch_corpus",
+           "ingest_utterance", "write_manifest"],
+    params=["seed", "corpus"],
+    code=["src/speechmorph/corpus", "src/speechmorph/synthetic", "src/speechmorph/media.py",
+          "src/speechmorph/alignment.py", "src/speechmorph/workflow_tools/corpus_ids.py"],
+)

@@ -1,0 +1,200 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  speechmorph parameters (params.yaml). Every key is documented here with its
+  thesis default; unknown keys are errors, so a typo fails before any job runs.
+type: object
+additionalProperties: false
+required: [seed, corpus]
+properties:
+  seed:
+    type: integer
+    minimum: 0
+    default: 20020606
+    description: Seeds every random choice of the pipeline; same seed, same numbers.
+
+  corpus:
+    type: object
+    additionalProperties: false
+    required: [name, kind]
+    properties:
+      name:
+        type: string
+        pattern: "^[A-Za-z0-9_.-]+$"
+        description: Results land in results/<name>/.
+      kind:
+        enum: [synthetic, grid, folder]
+        description: >
+          synthetic: the built-in generator with ground truth; grid: GRID layout
+          (video/<id>.mpg, align/<id>.align); folder: <id>.{mp4,mov,mkv,avi,mpg} with
+          <id>.txt and optionally <id>.TextGrid.
+      path:
+        type: [string, "null"]
+        default: null
+        description: Corpus folder for grid and folder kinds, relative to the repository.
+      ids:
+        type: [array, string, "null"]
+        items: {type: string}
+        default: null
+        description: >
+          Ingest only these ids: a list, or a file with one id per line (a sha256sum
+          listing such as GRID's SHA256SUMS also works). null: every utterance found.
+      fps:
+        type: number
+        exclusiveMinimum: 0
+        default: 25
+        description: Frame rate of the corpus; a clip at another rate is bad input.
+      on_error:
+        enum: [fail, skip]
+        default: fail
+        description: >
+          fail: the first bad utterance stops the run with its file and reason;
+          skip: bad utterances are left out and listed in the validation report.
+      fetch:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          enabled: {type: boolean, default: false, description: Fetch the corpus into corpus.path first.}
+          source:
+            type: [string, "null"]
+            default: null
+            description: A folder in the corpus layout, a file:// URL, or an http(s) base URL of archives.
+          archives:
+            type: array
+            items: {type: string}
+            default: []
+            description: Archive names (zip, tar, tar.gz) under source to download and unpack; empty for a folder source.
+          checksums:
+            type: [string, "null"]
+            default: null
+            description: sha256sum listing (paths relative to the corpus folder) every fetched file must match.
+      synthetic:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          n_utterances: {type: integer, minimum: 1, default: 24, description: Number of utterances generated.}
+          height: {type: integer, minimum: 96, default: 240, description: Frame height (px).}
+          width: {type: integer, minimum: 80, default: 200, description: Frame width (px).}
+          audio_rate: {type: integer, minimum: 8000, default: 16000, description: Audio sample rate (Hz).}
+          noise_sigma: {type: number, minimum: 0, default: 0.008, description: Sensor noise standard deviation on the 0-1 intensity scale.}
+          head_motion_px: {type: number, minimum: 0, default: 1.5, description: Typical head translation (px); rotation and scale scale with it.}
+          blink_rate_hz: {type: number, minimum: 0, default: 0.3, description: Mean rate of eye blinks (1/s).}
+          mix:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: Relative frequencies of 1-syllable words, 2-syllable words and sentences (thesis ch. 4).
+            properties:
+              one_syllable: {type: number, minimum: 0, default: 0.35}
+              two_syllable: {type: number, minimum: 0, default: 0.35}
+              sentence: {type: number, minimum: 0, default: 0.30}
+
+  align:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Phone alignment (5.1; later stage).
+    properties:
+      dictionary_extra: {type: [string, "null"], default: null, description: Pronunciation file for out-of-vocabulary words.}
+
+  masks:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Head, mouth, eye and background masks (figure 5-1; later stage).
+    properties:
+      source: {enum: [auto, files], default: auto}
+      files: {type: [object, "null"], default: null}
+      feather_px: {type: number, minimum: 0, default: 4}
+
+  stabilize:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Head-movement normalisation (5.2; later stage).
+    properties:
+      flow_backend: {enum: [dis, ilk], default: dis}
+      crop_margin_px: {type: [integer, "null"], minimum: 0, default: null}
+
+  pca:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: EM-PCA (6.2.1; later stage).
+    properties:
+      components: {type: integer, minimum: 1, default: 15, description: D, the number of principal components.}
+      em_iterations: {type: integer, minimum: 1, default: 10}
+      region: {enum: [mouth, face], default: mouth}
+
+  prototypes:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: k-means prototypes (6.2.2; later stage).
+    properties:
+      count: {type: integer, minimum: 2, default: 46, description: N, the number of prototypes.}
+
+  flows:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Corpus graph and Dijkstra flows (6.2.3; later stage).
+    properties:
+      neighbours: {type: integer, minimum: 1, default: 20, description: k nearest neighbours of the corpus graph.}
+
+  synthesis:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: MMM synthesis (6.3, chapter 9; later stage).
+    properties:
+      top_k_beta: {type: integer, minimum: 1, default: 10}
+
+  trajectory:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Trajectory synthesis and training (chapter 7; later stage).
+    properties:
+      lambda: {type: number, exclusiveMinimum: 0, default: 1000}
+      order: {type: integer, minimum: 1, default: 4}
+      learning_rate: {type: number, exclusiveMinimum: 0, default: 1.0e-5}
+      iterations: {type: integer, minimum: 0, default: 10}
+      sweep:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          lambdas: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1, default: [10, 100, 1000, 10000]}
+          orders: {type: array, items: {type: integer, minimum: 1}, minItems: 1, default: [1, 2, 3, 4]}
+          folds: {type: integer, minimum: 2, default: 5}
+
+  render:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Noise and compositing (chapter 8; later stage).
+    properties:
+      noise_images: {type: integer, minimum: 1, default: 200}
+
+  turing:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Visual Turing tests (chapter 10; later stage).
+    properties:
+      utterances: {type: integer, minimum: 2, default: 16}
+
+  report:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      contact_sheet:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          utterances: {type: integer, minimum: 1, default: 8, description: Utterances (rows) on the contact sheet.}
+          frames_per_utterance: {type: integer, minimum: 1, default: 5, description: Frames per row.}
