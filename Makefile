@@ -11,7 +11,7 @@ export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 .PHONY: all test venv lock lint dvc-yaml report clean
 
 all: $(STAMP)
-	$(BIN)/snakemake all --cores $(CORES)
+	$(BIN)/snakemake all --cores $(CORES) --workflow-profile workflow/profiles/default
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
@@ -38,7 +38,7 @@ dvc-yaml: $(STAMP)
 	$(BIN)/python -m speechmorph.workflow_tools.dvc_yaml --write dvc.yaml
 
 report: $(STAMP)
-	$(BIN)/snakemake all --cores 1 --report report.zip
+	$(BIN)/snakemake all --cores 1 --workflow-profile workflow/profiles/default --report report.zip
 
 clean:
 	rm -rf results .snakemake report.zip

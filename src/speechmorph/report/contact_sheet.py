@@ -72,7 +72,9 @@ def plot_contact_sheet(manifest: str | Path, utterance_dirs: list[str | Path], o
     dirs = {Path(d).name: Path(d) for d in utterance_dirs}
     face = dict(np.load(Path(truth_dir) / "face.npz")) if truth_dir else None
     k = frames_per_utterance
-    fig, axes = plt.subplots(len(rows), k, figsize=(1.6 * k, 1.9 * len(rows)), squeeze=False)
+    aspect = rows[0]["height"] / rows[0]["width"]
+    fig, axes = plt.subplots(len(rows), k, figsize=(1.2 + 1.6 * k, (1.6 * aspect + 0.3) * len(rows) + 0.4),
+                             squeeze=False)
     for r, row in enumerate(rows):
         idx = pick_frames(row["frames"], k)
         frames = _frames_at(dirs[row["id"]] / "frames.mkv", idx)
@@ -91,7 +93,7 @@ def plot_contact_sheet(manifest: str | Path, utterance_dirs: list[str | Path], o
         axes[r, 0].text(-0.05, 0.5, f"{row['id']}\n{row['transcript']}", transform=axes[r, 0].transAxes,
                         ha="right", va="center", fontsize=6, wrap=True)
     fig.suptitle(f"Corpus {corpus_name}: {len(rows)} utterances", fontsize=8)
-    fig.tight_layout(rect=(0.08, 0, 1, 0.97))
+    fig.tight_layout(rect=(1.2 / (1.2 + 1.6 * k), 0, 1, 0.98))
     with atomic_file(out) as tmp:
         fig.savefig(tmp, dpi=130)
     plt.close(fig)
