@@ -9,10 +9,13 @@ stages:
     - workflow/scripts/generate_synthetic_utterance.py
     - workflow/scripts/ingest_utterance.py
     - workflow/scripts/write_manifest.py
-    - src/speechmorph/corpus
-    - src/speechmorph/synthetic
+    - src/speechmorph/atomic.py
+    - src/speechmorph/errors.py
     - src/speechmorph/media.py
     - src/speechmorph/alignment.py
+    - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/corpus
+    - src/speechmorph/synthetic
     - src/speechmorph/workflow_tools/corpus_ids.py
     params:
     - seed
@@ -32,7 +35,13 @@ stages:
     deps:
     - workflow/rules/report.smk
     - workflow/scripts/plot_contact_sheet.py
+    - src/speechmorph/atomic.py
+    - src/speechmorph/errors.py
+    - src/speechmorph/media.py
+    - src/speechmorph/alignment.py
+    - src/speechmorph/workflow_tools/logs.py
     - src/speechmorph/report
+    - src/speechmorph/corpus/manifest.py
     - results/synthetic/corpus/source
     - results/synthetic/corpus/truth
     - results/synthetic/corpus/utterances

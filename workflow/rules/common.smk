@@ -1,6 +1,6 @@
 # Helpers shared by every rules file: parameter validation, paths, the utterance ids.
 
-import sys
+import hashlib
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
@@ -10,6 +10,8 @@ from speechmorph.errors import InputError, ParamsError
 from speechmorph.workflow_tools import corpus_ids
 
 REPO = Path(workflow.basedir)
+#: Where the imported speechmorph package lives (its code is what the rules run).
+PACKAGE_REPO = params_schema.REPO
 ENV = "../envs/speechmorph.yaml"
 
 try:
@@ -28,6 +30,26 @@ except InputError as err:
 
 wildcard_constraints:
     uid="[A-Za-z0-9_.-]+",
+
+
+def code_digest(items):
+    """SHA-256 of the package code a stage runs (files, or folders of .py files).
+
+    Rules carry it as a param, so that Snakemake's params trigger reruns their jobs
+    when that code changes, whatever the files' modification times.
+    """
+    h = hashlib.sha256()
+    for item in items:
+        path = PACKAGE_REPO / item
+        for f in sorted(path.rglob("*.py")) if path.is_dir() else [path]:
+            h.update(f"{f.relative_to(PACKAGE_REPO)}\0".encode())
+            h.update(f.read_bytes())
+    return h.hexdigest()[:16]
+
+
+#: Package code every stage runs.
+SHARED_CODE = ["src/speechmorph/atomic.py", "src/speechmorph/errors.py", "src/speechmorph/media.py",
+               "src/speechmorph/alignment.py", "src/speechmorph/workflow_tools/logs.py"]
 
 
 def is_synthetic():

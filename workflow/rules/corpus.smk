@@ -1,6 +1,10 @@
 # Corpus stage (thesis ch. 4): generate or fetch the corpus, ingest every utterance
 # into the frame cache, write the manifest and the validation report.
 
+CORPUS_CODE = [*SHARED_CODE, "src/speechmorph/corpus", "src/speechmorph/synthetic",
+               "src/speechmorph/workflow_tools/corpus_ids.py"]
+CORPUS_CODE_DIGEST = code_digest(CORPUS_CODE)
+
 
 if is_synthetic():
 
@@ -10,6 +14,7 @@ if is_synthetic():
         params:
             synthetic=CORPUS["synthetic"],
             seed=config["seed"],
+            code=CORPUS_CODE_DIGEST,
         log:
             f"{RESULTS}/logs/corpus/generate_synthetic_face.log",
         conda:
@@ -29,6 +34,7 @@ if is_synthetic():
             synthetic=CORPUS["synthetic"],
             fps=CORPUS["fps"],
             seed=config["seed"],
+            code=CORPUS_CODE_DIGEST,
         log:
             f"{RESULTS}/logs/corpus/generate/{{uid}}.log",
         benchmark:
@@ -47,6 +53,7 @@ if CORPUS["fetch"]["enabled"]:
         params:
             fetch=CORPUS["fetch"],
             dest=CORPUS["path"],
+            code=CORPUS_CODE_DIGEST,
         log:
             f"{RESULTS}/logs/corpus/fetch_corpus.log",
         conda:
@@ -63,6 +70,7 @@ rule ingest_utterance:
     params:
         corpus=CORPUS,
         source_root=(f"{RESULTS}/corpus/source" if is_synthetic() else CORPUS["path"]),
+        code=CORPUS_CODE_DIGEST,
     log:
         f"{RESULTS}/logs/corpus/ingest/{{uid}}.log",
     benchmark:
@@ -87,6 +95,7 @@ rule write_manifest:
         metrics=f"{RESULTS}/metrics/corpus.json",
     params:
         corpus=CORPUS,
+        code=CORPUS_CODE_DIGEST,
     log:
         f"{RESULTS}/logs/corpus/write_manifest.log",
     conda:
@@ -106,6 +115,5 @@ dvc_stage(
     rules=["generate_synthetic_face", "generate_synthetic_utterance", "fetch_corpus",
            "ingest_utterance", "write_manifest"],
     params=["seed", "corpus"],
-    code=["src/speechmorph/corpus", "src/speechmorph/synthetic", "src/speechmorph/media.py",
-          "src/speechmorph/alignment.py", "src/speechmorph/workflow_tools/corpus_ids.py"],
+    code=CORPUS_CODE,
 )

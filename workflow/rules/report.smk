@@ -1,5 +1,8 @@
 # Report figures of the corpus stage (the contact sheet); later stages add theirs.
 
+REPORT_CODE = [*SHARED_CODE, "src/speechmorph/report", "src/speechmorph/corpus/manifest.py"]
+REPORT_CODE_DIGEST = code_digest(REPORT_CODE)
+
 
 rule plot_contact_sheet:
     input:
@@ -15,6 +18,7 @@ rule plot_contact_sheet:
         sheet=config["report"]["contact_sheet"],
         truth_dir=(f"{RESULTS}/corpus/truth" if is_synthetic() else None),
         corpus_name=CORPUS["name"],
+        code=REPORT_CODE_DIGEST,
     log:
         f"{RESULTS}/logs/report/plot_contact_sheet.log",
     conda:
@@ -32,6 +36,6 @@ dvc_stage(
     "report",
     rules=["plot_contact_sheet"],
     params=["report"],
-    code=["src/speechmorph/report"],
+    code=REPORT_CODE,
     after=["corpus"],
 )

@@ -73,8 +73,10 @@ def plot_contact_sheet(manifest: str | Path, utterance_dirs: list[str | Path], o
     face = dict(np.load(Path(truth_dir) / "face.npz")) if truth_dir else None
     k = frames_per_utterance
     aspect = rows[0]["height"] / rows[0]["width"]
-    fig, axes = plt.subplots(len(rows), k, figsize=(1.2 + 1.6 * k, (1.6 * aspect + 0.3) * len(rows) + 0.4),
-                             squeeze=False)
+    width, height = 1.2 + 1.6 * k, (1.6 * aspect + 0.25) * len(rows) + 0.6
+    fig, axes = plt.subplots(len(rows), k, figsize=(width, height), squeeze=False)
+    fig.subplots_adjust(left=1.2 / width, right=0.995, bottom=0.005, top=1 - 0.6 / height, wspace=0.04,
+                        hspace=0.25 / (1.6 * aspect))
     for r, row in enumerate(rows):
         idx = pick_frames(row["frames"], k)
         frames = _frames_at(dirs[row["id"]] / "frames.mkv", idx)
@@ -93,7 +95,6 @@ def plot_contact_sheet(manifest: str | Path, utterance_dirs: list[str | Path], o
         axes[r, 0].text(-0.05, 0.5, f"{row['id']}\n{row['transcript']}", transform=axes[r, 0].transAxes,
                         ha="right", va="center", fontsize=6, wrap=True)
     fig.suptitle(f"Corpus {corpus_name}: {len(rows)} utterances", fontsize=8)
-    fig.tight_layout(rect=(1.2 / (1.2 + 1.6 * k), 0, 1, 0.98))
     with atomic_file(out) as tmp:
         fig.savefig(tmp, dpi=130)
     plt.close(fig)

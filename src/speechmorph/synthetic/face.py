@@ -173,7 +173,7 @@ def make_face(height: int, width: int, rng: np.random.Generator) -> Face:
     for side in (-1, 1):
         eyes |= _ellipse(x, y, g.cx + side * g.eye_dx, g.eye_y, 1.5 * g.eye_rx, 2.4 * g.eye_ry) <= 1
     extent = field_extent(g)
-    mouth = (extent > MOUTH_MASK_PX) & (layer_alpha > 0.5)
+    mouth = (extent > MOUTH_MASK_PX) & (head > 0.5)
     rows, cols = np.nonzero(extent > FIELD_SUPPORT_PX)
     roi = (slice(max(rows.min() - 2, 0), rows.max() + 3), slice(max(cols.min() - 2, 0), cols.max() + 3))
     masks = {
