@@ -4,6 +4,9 @@ stages:
   corpus:
     cmd: .venv/bin/snakemake corpus --cores all --rerun-triggers code input params software-env
     deps:
+    - Snakefile
+    - workflow/rules/common.smk
+    - workflow/schemas/params.schema.yaml
     - workflow/rules/corpus.smk
     - workflow/scripts/generate_synthetic_face.py
     - workflow/scripts/generate_synthetic_utterance.py
@@ -21,18 +24,27 @@ stages:
     - seed
     - corpus
     outs:
-    - results/synthetic/corpus/source
-    - results/synthetic/corpus/truth
-    - results/synthetic/corpus/utterances
-    - results/synthetic/corpus/manifest.tsv
-    - results/synthetic/corpus/validation.json
-    - results/synthetic/corpus/validation.md
+    - results/synthetic/corpus/source:
+        persist: true
+    - results/synthetic/corpus/truth:
+        persist: true
+    - results/synthetic/corpus/utterances:
+        persist: true
+    - results/synthetic/corpus/manifest.tsv:
+        persist: true
+    - results/synthetic/corpus/validation.json:
+        persist: true
+    - results/synthetic/corpus/validation.md:
+        persist: true
     metrics:
     - results/synthetic/metrics/corpus.json:
         cache: false
   report:
     cmd: .venv/bin/snakemake report --cores all --rerun-triggers code input params software-env
     deps:
+    - Snakefile
+    - workflow/rules/common.smk
+    - workflow/schemas/params.schema.yaml
     - workflow/rules/report.smk
     - workflow/scripts/plot_contact_sheet.py
     - src/speechmorph/atomic.py
@@ -52,4 +64,5 @@ stages:
     params:
     - report
     outs:
-    - results/synthetic/report/corpus_contact_sheet.png
+    - results/synthetic/report/corpus_contact_sheet.png:
+        persist: true

@@ -108,3 +108,20 @@ def test_every_vocabulary_word_is_in_the_dictionary():
     words = set(ONE_SYLLABLE) | set(TWO_SYLLABLE) | {w for s in SENTENCES for w in s.split()}
     for w in words:
         assert all(p in PHONES for p in pronounce(w)), w
+
+
+def test_audio_is_timed_to_the_phones():
+    from speechmorph.synthetic import audio
+
+    rng = np.random.default_rng(0)
+    words, phones = script.time_phones("moon", rng)
+    sound = audio.synthesize(phones, phones[-1].end, 16000, rng)
+    assert len(sound) == round(phones[-1].end * 16000) and np.abs(sound).max() <= 0.5 + 1e-6
+
+    def rms(seg, pad=0.04):
+        a, b = int((seg.start + pad) * 16000), int((seg.end - pad) * 16000)
+        return float(np.sqrt(np.mean(sound[a:b] ** 2)))
+
+    silences = [rms(p) for p in phones if p.label == "sil"]
+    vowel = rms(next(p for p in phones if p.label == "uw"), pad=0.01)
+    assert max(silences) < 0.05 * vowel

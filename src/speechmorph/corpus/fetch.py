@@ -27,6 +27,7 @@ from pathlib import Path
 
 from ..atomic import atomic_dir
 from ..errors import InputError
+from ..workflow_tools.logs import Progress
 
 log = logging.getLogger(__name__)
 CHUNK = 1 << 20
@@ -152,12 +153,12 @@ def fetch(source: str, archives: list[str], checksums: str | Path, dest: str | P
                     raise InputError(src, "listed in the checksums but missing from the source")
                 (tmp / rel).parent.mkdir(parents=True, exist_ok=True)
                 shutil.copyfile(src, tmp / rel)
-        for i, (rel, digest) in enumerate(listing.items(), 1):
+        progress = Progress(log, "verified files", len(listing))
+        for rel, digest in listing.items():
             got = sha256(tmp / rel)
             if got != digest:
                 raise InputError(f"{source} ({rel})", f"checksum mismatch: expected {digest}, got {got}")
-            if i % 100 == 0:
-                log.info("verified %d / %d files", i, len(listing))
+            progress.step()
         shutil.copyfile(checksums, tmp / "SHA256SUMS")
     log.info("fetched and verified %d files into %s", len(listing), dest)
     return len(listing)

@@ -84,6 +84,11 @@ def _layout(kind: str) -> str:
     return "<id>.{" + ",".join(e[1:] for e in VIDEO_EXTENSIONS) + "} with <id>.txt"
 
 
+def _visible(folder: Path) -> list[Path]:
+    """Entries of ``folder`` except hidden ones (such as files being written, ``.<name>.<random>``)."""
+    return [p for p in folder.iterdir() if not p.name.startswith(".")]
+
+
 def _group_by_id(paths: list[Path]) -> dict[str, list[Path]]:
     """Group files by id; ids differing only in case count as the same id."""
     groups: dict[str, list[Path]] = defaultdict(list)
@@ -101,8 +106,8 @@ def _scan_grid(root: Path) -> list[SourceUtterance]:
     for sub in ("video", "align"):
         if not (root / sub).is_dir():
             raise InputError(root / sub, "GRID corpus folder lacks this sub-folder (expected video/ and align/)")
-    videos = _group_by_id([p for p in (root / "video").iterdir() if p.suffix.lower() == ".mpg"])
-    aligns = _group_by_id([p for p in (root / "align").iterdir() if p.suffix.lower() == ".align"])
+    videos = _group_by_id([p for p in _visible(root / "video") if p.suffix.lower() == ".mpg"])
+    aligns = _group_by_id([p for p in _visible(root / "align") if p.suffix.lower() == ".align"])
     out = []
     for key in sorted(set(videos) | set(aligns)):
         vids, als = videos.get(key, []), aligns.get(key, [])
@@ -120,7 +125,7 @@ def _scan_grid(root: Path) -> list[SourceUtterance]:
 
 
 def _scan_folder(root: Path) -> list[SourceUtterance]:
-    videos = _group_by_id([p for p in root.iterdir() if p.suffix.lower() in VIDEO_EXTENSIONS and p.is_file()])
+    videos = _group_by_id([p for p in _visible(root) if p.suffix.lower() in VIDEO_EXTENSIONS and p.is_file()])
     out = []
     for key in sorted(videos):
         vids = videos[key]

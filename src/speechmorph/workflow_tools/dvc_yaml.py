@@ -1,11 +1,14 @@
 """Generate dvc.yaml from the Snakemake workflow: one DVC stage per pipeline stage.
 
 Each stage runs its Snakemake target (``snakemake <stage>``) with mtime left out
-of the rerun triggers (DVC restores files with new mtimes). Its outs are the
+of the rerun triggers (DVC restores files with new mtimes). Outs are marked
+``persist``: DVC leaves them in place when it reruns a stage, and Snakemake
+redoes only the jobs whose inputs, params or code changed. Its outs are the
 output folders of the stage's rules (the path up to the first wildcard), its
 metrics the JSON files they write under ``results/<corpus>/metrics/``, its deps
-the rules file, the rule scripts, the declared package code and the outs of the
-stages it runs after; its params the declared params.yaml keys.
+the Snakefile, common.smk, the params schema, its rules file, the rule scripts,
+the declared package code and the outs of the stages it runs after; its params
+the declared params.yaml keys.
 
     python -m speechmorph.workflow_tools.dvc_yaml --write dvc.yaml   # regenerate
     python -m speechmorph.workflow_tools.dvc_yaml --check dvc.yaml   # exit 1 if stale
@@ -26,6 +29,8 @@ HEADER = ("# Generated from the Snakemake workflow by `make dvc-yaml`; do not ed
           "# A test fails while this file is stale.\n")
 SNAKEMAKE = ".venv/bin/snakemake"
 RERUN_TRIGGERS = "code input params software-env"
+#: Workflow files every stage depends on.
+COMMON_DEPS = ["Snakefile", "workflow/rules/common.smk", "workflow/schemas/params.schema.yaml"]
 
 
 def render_workflow(snakefile: Path = REPO / "Snakefile") -> str:
@@ -74,12 +79,12 @@ def stages(workflow) -> dict:
         rule_files = sorted({os.path.relpath(r.snakefile, REPO) for r in rules})
         scripts = sorted({os.path.normpath(os.path.join(os.path.relpath(r.basedir, REPO), r.script))
                           for r in rules if r.script})
-        deps = rule_files + scripts + decl["code"] + [o for s in decl["after"] for o in outs_of[s]]
+        deps = COMMON_DEPS + rule_files + scripts + decl["code"] + [o for s in decl["after"] for o in outs_of[s]]
         stage = {
             "cmd": f"{SNAKEMAKE} {name} --cores all --rerun-triggers {RERUN_TRIGGERS}",
             "deps": deps,
             "params": decl["params"],
-            "outs": outs,
+            "outs": [{o: {"persist": True}} for o in outs],
         }
         if metrics:
             stage["metrics"] = [{m: {"cache": False}} for m in metrics]
