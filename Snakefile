@@ -8,6 +8,9 @@ configfile: "params.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/corpus.smk"
+include: "workflow/rules/align.smk"
+include: "workflow/rules/masks.smk"
+include: "workflow/rules/stabilize.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -15,4 +18,7 @@ rule all:
     default_target: True
     input:
         rules.corpus.input,
+        rules.align.input,
+        rules.masks.input,
+        rules.stabilize.input,
         rules.report.input,

@@ -31,17 +31,19 @@ corpus:
       two_syllable: 0.35
       sentence: 0.30
 
-align:                      # 5.1 (later stage)
-  dictionary_extra: null    # pronunciation file for out-of-vocabulary words
+align:                      # 5.1
+  dictionary_extra: null    # pronunciation file ('word PH ON ES' per line) for words the CMU dictionary lacks
 
-masks:                      # figure 5-1 (later stage)
-  source: auto              # auto | files
-  files: null
-  feather_px: 4
+masks:                      # figure 5-1
+  source: auto              # auto: derived from the corpus | files: masks.files
+  files: null               # {head, mouth, eyes, background}: image files on the reference frame
+  feather_px: 4             # edge blur (px)
+  utterances: 40            # utterances whose motion locates the mouth and the eyes
 
-stabilize:                  # 5.2 (later stage)
-  flow_backend: dis         # dis | ilk
-  crop_margin_px: null      # null: chosen from the measured motion
+stabilize:                  # 5.2
+  flow_backend: dis         # dis (OpenCV DIS, fast) | ilk (scikit-image iterative Lucas-Kanade)
+  crop_margin_px: null      # null: chosen from the largest measured corner motion
+  metric_every: 5           # residual motion measured on every n-th frame
 
 pca:                        # 6.2.1 (later stage)
   components: 15            # D

@@ -5,6 +5,7 @@ corpus:
     n_utterances: 3
     height: 120
     width: 100
+    blink_rate_hz: 1.0
 report:
   contact_sheet:
     utterances: 3

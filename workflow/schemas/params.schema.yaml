@@ -94,28 +94,43 @@ properties:
     type: object
     additionalProperties: false
     default: {}
-    description: Phone alignment (5.1; later stage).
+    description: Phone alignment (5.1).
     properties:
-      dictionary_extra: {type: [string, "null"], default: null, description: Pronunciation file for out-of-vocabulary words.}
+      dictionary_extra: {type: [string, "null"], default: null, description: "Pronunciation file for words the CMU dictionary lacks: 'word PH ON ES' per line."}
 
   masks:
     type: object
     additionalProperties: false
     default: {}
-    description: Head, mouth, eye and background masks (figure 5-1; later stage).
+    description: Head, mouth, eye and background masks (figure 5-1).
     properties:
-      source: {enum: [auto, files], default: auto}
-      files: {type: [object, "null"], default: null}
-      feather_px: {type: number, minimum: 0, default: 4}
+      source:
+        enum: [auto, files]
+        default: auto
+        description: auto derives the masks from the corpus; files reads them from masks.files.
+      files:
+        type: [object, "null"]
+        default: null
+        additionalProperties: false
+        required: [head, mouth, eyes, background]
+        properties:
+          head: {type: string}
+          mouth: {type: string}
+          eyes: {type: string}
+          background: {type: string}
+        description: Image files (non-zero inside) of the four masks on the reference frame, when masks.source is files.
+      feather_px: {type: number, minimum: 0, default: 4, description: Width (px) over which mask edges are blurred.}
+      utterances: {type: integer, minimum: 1, default: 40, description: Utterances (evenly spread) whose motion locates the mouth and eyes.}
 
   stabilize:
     type: object
     additionalProperties: false
     default: {}
-    description: Head-movement normalisation (5.2; later stage).
+    description: Head-movement normalisation (5.2).
     properties:
-      flow_backend: {enum: [dis, ilk], default: dis}
-      crop_margin_px: {type: [integer, "null"], minimum: 0, default: null}
+      flow_backend: {enum: [dis, ilk], default: dis, description: "dis: OpenCV DIS (fast); ilk: scikit-image iterative Lucas-Kanade (coarse to fine, slower)."}
+      crop_margin_px: {type: [integer, "null"], minimum: 0, default: null, description: Pixels cropped on every side after warping; null chooses it from the largest measured corner motion.}
+      metric_every: {type: integer, minimum: 1, default: 5, description: Residual head motion is measured on every n-th frame.}
 
   pca:
     type: object

@@ -26,10 +26,12 @@ FIXED_POINT_ITERATIONS = 12
 #: The mouth field is computed inside a box where, at the most extreme articulation,
 #: it exceeds this (px); outside, it is taken as zero.
 FIELD_SUPPORT_PX = 0.02
-#: The reference mouth mask is where, on the face, the field can exceed this (px).
+#: The reference mouth mask is where, on the face, the phone targets move pixels by more than this (px).
 MOUTH_MASK_PX = 1.0
-#: Articulations spanning the parameter ranges (with room for overshoot).
+#: Articulations spanning the parameter ranges, with room for overshoot (for the field's support).
 EXTREMES = np.array([(j, w, p) for j in (0.0, 1.2) for w in (-1.2, 1.2) for p in (0.0, 1.2)])
+#: The most extreme phone targets (jaw of /aa/, width of /w/ and /iy/, protrusion of /w/): the mouth mask.
+TARGET_EXTREMES = np.array([(j, w, p) for j in (0.0, 0.85) for w in (-0.8, 0.6) for p in (0.0, 0.9)])
 
 
 @dataclass
@@ -76,10 +78,10 @@ class Face:
     roi: tuple
 
 
-def field_extent(g: "FaceGeometry") -> np.ndarray:
-    """(H, W) largest displacement magnitude (px) the mouth field reaches over :data:`EXTREMES`."""
+def field_extent(g: "FaceGeometry", extremes: np.ndarray = EXTREMES) -> np.ndarray:
+    """(H, W) largest displacement magnitude (px) the mouth field reaches over ``extremes``."""
     x, y = _grid(g.height, g.width)
-    mags = [np.hypot(*_field_at(g, prm, x, y)) for prm in EXTREMES]
+    mags = [np.hypot(*_field_at(g, prm, x, y)) for prm in extremes]
     return np.max(mags, axis=0)
 
 
@@ -173,7 +175,7 @@ def make_face(height: int, width: int, rng: np.random.Generator) -> Face:
     for side in (-1, 1):
         eyes |= _ellipse(x, y, g.cx + side * g.eye_dx, g.eye_y, 1.5 * g.eye_rx, 2.4 * g.eye_ry) <= 1
     extent = field_extent(g)
-    mouth = (extent > MOUTH_MASK_PX) & (head > 0.5)
+    mouth = (field_extent(g, TARGET_EXTREMES) > MOUTH_MASK_PX) & (head > 0.5)
     rows, cols = np.nonzero(extent > FIELD_SUPPORT_PX)
     roi = (slice(max(rows.min() - 2, 0), rows.max() + 3), slice(max(cols.min() - 2, 0), cols.max() + 3))
     masks = {

@@ -1,0 +1,62 @@
+"""The reference frame of a corpus: a neutral, closed-mouth frame that stabilisation aligns to.
+
+Rule: among frames labelled silence by the alignment (the talker at rest, mouth
+closed, before and after speaking), sampled evenly across the corpus, the one
+closest (mean squared grey-level difference at quarter resolution) to the
+per-pixel median of them all: the most typical resting face.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from ..media import iter_frames
+
+SCALE = 0.25
+
+
+def silence_frames(frame_phones_tsv: str | Path) -> list[int]:
+    """Indices of the frames labelled ``sil`` in a ``frame_phones.tsv``."""
+    rows = Path(frame_phones_tsv).read_text().splitlines()[1:]
+    return [int(r.split("\t")[0]) for r in rows if r.split("\t")[2] == "sil"]
+
+
+def _small_grey(frame: np.ndarray) -> np.ndarray:
+    g = cv2.cvtColor(frame, cv2.COLOR_RGB2GRAY).astype(np.float32)
+    return cv2.resize(g, None, fx=SCALE, fy=SCALE, interpolation=cv2.INTER_AREA)
+
+
+def choose_reference(candidates: list[tuple[str, Path, list[int]]], per_utterance: int = 3) -> tuple[str, int, np.ndarray]:
+    """Pick the reference frame.
+
+    Parameters
+    ----------
+    candidates : (utterance id, frames.mkv path, silence frame indices) per utterance
+    per_utterance : how many silence frames to sample from each (evenly spaced)
+
+    Returns
+    -------
+    (utterance id, frame index, frame (H, W, 3) uint8)
+    """
+    keys, smalls = [], []
+    for uid, path, sil in candidates:
+        if not sil:
+            continue
+        pick = set(np.asarray(sil)[np.round(np.linspace(0, len(sil) - 1, min(per_utterance, len(sil)))).astype(int)].tolist())
+        for i, frame in enumerate(iter_frames(path)):
+            if i in pick:
+                keys.append((uid, i, path))
+                smalls.append(_small_grey(frame))
+            if i >= max(pick):
+                break
+    if not smalls:
+        raise ValueError("no silence frame in the corpus: cannot choose a neutral reference frame")
+    stack = np.stack(smalls)
+    median = np.median(stack, axis=0)
+    best = int(np.argmin(((stack - median) ** 2).mean(axis=(1, 2))))
+    uid, index, path = keys[best]
+    frame = next(f for i, f in enumerate(iter_frames(path)) if i == index)
+    return uid, index, frame

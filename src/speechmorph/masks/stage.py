@@ -1,0 +1,80 @@
+"""The masks stage: choose the reference frame, derive the masks, validate them on the synthetic corpus.
+
+``masks.npz`` holds, on the reference frame, (H, W) bool ``head``, ``mouth``,
+``eyes``, ``background`` and their feathered versions ``*_soft`` (float32 in
+[0, 1]), plus ``reference`` (H, W, 3) uint8.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from ..alignment import SILENCE
+from ..atomic import atomic_file
+from ..errors import InputError
+from ..media import iter_frames
+from ..workflow_tools.logs import Progress
+from . import auto
+
+log = logging.getLogger(__name__)
+NAMES = ("head", "mouth", "eyes", "background")
+
+
+def load_image_mask(path: str | Path, shape: tuple[int, int]) -> np.ndarray:
+    """A mask given as an image file: non-zero pixels are inside; must match the frame size."""
+    img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
+    if img is None:
+        raise InputError(path, "unreadable mask image")
+    if img.shape != shape:
+        raise InputError(path, f"mask is {img.shape[1]}x{img.shape[0]}, frames are {shape[1]}x{shape[0]}")
+    return img > 127
+
+
+def derive(reference: np.ndarray, utterances: list[tuple[Path, Path]], max_utterances: int) -> dict[str, np.ndarray]:
+    """Automatic masks on ``reference`` from the motion of up to ``max_utterances`` utterances (evenly spread).
+
+    ``utterances``: (frames.mkv, frame_phones.tsv) per usable utterance.
+    """
+    background = auto.background_mask(reference)
+    head = auto.head_mask(background)
+    energy = auto.MotionEnergy(reference, head)
+    pick = np.unique(np.round(np.linspace(0, len(utterances) - 1, min(max_utterances, len(utterances)))))
+    progress = Progress(log, "motion energy, utterances", len(pick))
+    for i in pick.astype(int):
+        frames, phones = utterances[i]
+        labels = [r.split("\t")[2] != SILENCE for r in Path(phones).read_text().splitlines()[1:]]
+        energy.add_utterance(iter_frames(frames), labels)
+        progress.step()
+    mouth = auto.mouth_mask(energy, head)
+    eyes = auto.eye_mask(energy, head, mouth)
+    return {"head": head, "mouth": mouth, "eyes": eyes, "background": background}
+
+
+def save(path: str | Path, masks: dict[str, np.ndarray], reference: np.ndarray, feather_px: float) -> None:
+    arrays = {k: v for k, v in masks.items()}
+    arrays.update({f"{k}_soft": auto.feather(v, feather_px) for k, v in masks.items()})
+    with atomic_file(path) as tmp:
+        np.savez_compressed(tmp, reference=reference, **arrays)
+
+
+def truth_iou(masks: dict[str, np.ndarray], truth_dir: Path, uid: str, frame: int) -> dict[str, float]:
+    """IoU of each mask with the synthetic ground truth moved to the reference frame's head pose."""
+    face = np.load(truth_dir / "face.npz")
+    pose = np.load(truth_dir / f"{uid}.npz")["homographies"][frame]
+    h, w = masks["head"].shape
+
+    def moved(m):
+        return cv2.warpPerspective(m.astype(np.float32), pose, (w, h)) > 0.5
+
+    out = {k: auto.iou(masks[k], moved(face[f"mask_{k}"])) for k in ("head", "mouth", "eyes")}
+    out["background"] = auto.iou(masks["background"], ~moved(~face["mask_background"]))
+    return {k: round(v, 4) for k, v in out.items()}
+
+
+def read_reference(path: str | Path) -> dict:
+    return json.loads(Path(path).read_text())

@@ -1,0 +1,151 @@
+"""The align stage: per-utterance alignment folders and the corpus-level check and metrics.
+
+Per utterance ``<out>/`` holds
+
+- ``alignment.TextGrid``: ``words`` and ``phones`` tiers used downstream: the
+  corpus' own phone alignment when it ships one (synthetic), else pocketsphinx's;
+- ``pocketsphinx.TextGrid``: what the aligner found (always run, as a check);
+- ``frame_phones.tsv``: ``frame, time_s, phone`` per video frame (the phone
+  covering the frame's centre);
+- ``record.json``: ``status``, ``source``, ``frames``, ``audio_s``, ``align_s``
+  (aligner wall time), and ``check_error`` if the aligner failed on a corpus that
+  ships its own alignment.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .. import media
+from ..alignment import read_textgrid, write_textgrid
+from ..atomic import atomic_dir, write_json
+from ..errors import InputError
+from .aligner import AlignmentFailed, ForcedAligner, boundary_errors, frame_phones
+from .pronunciations import missing_words, normalise, oov_message, read_pronunciations
+
+log = logging.getLogger(__name__)
+
+
+def load_aligner(extra_path: str | None) -> ForcedAligner:
+    return ForcedAligner(read_pronunciations(extra_path) if extra_path else None)
+
+
+def check_vocabulary(manifest_rows: list[dict], aligner: ForcedAligner, manifest_path: str) -> dict:
+    """Every transcript word must have a pronunciation; else one InputError lists them all."""
+    transcripts = {r["id"]: r["transcript"] for r in manifest_rows}
+    missing = missing_words(transcripts, aligner.knows)
+    if missing:
+        raise InputError(manifest_path, oov_message(missing))
+    words = sorted({w for t in transcripts.values() for w in normalise(t)})
+    return {"utterances": len(transcripts), "distinct_words": len(words), "words": words}
+
+
+def _write_frames(path: Path, labels: list[str], fps: float) -> None:
+    lines = ["frame\ttime_s\tphone"] + [f"{i}\t{(i + 0.5) / fps:.4f}\t{p}" for i, p in enumerate(labels)]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def align_utterance(ingest_dir: str | Path, out_dir: str | Path, aligner: ForcedAligner, on_error: str) -> dict:
+    """Align one ingested utterance into ``out_dir``; returns its record."""
+    ingest_dir = Path(ingest_dir)
+    rec = json.loads((ingest_dir / "record.json").read_text())
+    if rec["status"] != "ok":
+        record = {"id": rec["id"], "status": "skipped", "path": rec.get("path"),
+                  "reason": f"skipped at ingest: {rec.get('reason')}"}
+        with atomic_dir(out_dir) as tmp:
+            write_json(tmp / "record.json", record)
+        return record
+    audio_path = ingest_dir / "audio_16k.wav"
+    audio, _ = media.read_wav(audio_path)
+    words = normalise(rec["transcript"])
+    shipped = None
+    if (ingest_dir / "alignment.TextGrid").exists():
+        tiers, _ = read_textgrid(ingest_dir / "alignment.TextGrid")
+        shipped = tiers if "phones" in tiers and "words" in tiers else None
+    t0 = time.perf_counter()
+    check_error = None
+    try:
+        ps_words, ps_phones = aligner.align(audio[0], words)
+    except AlignmentFailed as err:
+        if shipped is None:
+            if on_error == "skip":
+                record = {"id": rec["id"], "status": "skipped", "path": str(audio_path),
+                          "reason": f"alignment failed: {err}"}
+                with atomic_dir(out_dir) as tmp:
+                    write_json(tmp / "record.json", record)
+                return record
+            raise InputError(audio_path, f"alignment failed: {err}") from err
+        ps_words = ps_phones = None
+        check_error = str(err)
+    align_s = time.perf_counter() - t0
+    use_words, use_phones = (shipped["words"], shipped["phones"]) if shipped else (ps_words, ps_phones)
+    record = {"id": rec["id"], "status": "ok", "source": "corpus" if shipped else "pocketsphinx",
+              "frames": rec["frames"], "audio_s": round(audio.shape[1] / 16000, 4), "align_s": round(align_s, 4)}
+    if check_error:
+        record["check_error"] = check_error
+    with atomic_dir(out_dir) as tmp:
+        end = max(rec["duration_s"], use_phones[-1].end, use_words[-1].end)
+        write_textgrid(tmp / "alignment.TextGrid", {"words": use_words, "phones": use_phones}, end)
+        if ps_words is not None:
+            end = max(rec["duration_s"], ps_phones[-1].end, ps_words[-1].end)
+            write_textgrid(tmp / "pocketsphinx.TextGrid", {"words": ps_words, "phones": ps_phones}, end)
+        _write_frames(tmp / "frame_phones.tsv", frame_phones(use_phones, rec["frames"], rec["fps"]), rec["fps"])
+        write_json(tmp / "record.json", record)
+    return record
+
+
+def _stats(errors: np.ndarray, frame_s: float) -> dict:
+    if errors.size == 0:
+        return {"n": 0}
+    return {"n": int(errors.size), "median_ms": round(float(np.median(errors)) * 1e3, 2),
+            "p90_ms": round(float(np.percentile(errors, 90)) * 1e3, 2),
+            "within_one_frame": round(float(np.mean(errors <= frame_s + 1e-9)), 4)}
+
+
+def summarize(align_dirs: list[Path], ingest_dirs: list[Path], fps: float) -> tuple[dict, np.ndarray]:
+    """Alignment metrics and the word-boundary errors (s) of pocketsphinx against the corpus' own words.
+
+    The corpus' own words come from the ingest folder's ``alignment.TextGrid``
+    (GRID's ``.align``, or the synthetic truth); phones are compared where the
+    corpus ships them (synthetic).
+    """
+    by_id = {Path(d).name: Path(d) for d in ingest_dirs}
+    words_err, phones_err = [], []
+    counts = {"utterances": 0, "aligned": 0, "skipped": 0, "check_failed": 0}
+    align_s = audio_s = 0.0
+    for d in map(Path, align_dirs):
+        rec = json.loads((d / "record.json").read_text())
+        counts["utterances"] += 1
+        if rec["status"] != "ok":
+            counts["skipped"] += 1
+            continue
+        counts["aligned"] += 1
+        align_s += rec["align_s"]
+        audio_s += rec["audio_s"]
+        if "check_error" in rec:
+            counts["check_failed"] += 1
+            continue
+        shipped_path = by_id[d.name] / "alignment.TextGrid"
+        if not shipped_path.exists():
+            continue
+        shipped, _ = read_textgrid(shipped_path)
+        mine, _ = read_textgrid(d / "pocketsphinx.TextGrid")
+        words_err.append(boundary_errors(shipped["words"], mine["words"]))
+        if "phones" in shipped:
+            try:
+                phones_err.append(boundary_errors(shipped["phones"], mine["phones"]))
+            except ValueError:
+                pass  # a pronunciation variant: the phone sequences differ
+    words_all = np.concatenate(words_err) if words_err else np.zeros(0)
+    phones_all = np.concatenate(phones_err) if phones_err else np.zeros(0)
+    metrics = dict(counts)
+    metrics["real_time_factor"] = round(align_s / audio_s, 4) if audio_s else None
+    metrics["word_boundary_error"] = _stats(words_all, 1 / fps)
+    if phones_err:
+        metrics["phone_boundary_error"] = _stats(phones_all, 1 / fps)
+    return metrics, words_all

@@ -1,0 +1,32 @@
+"""Stabilisation figure: a frame before and after, and the mean and standard deviation of the stabilised corpus."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from ..atomic import atomic_file  # noqa: E402
+
+
+def plot_stabilization(raw: np.ndarray, stable: np.ndarray, mean: np.ndarray, std: np.ndarray,
+                       out: str | Path, title: str) -> None:
+    """Four panels; ``raw``/``stable`` uint8 RGB, ``mean``/``std`` float RGB on the 0-255 scale."""
+    fig, axes = plt.subplots(1, 4, figsize=(13, 3.3))
+    std_grey = std.mean(axis=2)
+    panels = [(raw, "raw frame"), (stable, "stabilised (cropped, eyes pasted)"),
+              (np.clip(mean / 255, 0, 1), "mean of the stabilised corpus"),
+              (std_grey / max(np.percentile(std_grey, 99.5), 1e-6), "standard deviation")]
+    for ax, (img, label) in zip(axes, panels):
+        ax.imshow(np.clip(img, 0, 1) if img.dtype != np.uint8 else img, cmap="magma" if img.ndim == 2 else None)
+        ax.set_title(label, fontsize=9)
+        ax.set_axis_off()
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    with atomic_file(out) as tmp:
+        fig.savefig(tmp, dpi=130)
+    plt.close(fig)

@@ -1,0 +1,184 @@
+"""The stabilize stage: per-utterance head motion, the crop, stabilised frames, metrics.
+
+Rigid region: the head mask less the (grown) mouth and eye masks; flow
+correspondences are taken there only, and residual motion is measured there.
+
+Per utterance, ``motion/<id>/`` holds ``homographies.npy`` (T, 3, 3) float64
+(reference -> frame) and ``record.json`` (``residual_before_px``: median flow
+magnitude over the rigid region, reference against the raw frame, on every n-th
+frame; ``seconds``); ``utterances/<id>/`` holds ``frames.mkv`` (stabilised,
+cropped, reference eyes pasted), ``homographies.npy`` and ``record.json``
+(``residual_after_px``, ``seconds``).
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from .. import media
+from ..atomic import atomic_dir, write_json
+from . import homography, warp
+from .flow import FlowEstimator, to_grey
+
+log = logging.getLogger(__name__)
+GROW_PX = 3
+
+
+def rigid_region(masks: dict) -> np.ndarray:
+    """Head mask without the mouth and eyes (grown by a few pixels): where the head moves rigidly."""
+    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * GROW_PX + 1, 2 * GROW_PX + 1))
+    moving = cv2.dilate((masks["mouth"] | masks["eyes"]).astype(np.uint8), kernel).astype(bool)
+    return masks["head"] & ~moving
+
+
+def _residual(flow: np.ndarray, region: np.ndarray) -> float:
+    return float(np.median(np.hypot(flow[0][region], flow[1][region])))
+
+
+def _skipped(out_dir, ingest_record: dict) -> dict:
+    record = {"id": ingest_record["id"], "status": "skipped",
+              "reason": f"skipped at ingest: {ingest_record.get('reason')}"}
+    with atomic_dir(out_dir) as tmp:
+        write_json(tmp / "record.json", record)
+    return record
+
+
+def estimate_motion(ingest_dir: Path, masks: dict, backend: str, every: int, out_dir: Path) -> dict:
+    """Fit a homography per frame of one utterance to the reference; write ``out_dir``."""
+    rec = json.loads((Path(ingest_dir) / "record.json").read_text())
+    if rec["status"] != "ok":
+        return _skipped(out_dir, rec)
+    ref = to_grey(masks["reference"])
+    region = rigid_region(masks)
+    est = FlowEstimator(backend)
+    homs, before = [], []
+    t0 = time.perf_counter()
+    for i, frame in enumerate(media.iter_frames(Path(ingest_dir) / "frames.mkv")):
+        flow = est(ref, to_grey(frame))
+        h, _ = homography.fit(*homography.correspondences(flow, region))
+        homs.append(h)
+        if i % every == 0:
+            before.append(_residual(flow, region))
+    seconds = time.perf_counter() - t0
+    homs = np.stack(homs)
+    size = region.shape
+    record = {"id": rec["id"], "status": "ok", "frames": len(homs), "seconds": round(seconds, 3),
+              "residual_before_px": [round(v, 4) for v in before],
+              "max_corner_shift_px": round(max(homography.corner_shift(h, size) for h in homs), 3)}
+    with atomic_dir(out_dir) as tmp:
+        np.save(tmp / "homographies.npy", homs)
+        write_json(tmp / "record.json", record)
+    return record
+
+
+def choose_crop(motion_records: list[dict], margin_px: int | None) -> dict:
+    """Crop margin: the given one, or the largest corner shift of the corpus rounded up, plus one pixel."""
+    shifts = [r["max_corner_shift_px"] for r in motion_records if r["status"] == "ok"]
+    largest = max(shifts) if shifts else 0.0
+    margin = margin_px if margin_px is not None else int(math.ceil(largest)) + 1
+    return {"margin_px": margin, "max_corner_shift_px": largest, "chosen": "given" if margin_px is not None else "measured"}
+
+
+def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, margin: int, backend: str, every: int,
+                        out_dir: Path) -> dict:
+    """Warp every frame onto the reference, paste the reference eyes, crop; write ``out_dir``."""
+    rec = json.loads((Path(ingest_dir) / "record.json").read_text())
+    if rec["status"] != "ok":
+        return _skipped(out_dir, rec)
+    homs = np.load(Path(motion_dir) / "homographies.npy")
+    reference = masks["reference"]
+    eyes = masks["eyes_soft"]
+    region = rigid_region(masks)
+    ref_grey = to_grey(reference)
+    est = FlowEstimator(backend)
+    after = []
+    t0 = time.perf_counter()
+
+    def frames():
+        for i, frame in enumerate(media.iter_frames(Path(ingest_dir) / "frames.mkv")):
+            stable = warp.paste(warp.to_reference(frame, homs[i]), reference, eyes)
+            if i % every == 0:
+                after.append(_residual(est(ref_grey, to_grey(stable)), region))
+            yield warp.crop(stable, margin)
+
+    h, w = reference.shape[:2]
+    with atomic_dir(out_dir) as tmp:
+        media.write_video(tmp / "frames.mkv", frames(), rec["fps"], (h - 2 * margin, w - 2 * margin))
+        np.save(tmp / "homographies.npy", homs)
+        record = {"id": rec["id"], "status": "ok", "frames": len(homs), "margin_px": margin,
+                  "seconds": round(time.perf_counter() - t0, 3), "residual_after_px": [round(v, 4) for v in after]}
+        write_json(tmp / "record.json", record)
+    return record
+
+
+def truth_corner_errors(motion_dirs: list[Path], truth_dir: Path, reference_id: str, reference_frame: int,
+                        size: tuple[int, int]) -> np.ndarray:
+    """Synthetic corpus: per frame, the mean corner distance (px) between the recovered homography
+    and the true one relative to the reference frame's pose (H_t H_ref^-1)."""
+    ref_pose = np.load(truth_dir / f"{reference_id}.npz")["homographies"][reference_frame]
+    inv_ref = np.linalg.inv(ref_pose)
+    errors = []
+    for d in map(Path, motion_dirs):
+        if not (d / "homographies.npy").exists():
+            continue
+        est = np.load(d / "homographies.npy")
+        true = np.load(truth_dir / f"{d.name}.npz")["homographies"]
+        errors += [homography.corner_error(e, t @ inv_ref, size).mean() for e, t in zip(est, true)]
+    return np.array(errors)
+
+
+class MeanStd:
+    """Streaming per-pixel mean and standard deviation of images (float64 accumulators)."""
+
+    def __init__(self):
+        self.n, self.total, self.squares = 0, None, None
+
+    def add(self, img: np.ndarray) -> None:
+        x = img.astype(np.float64)
+        if self.total is None:
+            self.total, self.squares = np.zeros_like(x), np.zeros_like(x)
+        self.n += 1
+        self.total += x
+        self.squares += x * x
+
+    def result(self) -> tuple[np.ndarray, np.ndarray]:
+        mean = self.total / self.n
+        return mean, np.sqrt(np.maximum(self.squares / self.n - mean ** 2, 0))
+
+
+def summarize(motion_dirs: list[Path], stable_dirs: list[Path], crop: dict, every: int) -> tuple[dict, dict]:
+    """Stabilisation metrics, and the images of the figure (a raw and a stabilised frame, mean, std)."""
+    motion = [json.loads((Path(d) / "record.json").read_text()) for d in motion_dirs]
+    stable = [json.loads((Path(d) / "record.json").read_text()) for d in stable_dirs]
+    ok = [(m, s, Path(d)) for m, s, d in zip(motion, stable, stable_dirs) if s["status"] == "ok"]
+    before = np.concatenate([m["residual_before_px"] for m, _, _ in ok])
+    after = np.concatenate([s["residual_after_px"] for _, s, _ in ok])
+    frames = sum(s["frames"] for _, s, _ in ok)
+    motion_s = sum(m["seconds"] for m, _, _ in ok)
+    warp_s = sum(s["seconds"] for _, s, _ in ok)
+    metrics = {
+        "utterances": len(stable), "stabilized": len(ok), "skipped": len(stable) - len(ok), "frames": frames,
+        "crop": crop,
+        "residual_motion_px": {"measured_frames": int(before.size), "every_nth_frame": every,
+                               "before_median": round(float(np.median(before)), 4),
+                               "after_median": round(float(np.median(after)), 4),
+                               "before_p90": round(float(np.percentile(before, 90)), 4),
+                               "after_p90": round(float(np.percentile(after, 90)), 4)},
+        "frames_per_second_one_core": {"motion": round(frames / motion_s, 2), "warp": round(frames / warp_s, 2),
+                                       "total": round(frames / (motion_s + warp_s), 2)},
+    }
+    stats = MeanStd()
+    for _, _, d in ok:
+        for i, frame in enumerate(media.iter_frames(d / "frames.mkv")):
+            if i % every == 0:
+                stats.add(frame)
+    mean, std = stats.result()
+    worst_m, _, worst_d = max(ok, key=lambda t: t[0]["max_corner_shift_px"])
+    return metrics, {"worst_id": worst_d.name, "mean": mean, "std": std}

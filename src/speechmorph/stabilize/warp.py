@@ -1,0 +1,25 @@
+"""Warping frames onto the reference, cropping, and pasting the reference eyes."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+
+def to_reference(frame: np.ndarray, h: np.ndarray) -> np.ndarray:
+    """Resample ``frame`` (H, W, C) at H(p) for every reference pixel p (H maps reference -> frame)."""
+    hgt, wid = frame.shape[:2]
+    return cv2.warpPerspective(frame, h, (wid, hgt), flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,
+                               borderMode=cv2.BORDER_REPLICATE)
+
+
+def paste(image: np.ndarray, source: np.ndarray, alpha: np.ndarray) -> np.ndarray:
+    """Blend ``source`` into ``image`` through the feathered mask ``alpha`` (H, W) in [0, 1]; uint8 out."""
+    a = alpha[..., None].astype(np.float32)
+    out = image.astype(np.float32) * (1 - a) + source.astype(np.float32) * a
+    return np.clip(np.round(out), 0, 255).astype(np.uint8)
+
+
+def crop(image: np.ndarray, margin: int) -> np.ndarray:
+    """Remove ``margin`` pixels on every side."""
+    return image[margin: image.shape[0] - margin, margin: image.shape[1] - margin] if margin else image

@@ -1,0 +1,80 @@
+# Align stage (thesis 5.1): forced phone alignment of every utterance with pocketsphinx,
+# a per-frame phone stream, and the aligner's accuracy against the corpus' own alignment.
+
+ALIGN_CODE = [*SHARED_CODE, "src/speechmorph/phonetic", "src/speechmorph/report/alignment_errors.py"]
+ALIGN_CODE_DIGEST = code_digest(ALIGN_CODE)
+EXTRA_PRONUNCIATIONS = config["align"]["dictionary_extra"]
+
+
+rule check_vocabulary:
+    input:
+        manifest=rules.write_manifest.output.manifest,
+        extra=([EXTRA_PRONUNCIATIONS] if EXTRA_PRONUNCIATIONS else []),
+    output:
+        vocabulary=f"{RESULTS}/align/vocabulary.json",
+    params:
+        extra=EXTRA_PRONUNCIATIONS,
+        code=ALIGN_CODE_DIGEST,
+    log:
+        f"{RESULTS}/logs/align/check_vocabulary.log",
+    conda:
+        ENV
+    script:
+        "../scripts/check_vocabulary.py"
+
+
+rule align_utterance:
+    input:
+        utterance=rules.ingest_utterance.output.utterance,
+        vocabulary=rules.check_vocabulary.output.vocabulary,
+    output:
+        aligned=directory(f"{RESULTS}/align/utterances/{{uid}}"),
+    params:
+        extra=EXTRA_PRONUNCIATIONS,
+        on_error=CORPUS["on_error"],
+        code=ALIGN_CODE_DIGEST,
+    log:
+        f"{RESULTS}/logs/align/utterances/{{uid}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/align/{{uid}}.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/align_utterance.py"
+
+
+rule summarize_alignment:
+    input:
+        aligned=expand(rules.align_utterance.output.aligned, uid=UTTERANCES),
+        utterances=utterance_dirs,
+    output:
+        metrics=f"{RESULTS}/metrics/align.json",
+        histogram=report(
+            f"{RESULTS}/report/align_boundary_errors.png",
+            caption="../report/align_boundary_errors.rst",
+            category="Alignment",
+        ),
+    params:
+        fps=CORPUS["fps"],
+        corpus_name=CORPUS["name"],
+        code=ALIGN_CODE_DIGEST,
+    log:
+        f"{RESULTS}/logs/align/summarize_alignment.log",
+    conda:
+        ENV
+    script:
+        "../scripts/summarize_alignment.py"
+
+
+rule align:
+    input:
+        rules.summarize_alignment.output,
+
+
+dvc_stage(
+    "align",
+    rules=["check_vocabulary", "align_utterance", "summarize_alignment"],
+    params=["align", "corpus.on_error"],
+    code=ALIGN_CODE,
+    after=["corpus"],
+)

@@ -1,0 +1,65 @@
+# Masks stage (thesis figure 5-1): the reference frame, and head, mouth, eye and
+# background masks on it, derived automatically (or read from image files).
+
+MASKS_CODE = [*SHARED_CODE, "src/speechmorph/masks", "src/speechmorph/report/masks_figure.py"]
+MASKS_CODE_DIGEST = code_digest(MASKS_CODE)
+MASK_FILES = list(config["masks"]["files"].values()) if config["masks"]["source"] == "files" else []
+
+
+rule choose_reference:
+    input:
+        utterances=utterance_dirs,
+        aligned=expand(rules.align_utterance.output.aligned, uid=UTTERANCES),
+    output:
+        reference=f"{RESULTS}/masks/reference.json",
+    params:
+        code=MASKS_CODE_DIGEST,
+    log:
+        f"{RESULTS}/logs/masks/choose_reference.log",
+    conda:
+        ENV
+    script:
+        "../scripts/choose_reference.py"
+
+
+rule derive_masks:
+    input:
+        reference=rules.choose_reference.output.reference,
+        utterances=utterance_dirs,
+        aligned=expand(rules.align_utterance.output.aligned, uid=UTTERANCES),
+        files=MASK_FILES,
+    output:
+        masks=f"{RESULTS}/masks/masks.npz",
+        metrics=f"{RESULTS}/metrics/masks.json",
+        figure=report(
+            f"{RESULTS}/report/figure_5-1_masks.png",
+            caption="../report/masks.rst",
+            category="Preprocessing",
+        ),
+    params:
+        masks=config["masks"],
+        truth_dir=(f"{RESULTS}/corpus/truth" if is_synthetic() else None),
+        corpus_name=CORPUS["name"],
+        code=MASKS_CODE_DIGEST,
+    log:
+        f"{RESULTS}/logs/masks/derive_masks.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/masks/derive_masks.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/derive_masks.py"
+
+
+rule masks:
+    input:
+        rules.derive_masks.output,
+
+
+dvc_stage(
+    "masks",
+    rules=["choose_reference", "derive_masks"],
+    params=["masks"],
+    code=MASKS_CODE,
+    after=["corpus", "align"],
+)
