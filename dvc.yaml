@@ -18,8 +18,8 @@ stages:
     - src/speechmorph/alignment.py
     - src/speechmorph/workflow_tools/logs.py
     - src/speechmorph/corpus
-    - src/speechmorph/synthetic
     - src/speechmorph/workflow_tools/corpus_ids.py
+    - src/speechmorph/synthetic
     params:
     - seed
     - corpus
@@ -38,6 +38,125 @@ stages:
         persist: true
     metrics:
     - results/synthetic/metrics/corpus.json:
+        cache: false
+  align:
+    cmd: .venv/bin/snakemake align --cores all --rerun-triggers code input params software-env
+    deps:
+    - Snakefile
+    - workflow/rules/common.smk
+    - workflow/schemas/params.schema.yaml
+    - workflow/rules/align.smk
+    - workflow/scripts/align_utterance.py
+    - workflow/scripts/check_vocabulary.py
+    - workflow/scripts/summarize_alignment.py
+    - src/speechmorph/atomic.py
+    - src/speechmorph/errors.py
+    - src/speechmorph/media.py
+    - src/speechmorph/alignment.py
+    - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/phonetic
+    - src/speechmorph/report/alignment_errors.py
+    - results/synthetic/corpus/source
+    - results/synthetic/corpus/truth
+    - results/synthetic/corpus/utterances
+    - results/synthetic/corpus/manifest.tsv
+    - results/synthetic/corpus/validation.json
+    - results/synthetic/corpus/validation.md
+    - results/synthetic/metrics/corpus.json
+    params:
+    - align
+    - corpus.on_error
+    outs:
+    - results/synthetic/align/vocabulary.json:
+        persist: true
+    - results/synthetic/align/utterances:
+        persist: true
+    - results/synthetic/report/align_boundary_errors.png:
+        persist: true
+    metrics:
+    - results/synthetic/metrics/align.json:
+        cache: false
+  masks:
+    cmd: .venv/bin/snakemake masks --cores all --rerun-triggers code input params software-env
+    deps:
+    - Snakefile
+    - workflow/rules/common.smk
+    - workflow/schemas/params.schema.yaml
+    - workflow/rules/masks.smk
+    - workflow/scripts/choose_reference.py
+    - workflow/scripts/derive_masks.py
+    - src/speechmorph/atomic.py
+    - src/speechmorph/errors.py
+    - src/speechmorph/media.py
+    - src/speechmorph/alignment.py
+    - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/masks
+    - src/speechmorph/report/masks_figure.py
+    - results/synthetic/corpus/source
+    - results/synthetic/corpus/truth
+    - results/synthetic/corpus/utterances
+    - results/synthetic/corpus/manifest.tsv
+    - results/synthetic/corpus/validation.json
+    - results/synthetic/corpus/validation.md
+    - results/synthetic/metrics/corpus.json
+    - results/synthetic/align/vocabulary.json
+    - results/synthetic/align/utterances
+    - results/synthetic/report/align_boundary_errors.png
+    - results/synthetic/metrics/align.json
+    params:
+    - masks
+    outs:
+    - results/synthetic/masks/reference.json:
+        persist: true
+    - results/synthetic/masks/masks.npz:
+        persist: true
+    - results/synthetic/report/figure_5-1_masks.png:
+        persist: true
+    metrics:
+    - results/synthetic/metrics/masks.json:
+        cache: false
+  stabilize:
+    cmd: .venv/bin/snakemake stabilize --cores all --rerun-triggers code input params software-env
+    deps:
+    - Snakefile
+    - workflow/rules/common.smk
+    - workflow/schemas/params.schema.yaml
+    - workflow/rules/stabilize.smk
+    - workflow/scripts/choose_crop.py
+    - workflow/scripts/estimate_head_motion.py
+    - workflow/scripts/stabilize_utterance.py
+    - workflow/scripts/summarize_stabilization.py
+    - src/speechmorph/atomic.py
+    - src/speechmorph/errors.py
+    - src/speechmorph/media.py
+    - src/speechmorph/alignment.py
+    - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/stabilize
+    - src/speechmorph/report/stabilization_figure.py
+    - results/synthetic/corpus/source
+    - results/synthetic/corpus/truth
+    - results/synthetic/corpus/utterances
+    - results/synthetic/corpus/manifest.tsv
+    - results/synthetic/corpus/validation.json
+    - results/synthetic/corpus/validation.md
+    - results/synthetic/metrics/corpus.json
+    - results/synthetic/masks/reference.json
+    - results/synthetic/masks/masks.npz
+    - results/synthetic/report/figure_5-1_masks.png
+    - results/synthetic/metrics/masks.json
+    params:
+    - stabilize
+    outs:
+    - results/synthetic/stabilize/motion:
+        persist: true
+    - results/synthetic/stabilize/crop.json:
+        persist: true
+    - results/synthetic/stabilize/utterances:
+        persist: true
+    - results/synthetic/report/stabilization.png:
+        persist: true
+    metrics:
+    - results/synthetic/metrics/stabilize.json:
         cache: false
   report:
     cmd: .venv/bin/snakemake report --cores all --rerun-triggers code input params software-env

@@ -48,3 +48,30 @@ def make_clip(path: Path, n_frames: int = 10, fps: float = 25, size=(48, 64), au
         sound = (0.3 * np.sin(2 * np.pi * 440 * t))[None].astype(np.float32)
     media.write_video(path, frames, fps, size, audio=sound, audio_rate=16000 if audio else None)
     return frames
+
+
+@pytest.fixture(scope="session")
+def synthetic_corpus(tmp_path_factory):
+    """Eight synthetic utterances (240x200) with ground truth, and per-frame speech labels from their TextGrids.
+
+    Returns a dict: face (Face), ids, frames (paths), truth (paths), speaking (list of bool per frame).
+    """
+    from speechmorph.alignment import read_textgrid
+    from speechmorph.phonetic.aligner import frame_phones
+    from speechmorph.synthetic import generate
+
+    root = tmp_path_factory.mktemp("synthetic")
+    cfg = {"height": 240, "width": 200, "audio_rate": 16000, "noise_sigma": 0.008, "head_motion_px": 1.5,
+           "blink_rate_hz": 1.0, "mix": {"one_syllable": 1.0, "two_syllable": 1.0, "sentence": 1.0}}
+    face = generate.make_face(cfg, 11)
+    generate.save_face(face, root / "truth" / "face.npz")
+    ids = [f"syn{i:04d}" for i in range(8)]
+    out = {"face": face, "ids": ids, "frames": [], "truth": [], "speaking": [], "root": root}
+    for uid in ids:
+        generate.generate_utterance(uid, cfg, 25.0, 11, face, root / "src", root / "truth")
+        tiers, _ = read_textgrid(root / "src" / f"{uid}.TextGrid")
+        n = len(np.load(root / "truth" / f"{uid}.npz")["blink"])
+        out["frames"].append(root / "src" / f"{uid}.mkv")
+        out["truth"].append(root / "truth" / f"{uid}.npz")
+        out["speaking"].append([p != "sil" for p in frame_phones(tiers["phones"], n, 25.0)])
+    return out

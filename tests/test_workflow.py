@@ -57,6 +57,19 @@ def test_synthetic_corpus_end_to_end(repo):
     for uid in ("syn0000", "syn0001", "syn0002"):
         assert (out / "corpus" / "truth" / f"{uid}.npz").is_file()
         assert (out / "corpus" / "utterances" / uid / "alignment.TextGrid").is_file()
+        phones = (out / "align" / "utterances" / uid / "frame_phones.tsv").read_text().splitlines()
+        assert len(phones) == 1 + next(r["frames"] for r in rows if r["id"] == uid)
+        stable = out / "stabilize" / "utterances" / uid
+        assert (stable / "frames.mkv").is_file() and (stable / "homographies.npy").is_file()
+    align = json.loads((out / "metrics" / "align.json").read_text())
+    assert align["aligned"] == 3 and align["word_boundary_error"]["n"] > 0
+    masks = json.loads((out / "metrics" / "masks.json").read_text())
+    assert masks["iou_with_truth"]["head"] > 0.85
+    stab = json.loads((out / "metrics" / "stabilize.json").read_text())
+    assert stab["stabilized"] == 3
+    assert stab["residual_motion_px"]["after_median"] < stab["residual_motion_px"]["before_median"]
+    for fig in ("figure_5-1_masks.png", "stabilization.png", "align_boundary_errors.png"):
+        assert (out / "report" / fig).stat().st_size > 10_000
     again = run(repo, "all", "--configfile", "configs/ci.yaml", "--dry-run")
     assert "Nothing to be done" in again.stdout + again.stderr
 
@@ -70,6 +83,7 @@ def test_same_seed_same_outputs(repo, tmp_path):
     second = {p.name: hashlib.sha256(p.read_bytes()).hexdigest()
               for p in (repo / "results" / "ci" / "corpus" / "truth").iterdir()}
     assert first == second and len(first) == 4
+    assert len(list((repo / "results" / "ci" / "corpus" / "utterances").iterdir())) == 3
 
 
 def test_real_grid_clips(repo, grid_subset):

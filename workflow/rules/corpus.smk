@@ -1,9 +1,10 @@
 # Corpus stage (thesis ch. 4): generate or fetch the corpus, ingest every utterance
 # into the frame cache, write the manifest and the validation report.
 
-CORPUS_CODE = [*SHARED_CODE, "src/speechmorph/corpus", "src/speechmorph/synthetic",
-               "src/speechmorph/workflow_tools/corpus_ids.py"]
-CORPUS_CODE_DIGEST = code_digest(CORPUS_CODE)
+SYNTHETIC_CODE = [*SHARED_CODE, "src/speechmorph/synthetic"]
+INGEST_CODE = [*SHARED_CODE, "src/speechmorph/corpus", "src/speechmorph/workflow_tools/corpus_ids.py"]
+SYNTHETIC_CODE_DIGEST = code_digest(SYNTHETIC_CODE)
+INGEST_CODE_DIGEST = code_digest(INGEST_CODE)
 
 
 if is_synthetic():
@@ -14,7 +15,7 @@ if is_synthetic():
         params:
             synthetic=CORPUS["synthetic"],
             seed=config["seed"],
-            code=CORPUS_CODE_DIGEST,
+            code=SYNTHETIC_CODE_DIGEST,
         log:
             f"{RESULTS}/logs/corpus/generate_synthetic_face.log",
         conda:
@@ -34,7 +35,7 @@ if is_synthetic():
             synthetic=CORPUS["synthetic"],
             fps=CORPUS["fps"],
             seed=config["seed"],
-            code=CORPUS_CODE_DIGEST,
+            code=SYNTHETIC_CODE_DIGEST,
         log:
             f"{RESULTS}/logs/corpus/generate/{{uid}}.log",
         benchmark:
@@ -53,7 +54,7 @@ if CORPUS["fetch"]["enabled"]:
         params:
             fetch=CORPUS["fetch"],
             dest=CORPUS["path"],
-            code=CORPUS_CODE_DIGEST,
+            code=INGEST_CODE_DIGEST,
         log:
             f"{RESULTS}/logs/corpus/fetch_corpus.log",
         conda:
@@ -70,7 +71,7 @@ rule ingest_utterance:
     params:
         corpus=CORPUS,
         source_root=(f"{RESULTS}/corpus/source" if is_synthetic() else CORPUS["path"]),
-        code=CORPUS_CODE_DIGEST,
+        code=INGEST_CODE_DIGEST,
     log:
         f"{RESULTS}/logs/corpus/ingest/{{uid}}.log",
     benchmark:
@@ -95,7 +96,7 @@ rule write_manifest:
         metrics=f"{RESULTS}/metrics/corpus.json",
     params:
         corpus=CORPUS,
-        code=CORPUS_CODE_DIGEST,
+        code=INGEST_CODE_DIGEST,
     log:
         f"{RESULTS}/logs/corpus/write_manifest.log",
     conda:
@@ -115,5 +116,5 @@ dvc_stage(
     rules=["generate_synthetic_face", "generate_synthetic_utterance", "fetch_corpus",
            "ingest_utterance", "write_manifest"],
     params=["seed", "corpus"],
-    code=CORPUS_CODE,
+    code=[*INGEST_CODE, "src/speechmorph/synthetic"],
 )

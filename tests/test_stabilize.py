@@ -1,0 +1,101 @@
+"""Head stabilisation: robust homography fits, recovered synthetic head motion, warping and cropping."""
+
+import json
+
+import cv2
+import numpy as np
+import pytest
+
+from speechmorph.media import iter_frames, read_frames
+from speechmorph.stabilize import homography, stage, warp
+from speechmorph.stabilize.flow import FlowEstimator, to_grey
+
+H_TRUE = np.array([[1.01, -0.02, 3.0], [0.015, 0.995, -2.0], [2e-5, -1e-5, 1.0]])
+
+
+def _grid_points(n=30, size=200):
+    g = np.linspace(10, size - 10, n)
+    return np.stack(np.meshgrid(g, g), axis=-1).reshape(-1, 2).astype(np.float32)
+
+
+def test_fit_recovers_an_exact_homography():
+    src = _grid_points()
+    h, inliers = homography.fit(src, homography.apply(H_TRUE, src).astype(np.float32))
+    assert inliers.all()
+    assert homography.corner_error(h, H_TRUE, (200, 200)).max() < 1e-3
+
+
+def test_robust_fit_ignores_an_injected_non_rigid_region():
+    rng = np.random.default_rng(0)
+    src = _grid_points()
+    dst = homography.apply(H_TRUE, src) + rng.normal(0, 0.05, src.shape)
+    mouth = (src[:, 1] > 130) & (np.abs(src[:, 0] - 100) < 50)          # a quarter of the points move otherwise
+    dst[mouth] += rng.normal(0, 4, (mouth.sum(), 2)) + [0, 6]
+    src32, dst32 = src, dst.astype(np.float32)
+    h, inliers = homography.fit(src32, dst32)
+    assert homography.corner_error(h, H_TRUE, (200, 200)).mean() < 0.05
+    assert inliers[mouth].mean() < 0.2 and inliers[~mouth].mean() > 0.95
+    plain, _ = cv2.findHomography(src32, dst32, 0)                       # what least squares alone would give
+    assert homography.corner_error(plain / plain[2, 2], H_TRUE, (200, 200)).mean() > 1.0
+
+
+def test_warp_to_reference_undoes_the_motion():
+    rng = np.random.default_rng(1)
+    ref = cv2.GaussianBlur(rng.integers(0, 256, (120, 140, 3), dtype=np.uint8), (0, 0), 2)
+    moved = cv2.warpPerspective(ref, H_TRUE, (140, 120), flags=cv2.INTER_LINEAR)   # frame(H p) = ref(p)
+    back = warp.to_reference(moved, H_TRUE)
+    inner = np.s_[15:-15, 15:-15]
+    assert np.abs(back[inner].astype(int) - ref[inner].astype(int)).mean() < 2.0
+    assert warp.crop(back, 5).shape == (110, 130, 3)
+
+
+def test_paste_blends_through_the_mask():
+    a, b = np.zeros((4, 4, 3), np.uint8), np.full((4, 4, 3), 200, np.uint8)
+    alpha = np.zeros((4, 4), np.float32)
+    alpha[0, 0], alpha[1, 1] = 1.0, 0.5
+    out = warp.paste(a, b, alpha)
+    assert out[0, 0, 0] == 200 and out[1, 1, 0] == 100 and out[2, 2, 0] == 0
+
+
+@pytest.mark.parametrize("backend", ["dis", "ilk"])
+def test_flow_convention(backend):
+    rng = np.random.default_rng(2)
+    ref = cv2.GaussianBlur(rng.integers(0, 256, (80, 96), dtype=np.uint8), (0, 0), 2.5)
+    shifted = np.roll(ref, (1, 2), axis=(0, 1))                          # image(p + (2, 1)) = ref(p)
+    flow = FlowEstimator(backend)(ref, shifted)
+    inner = np.s_[:, 15:-15, 15:-15]
+    assert np.median(flow[inner][0]) == pytest.approx(2.0, abs=0.15)
+    assert np.median(flow[inner][1]) == pytest.approx(1.0, abs=0.15)
+
+
+def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path):
+    c = synthetic_corpus
+    face_truth = np.load(c["root"] / "truth" / "face.npz")
+    ref_frame = 0
+    ref_pose = np.load(c["truth"][0])["homographies"][ref_frame]
+    reference = next(iter_frames(c["frames"][0]))
+    h, w = reference.shape[:2]
+    moved = {k: cv2.warpPerspective(face_truth[f"mask_{k}"].astype(np.float32), ref_pose, (w, h)) > 0.5
+             for k in ("head", "mouth", "eyes")}
+    masks = dict(moved, reference=reference, eyes_soft=moved["eyes"].astype(np.float32))
+    ingest = tmp_path / "ingest"
+    ingest.mkdir()
+    (ingest / "record.json").write_text(json.dumps({"id": c["ids"][3], "status": "ok", "fps": 25.0}))
+    (ingest / "frames.mkv").symlink_to(c["frames"][3])
+    record = stage.estimate_motion(ingest, masks, "dis", 5, tmp_path / "motion")
+    est = np.load(tmp_path / "motion" / "homographies.npy")
+    true = np.load(c["truth"][3])["homographies"] @ np.linalg.inv(ref_pose)
+    err = np.array([homography.corner_error(a, b, (h, w)).mean() for a, b in zip(est, true)])
+    assert err.mean() < 0.25 and err.max() < 1.0          # measured on the default corpus: mean 0.17, max 0.58
+    assert record["max_corner_shift_px"] > 0.5              # there was motion to recover
+    out = stage.stabilize_utterance(ingest, tmp_path / "motion", masks, 4, "dis", 5, tmp_path / "stable")
+    stable = read_frames(tmp_path / "stable" / "frames.mkv")
+    assert stable.shape[1:3] == (h - 8, w - 8) and len(stable) == record["frames"]
+    assert np.median(out["residual_after_px"]) < 0.25 * np.median(record["residual_before_px"])
+
+
+def test_crop_margin_from_the_measured_motion():
+    records = [{"status": "ok", "max_corner_shift_px": 2.3}, {"status": "ok", "max_corner_shift_px": 4.01},
+               {"status": "skipped"}]
+    assert stage.choose_crop(records, None) == {"margin_px": 6, "max_corner_shift_px": 4.01, "chosen": "measured"}
+    assert stage.choose_crop(records, 3)["margin_px"] == 3
