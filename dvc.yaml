@@ -17,6 +17,7 @@ stages:
     - src/speechmorph/media.py
     - src/speechmorph/alignment.py
     - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/workflow_tools/code_digest.py
     - src/speechmorph/corpus
     - src/speechmorph/workflow_tools/corpus_ids.py
     - src/speechmorph/synthetic
@@ -54,6 +55,7 @@ stages:
     - src/speechmorph/media.py
     - src/speechmorph/alignment.py
     - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/workflow_tools/code_digest.py
     - src/speechmorph/phonetic
     - src/speechmorph/report/alignment_errors.py
     - results/synthetic/corpus/source
@@ -90,6 +92,7 @@ stages:
     - src/speechmorph/media.py
     - src/speechmorph/alignment.py
     - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/workflow_tools/code_digest.py
     - src/speechmorph/masks
     - src/speechmorph/report/masks_figure.py
     - results/synthetic/corpus/source
@@ -131,6 +134,7 @@ stages:
     - src/speechmorph/media.py
     - src/speechmorph/alignment.py
     - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/workflow_tools/code_digest.py
     - src/speechmorph/stabilize
     - src/speechmorph/report/stabilization_figure.py
     - results/synthetic/corpus/source
@@ -171,6 +175,7 @@ stages:
     - src/speechmorph/media.py
     - src/speechmorph/alignment.py
     - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/workflow_tools/code_digest.py
     - src/speechmorph/report
     - src/speechmorph/corpus/manifest.py
     - results/synthetic/corpus/source

@@ -2,7 +2,6 @@
 # a per-frame phone stream, and the aligner's accuracy against the corpus' own alignment.
 
 ALIGN_CODE = [*SHARED_CODE, "src/speechmorph/phonetic", "src/speechmorph/report/alignment_errors.py"]
-ALIGN_CODE_DIGEST = code_digest(ALIGN_CODE)
 EXTRA_PRONUNCIATIONS = config["align"]["dictionary_extra"]
 
 
@@ -14,7 +13,7 @@ rule check_vocabulary:
         vocabulary=f"{RESULTS}/align/vocabulary.json",
     params:
         extra=EXTRA_PRONUNCIATIONS,
-        code=ALIGN_CODE_DIGEST,
+        code=code_digest("check_vocabulary.py"),
     log:
         f"{RESULTS}/logs/align/check_vocabulary.log",
     conda:
@@ -32,7 +31,7 @@ rule align_utterance:
     params:
         extra=EXTRA_PRONUNCIATIONS,
         on_error=CORPUS["on_error"],
-        code=ALIGN_CODE_DIGEST,
+        code=code_digest("align_utterance.py"),
     log:
         f"{RESULTS}/logs/align/utterances/{{uid}}.log",
     benchmark:
@@ -57,7 +56,7 @@ rule summarize_alignment:
     params:
         fps=CORPUS["fps"],
         corpus_name=CORPUS["name"],
-        code=ALIGN_CODE_DIGEST,
+        code=code_digest("summarize_alignment.py"),
     log:
         f"{RESULTS}/logs/align/summarize_alignment.log",
     conda:

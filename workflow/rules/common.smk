@@ -1,6 +1,5 @@
 # Helpers shared by every rules file: parameter validation, paths, the utterance ids.
 
-import hashlib
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
@@ -8,6 +7,7 @@ from snakemake.exceptions import WorkflowError
 from speechmorph import config as params_schema
 from speechmorph.errors import InputError, ParamsError
 from speechmorph.workflow_tools import corpus_ids
+from speechmorph.workflow_tools.code_digest import digest as script_code_digest
 
 REPO = Path(workflow.basedir)
 #: Where the imported speechmorph package lives (its code is what the rules run).
@@ -32,24 +32,19 @@ wildcard_constraints:
     uid="[A-Za-z0-9_.-]+",
 
 
-def code_digest(items):
-    """SHA-256 of the package code a stage runs (files, or folders of .py files).
+def code_digest(script):
+    """Digest of the package code a rule script runs (its speechmorph imports, transitively).
 
     Rules carry it as a param, so that Snakemake's params trigger reruns their jobs
     when that code changes, whatever the files' modification times.
     """
-    h = hashlib.sha256()
-    for item in items:
-        path = PACKAGE_REPO / item
-        for f in sorted(path.rglob("*.py")) if path.is_dir() else [path]:
-            h.update(f"{f.relative_to(PACKAGE_REPO)}\0".encode())
-            h.update(f.read_bytes())
-    return h.hexdigest()[:16]
+    return script_code_digest(REPO / "workflow" / "scripts" / script, PACKAGE_REPO / "src")
 
 
-#: Package code every stage runs.
+#: Package code every stage runs (the DVC stages depend on it).
 SHARED_CODE = ["src/speechmorph/atomic.py", "src/speechmorph/errors.py", "src/speechmorph/media.py",
-               "src/speechmorph/alignment.py", "src/speechmorph/workflow_tools/logs.py"]
+               "src/speechmorph/alignment.py", "src/speechmorph/workflow_tools/logs.py",
+               "src/speechmorph/workflow_tools/code_digest.py"]
 
 
 def is_synthetic():

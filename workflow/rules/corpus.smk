@@ -1,10 +1,7 @@
 # Corpus stage (thesis ch. 4): generate or fetch the corpus, ingest every utterance
 # into the frame cache, write the manifest and the validation report.
 
-SYNTHETIC_CODE = [*SHARED_CODE, "src/speechmorph/synthetic"]
 INGEST_CODE = [*SHARED_CODE, "src/speechmorph/corpus", "src/speechmorph/workflow_tools/corpus_ids.py"]
-SYNTHETIC_CODE_DIGEST = code_digest(SYNTHETIC_CODE)
-INGEST_CODE_DIGEST = code_digest(INGEST_CODE)
 
 
 if is_synthetic():
@@ -15,7 +12,7 @@ if is_synthetic():
         params:
             synthetic=CORPUS["synthetic"],
             seed=config["seed"],
-            code=SYNTHETIC_CODE_DIGEST,
+            code=code_digest("generate_synthetic_face.py"),
         log:
             f"{RESULTS}/logs/corpus/generate_synthetic_face.log",
         conda:
@@ -35,7 +32,7 @@ if is_synthetic():
             synthetic=CORPUS["synthetic"],
             fps=CORPUS["fps"],
             seed=config["seed"],
-            code=SYNTHETIC_CODE_DIGEST,
+            code=code_digest("generate_synthetic_utterance.py"),
         log:
             f"{RESULTS}/logs/corpus/generate/{{uid}}.log",
         benchmark:
@@ -54,7 +51,7 @@ if CORPUS["fetch"]["enabled"]:
         params:
             fetch=CORPUS["fetch"],
             dest=CORPUS["path"],
-            code=INGEST_CODE_DIGEST,
+            code=code_digest("fetch_corpus.py"),
         log:
             f"{RESULTS}/logs/corpus/fetch_corpus.log",
         conda:
@@ -71,7 +68,7 @@ rule ingest_utterance:
     params:
         corpus=CORPUS,
         source_root=(f"{RESULTS}/corpus/source" if is_synthetic() else CORPUS["path"]),
-        code=INGEST_CODE_DIGEST,
+        code=code_digest("ingest_utterance.py"),
     log:
         f"{RESULTS}/logs/corpus/ingest/{{uid}}.log",
     benchmark:
@@ -96,7 +93,7 @@ rule write_manifest:
         metrics=f"{RESULTS}/metrics/corpus.json",
     params:
         corpus=CORPUS,
-        code=INGEST_CODE_DIGEST,
+        code=code_digest("write_manifest.py"),
     log:
         f"{RESULTS}/logs/corpus/write_manifest.log",
     conda:

@@ -2,7 +2,6 @@
 # background masks on it, derived automatically (or read from image files).
 
 MASKS_CODE = [*SHARED_CODE, "src/speechmorph/masks", "src/speechmorph/report/masks_figure.py"]
-MASKS_CODE_DIGEST = code_digest(MASKS_CODE)
 MASK_FILES = list(config["masks"]["files"].values()) if config["masks"]["source"] == "files" else []
 
 
@@ -13,7 +12,7 @@ rule choose_reference:
     output:
         reference=f"{RESULTS}/masks/reference.json",
     params:
-        code=MASKS_CODE_DIGEST,
+        code=code_digest("choose_reference.py"),
     log:
         f"{RESULTS}/logs/masks/choose_reference.log",
     conda:
@@ -40,7 +39,7 @@ rule derive_masks:
         masks=config["masks"],
         truth_dir=(f"{RESULTS}/corpus/truth" if is_synthetic() else None),
         corpus_name=CORPUS["name"],
-        code=MASKS_CODE_DIGEST,
+        code=code_digest("derive_masks.py"),
     log:
         f"{RESULTS}/logs/masks/derive_masks.log",
     benchmark:

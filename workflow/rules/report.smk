@@ -1,7 +1,6 @@
 # Report figures of the corpus stage (the contact sheet); later stages add theirs.
 
 REPORT_CODE = [*SHARED_CODE, "src/speechmorph/report", "src/speechmorph/corpus/manifest.py"]
-REPORT_CODE_DIGEST = code_digest(REPORT_CODE)
 
 
 rule plot_contact_sheet:
@@ -18,7 +17,7 @@ rule plot_contact_sheet:
         sheet=config["report"]["contact_sheet"],
         truth_dir=(f"{RESULTS}/corpus/truth" if is_synthetic() else None),
         corpus_name=CORPUS["name"],
-        code=REPORT_CODE_DIGEST,
+        code=code_digest("plot_contact_sheet.py"),
     log:
         f"{RESULTS}/logs/report/plot_contact_sheet.log",
     conda:

@@ -3,7 +3,6 @@
 # reference eyes pasted through the feathered eye mask.
 
 STABILIZE_CODE = [*SHARED_CODE, "src/speechmorph/stabilize", "src/speechmorph/report/stabilization_figure.py"]
-STABILIZE_CODE_DIGEST = code_digest(STABILIZE_CODE)
 STAB = config["stabilize"]
 
 
@@ -15,7 +14,7 @@ rule estimate_head_motion:
         motion=directory(f"{RESULTS}/stabilize/motion/{{uid}}"),
     params:
         stabilize=STAB,
-        code=STABILIZE_CODE_DIGEST,
+        code=code_digest("estimate_head_motion.py"),
     log:
         f"{RESULTS}/logs/stabilize/motion/{{uid}}.log",
     benchmark:
@@ -33,7 +32,7 @@ rule choose_crop:
         crop=f"{RESULTS}/stabilize/crop.json",
     params:
         margin=STAB["crop_margin_px"],
-        code=STABILIZE_CODE_DIGEST,
+        code=code_digest("choose_crop.py"),
     log:
         f"{RESULTS}/logs/stabilize/choose_crop.log",
     conda:
@@ -52,7 +51,7 @@ rule stabilize_utterance:
         stable=directory(f"{RESULTS}/stabilize/utterances/{{uid}}"),
     params:
         stabilize=STAB,
-        code=STABILIZE_CODE_DIGEST,
+        code=code_digest("stabilize_utterance.py"),
     log:
         f"{RESULTS}/logs/stabilize/utterances/{{uid}}.log",
     benchmark:
@@ -81,7 +80,7 @@ rule summarize_stabilization:
         stabilize=STAB,
         truth_dir=(f"{RESULTS}/corpus/truth" if is_synthetic() else None),
         corpus_name=CORPUS["name"],
-        code=STABILIZE_CODE_DIGEST,
+        code=code_digest("summarize_stabilization.py"),
     log:
         f"{RESULTS}/logs/stabilize/summarize_stabilization.log",
     conda:

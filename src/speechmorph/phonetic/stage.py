@@ -1,4 +1,4 @@
-"""The align stage: per-utterance alignment folders and the corpus-level check and metrics.
+"""The align stage: the vocabulary check and the per-utterance alignment folders.
 
 Per utterance ``<out>/`` holds
 
@@ -25,7 +25,7 @@ from .. import media
 from ..alignment import read_textgrid, write_textgrid
 from ..atomic import atomic_dir, write_json
 from ..errors import InputError
-from .aligner import AlignmentFailed, ForcedAligner, boundary_errors, frame_phones
+from .aligner import AlignmentFailed, ForcedAligner, frame_phones
 from .pronunciations import missing_words, normalise, oov_message, read_pronunciations
 
 log = logging.getLogger(__name__)
@@ -97,55 +97,3 @@ def align_utterance(ingest_dir: str | Path, out_dir: str | Path, aligner: Forced
         _write_frames(tmp / "frame_phones.tsv", frame_phones(use_phones, rec["frames"], rec["fps"]), rec["fps"])
         write_json(tmp / "record.json", record)
     return record
-
-
-def _stats(errors: np.ndarray, frame_s: float) -> dict:
-    if errors.size == 0:
-        return {"n": 0}
-    return {"n": int(errors.size), "median_ms": round(float(np.median(errors)) * 1e3, 2),
-            "p90_ms": round(float(np.percentile(errors, 90)) * 1e3, 2),
-            "within_one_frame": round(float(np.mean(errors <= frame_s + 1e-9)), 4)}
-
-
-def summarize(align_dirs: list[Path], ingest_dirs: list[Path], fps: float) -> tuple[dict, np.ndarray]:
-    """Alignment metrics and the word-boundary errors (s) of pocketsphinx against the corpus' own words.
-
-    The corpus' own words come from the ingest folder's ``alignment.TextGrid``
-    (GRID's ``.align``, or the synthetic truth); phones are compared where the
-    corpus ships them (synthetic).
-    """
-    by_id = {Path(d).name: Path(d) for d in ingest_dirs}
-    words_err, phones_err = [], []
-    counts = {"utterances": 0, "aligned": 0, "skipped": 0, "check_failed": 0}
-    align_s = audio_s = 0.0
-    for d in map(Path, align_dirs):
-        rec = json.loads((d / "record.json").read_text())
-        counts["utterances"] += 1
-        if rec["status"] != "ok":
-            counts["skipped"] += 1
-            continue
-        counts["aligned"] += 1
-        align_s += rec["align_s"]
-        audio_s += rec["audio_s"]
-        if "check_error" in rec:
-            counts["check_failed"] += 1
-            continue
-        shipped_path = by_id[d.name] / "alignment.TextGrid"
-        if not shipped_path.exists():
-            continue
-        shipped, _ = read_textgrid(shipped_path)
-        mine, _ = read_textgrid(d / "pocketsphinx.TextGrid")
-        words_err.append(boundary_errors(shipped["words"], mine["words"]))
-        if "phones" in shipped:
-            try:
-                phones_err.append(boundary_errors(shipped["phones"], mine["phones"]))
-            except ValueError:
-                pass  # a pronunciation variant: the phone sequences differ
-    words_all = np.concatenate(words_err) if words_err else np.zeros(0)
-    phones_all = np.concatenate(phones_err) if phones_err else np.zeros(0)
-    metrics = dict(counts)
-    metrics["real_time_factor"] = round(align_s / audio_s, 4) if audio_s else None
-    metrics["word_boundary_error"] = _stats(words_all, 1 / fps)
-    if phones_err:
-        metrics["phone_boundary_error"] = _stats(phones_all, 1 / fps)
-    return metrics, words_all
