@@ -8,7 +8,7 @@ import pytest
 
 from speechmorph.media import iter_frames, read_frames
 from speechmorph.stabilize import homography, stage, warp
-from speechmorph.stabilize.flow import FlowEstimator, to_grey
+from speechmorph.stabilize.flow import FlowEstimator
 
 H_TRUE = np.array([[1.01, -0.02, 3.0], [0.015, 0.995, -2.0], [2e-5, -1e-5, 1.0]])
 
@@ -87,7 +87,7 @@ def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path):
     true = np.load(c["truth"][3])["homographies"] @ np.linalg.inv(ref_pose)
     err = np.array([homography.corner_error(a, b, (h, w)).mean() for a, b in zip(est, true)])
     assert err.mean() < 0.25 and err.max() < 1.0          # measured on the default corpus: mean 0.17, max 0.58
-    assert record["max_corner_shift_px"] > 0.5              # there was motion to recover
+    assert record["max_head_shift_px"] > 0.5                # there was motion to recover
     out = stage.stabilize_utterance(ingest, tmp_path / "motion", masks, 4, "dis", 5, tmp_path / "stable")
     stable = read_frames(tmp_path / "stable" / "frames.mkv")
     assert stable.shape[1:3] == (h - 8, w - 8) and len(stable) == record["frames"]
@@ -95,7 +95,21 @@ def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path):
 
 
 def test_crop_margin_from_the_measured_motion():
-    records = [{"status": "ok", "max_corner_shift_px": 2.3}, {"status": "ok", "max_corner_shift_px": 4.01},
+    records = [{"status": "ok", "max_head_shift_px": 2.3}, {"status": "ok", "max_head_shift_px": 4.01},
                {"status": "skipped"}]
-    assert stage.choose_crop(records, None) == {"margin_px": 6, "max_corner_shift_px": 4.01, "chosen": "measured"}
-    assert stage.choose_crop(records, 3)["margin_px"] == 3
+    assert stage.choose_crop(records, None, (240, 200)) == {"margin_px": 6, "max_head_shift_px": 4.01,
+                                                            "chosen": "measured"}
+    assert stage.choose_crop(records, 3, (240, 200))["margin_px"] == 3
+    wild = stage.choose_crop([{"status": "ok", "max_head_shift_px": 300.0}], None, (240, 200))
+    assert wild["margin_px"] == 20 and wild["chosen"].startswith("capped")
+
+
+def test_brightness_is_matched_inside_the_region():
+    from speechmorph.stabilize.flow import match_brightness
+
+    rng = np.random.default_rng(3)
+    ref = rng.integers(50, 200, (40, 40)).astype(np.uint8)
+    darker = (ref.astype(float) * 0.6 + 10).astype(np.uint8)
+    region = np.ones((40, 40), bool)
+    back = match_brightness(darker, ref, region)
+    assert np.abs(back.astype(int) - ref.astype(int)).mean() < 1.5

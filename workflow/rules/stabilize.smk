@@ -28,6 +28,7 @@ rule estimate_head_motion:
 rule choose_crop:
     input:
         motion=expand(rules.estimate_head_motion.output.motion, uid=UTTERANCES),
+        masks=rules.derive_masks.output.masks,
     output:
         crop=f"{RESULTS}/stabilize/crop.json",
     params:

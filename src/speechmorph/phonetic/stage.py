@@ -19,7 +19,6 @@ import logging
 import time
 from pathlib import Path
 
-import numpy as np
 
 from .. import media
 from ..alignment import read_textgrid, write_textgrid

@@ -21,6 +21,16 @@ def to_grey(frame: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(cv2.cvtColor(frame, cv2.COLOR_RGB2GRAY))
 
 
+def match_brightness(grey: np.ndarray, reference: np.ndarray, region: np.ndarray) -> np.ndarray:
+    """``grey`` (uint8) with gain and offset set so that its mean and standard deviation inside
+    ``region`` equal the reference's: flow assumes constant brightness, and lighting differs
+    between recording sessions."""
+    g, r = grey[region].astype(np.float32), reference[region].astype(np.float32)
+    gain = r.std() / max(float(g.std()), 1e-6)
+    out = (grey.astype(np.float32) - g.mean()) * gain + r.mean()
+    return np.clip(np.round(out), 0, 255).astype(np.uint8)
+
+
 class FlowEstimator:
     """Reusable flow estimator for one backend (the DIS object is built once)."""
 

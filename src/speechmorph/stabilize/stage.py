@@ -25,10 +25,12 @@ import numpy as np
 from .. import media
 from ..atomic import atomic_dir, write_json
 from . import homography, warp
-from .flow import FlowEstimator, to_grey
+from .flow import FlowEstimator, match_brightness, to_grey
 
 log = logging.getLogger(__name__)
 GROW_PX = 3
+#: The crop margin never exceeds this share of the smaller frame side.
+MAX_MARGIN_SHARE = 0.1
 
 
 def rigid_region(masks: dict) -> np.ndarray:
@@ -36,6 +38,12 @@ def rigid_region(masks: dict) -> np.ndarray:
     kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * GROW_PX + 1, 2 * GROW_PX + 1))
     moving = cv2.dilate((masks["mouth"] | masks["eyes"]).astype(np.uint8), kernel).astype(bool)
     return masks["head"] & ~moving
+
+
+def head_box(head: np.ndarray) -> np.ndarray:
+    """Corners (4, 2) of the head mask's bounding box, x then y."""
+    ys, xs = np.nonzero(head)
+    return np.array([[xs.min(), ys.min()], [xs.max(), ys.min()], [xs.min(), ys.max()], [xs.max(), ys.max()]], float)
 
 
 def _residual(flow: np.ndarray, region: np.ndarray) -> float:
@@ -61,29 +69,35 @@ def estimate_motion(ingest_dir: Path, masks: dict, backend: str, every: int, out
     homs, before = [], []
     t0 = time.perf_counter()
     for i, frame in enumerate(media.iter_frames(Path(ingest_dir) / "frames.mkv")):
-        flow = est(ref, to_grey(frame))
+        flow = est(ref, match_brightness(to_grey(frame), ref, region))
         h, _ = homography.fit(*homography.correspondences(flow, region))
         homs.append(h)
         if i % every == 0:
             before.append(_residual(flow, region))
     seconds = time.perf_counter() - t0
     homs = np.stack(homs)
-    size = region.shape
+    box = head_box(masks["head"])
+    shifts = [float(np.linalg.norm(homography.apply(h, box) - box, axis=1).max()) for h in homs]
     record = {"id": rec["id"], "status": "ok", "frames": len(homs), "seconds": round(seconds, 3),
               "residual_before_px": [round(v, 4) for v in before],
-              "max_corner_shift_px": round(max(homography.corner_shift(h, size) for h in homs), 3)}
+              "max_head_shift_px": round(max(shifts), 3)}
     with atomic_dir(out_dir) as tmp:
         np.save(tmp / "homographies.npy", homs)
         write_json(tmp / "record.json", record)
     return record
 
 
-def choose_crop(motion_records: list[dict], margin_px: int | None) -> dict:
-    """Crop margin: the given one, or the largest corner shift of the corpus rounded up, plus one pixel."""
-    shifts = [r["max_corner_shift_px"] for r in motion_records if r["status"] == "ok"]
+def choose_crop(motion_records: list[dict], margin_px: int | None, frame_size: tuple[int, int]) -> dict:
+    """Crop margin: the given one, or the largest shift of a head-box corner in the corpus rounded
+    up plus one pixel, at most :data:`MAX_MARGIN_SHARE` of the smaller frame side."""
+    shifts = [r["max_head_shift_px"] for r in motion_records if r["status"] == "ok"]
     largest = max(shifts) if shifts else 0.0
-    margin = margin_px if margin_px is not None else int(math.ceil(largest)) + 1
-    return {"margin_px": margin, "max_corner_shift_px": largest, "chosen": "given" if margin_px is not None else "measured"}
+    cap = int(MAX_MARGIN_SHARE * min(frame_size))
+    if margin_px is not None:
+        return {"margin_px": margin_px, "max_head_shift_px": largest, "chosen": "given"}
+    margin = int(math.ceil(largest)) + 1
+    return {"margin_px": min(margin, cap), "max_head_shift_px": largest,
+            "chosen": "measured" if margin <= cap else f"capped at {MAX_MARGIN_SHARE:.0%} of the frame"}
 
 
 def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, margin: int, backend: str, every: int,
@@ -105,7 +119,7 @@ def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, margin:
         for i, frame in enumerate(media.iter_frames(Path(ingest_dir) / "frames.mkv")):
             stable = warp.paste(warp.to_reference(frame, homs[i]), reference, eyes)
             if i % every == 0:
-                after.append(_residual(est(ref_grey, to_grey(stable)), region))
+                after.append(_residual(est(ref_grey, match_brightness(to_grey(stable), ref_grey, region)), region))
             yield warp.crop(stable, margin)
 
     h, w = reference.shape[:2]
@@ -180,5 +194,5 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], crop: dict, ever
             if i % every == 0:
                 stats.add(frame)
     mean, std = stats.result()
-    worst_m, _, worst_d = max(ok, key=lambda t: t[0]["max_corner_shift_px"])
+    worst_m, _, worst_d = max(ok, key=lambda t: t[0]["max_head_shift_px"])
     return metrics, {"worst_id": worst_d.name, "mean": mean, "std": std}
