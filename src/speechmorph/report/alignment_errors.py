@@ -10,7 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ..atomic import atomic_file  # noqa: E402
+from . import save_figure  # noqa: E402
 
 
 def plot_boundary_errors(errors_s: np.ndarray, out: str | Path, corpus_name: str, fps: float) -> None:
@@ -29,6 +29,4 @@ def plot_boundary_errors(errors_s: np.ndarray, out: str | Path, corpus_name: str
     ax.set_xlabel("|boundary error| (ms)")
     ax.set_ylabel("boundaries")
     fig.tight_layout()
-    with atomic_file(out) as tmp:
-        fig.savefig(tmp, dpi=130)
-    plt.close(fig)
+    save_figure(fig, out)

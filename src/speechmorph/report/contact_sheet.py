@@ -11,7 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ..atomic import atomic_file  # noqa: E402
+from . import save_figure  # noqa: E402
 from ..corpus.manifest import read_manifest  # noqa: E402
 from ..media import iter_frames  # noqa: E402
 
@@ -95,6 +95,4 @@ def plot_contact_sheet(manifest: str | Path, utterance_dirs: list[str | Path], o
         axes[r, 0].text(-0.05, 0.5, f"{row['id']}\n{row['transcript']}", transform=axes[r, 0].transAxes,
                         ha="right", va="center", fontsize=6, wrap=True)
     fig.suptitle(f"Corpus {corpus_name}: {len(rows)} utterances", fontsize=8)
-    with atomic_file(out) as tmp:
-        fig.savefig(tmp, dpi=130)
-    plt.close(fig)
+    save_figure(fig, out)

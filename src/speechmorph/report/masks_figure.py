@@ -10,7 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ..atomic import atomic_file  # noqa: E402
+from . import save_figure  # noqa: E402
 
 COLOURS = {"head": (1.0, 0.9, 0.0), "mouth": (0.0, 1.0, 0.0), "eyes": (0.0, 0.9, 1.0), "background": (1.0, 0.0, 1.0)}
 
@@ -29,6 +29,4 @@ def plot_masks(masks_npz: str | Path, out: str | Path, title: str) -> None:
         ax.set_axis_off()
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    with atomic_file(out) as tmp:
-        fig.savefig(tmp, dpi=130)
-    plt.close(fig)
+    save_figure(fig, out)

@@ -10,7 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ..atomic import atomic_file  # noqa: E402
+from . import save_figure  # noqa: E402
 
 
 def plot_stabilization(raw: np.ndarray, stable: np.ndarray, mean: np.ndarray, std: np.ndarray,
@@ -27,6 +27,4 @@ def plot_stabilization(raw: np.ndarray, stable: np.ndarray, mean: np.ndarray, st
         ax.set_axis_off()
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    with atomic_file(out) as tmp:
-        fig.savefig(tmp, dpi=130)
-    plt.close(fig)
+    save_figure(fig, out)
