@@ -11,6 +11,7 @@ include: "workflow/rules/corpus.smk"
 include: "workflow/rules/align.smk"
 include: "workflow/rules/masks.smk"
 include: "workflow/rules/stabilize.smk"
+include: "workflow/rules/mmm.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -21,4 +22,5 @@ rule all:
         rules.align.input,
         rules.masks.input,
         rules.stabilize.input,
+        rules.mmm.input,
         rules.report.input,

@@ -162,6 +162,75 @@ stages:
     metrics:
     - results/synthetic/metrics/stabilize.json:
         cache: false
+  mmm:
+    cmd: .venv/bin/snakemake mmm --cores all --rerun-triggers code input params software-env
+    deps:
+    - Snakefile
+    - workflow/rules/common.smk
+    - workflow/schemas/params.schema.yaml
+    - workflow/rules/mmm.smk
+    - workflow/scripts/analyze_shard.py
+    - workflow/scripts/choose_prototypes.py
+    - workflow/scripts/compute_flows.py
+    - workflow/scripts/evaluate_mmm.py
+    - workflow/scripts/extract_region.py
+    - workflow/scripts/fit_pca.py
+    - workflow/scripts/merge_analysis.py
+    - workflow/scripts/plot_mmm_figures.py
+    - src/speechmorph/atomic.py
+    - src/speechmorph/errors.py
+    - src/speechmorph/media.py
+    - src/speechmorph/alignment.py
+    - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/workflow_tools/code_digest.py
+    - src/speechmorph/mmm
+    - src/speechmorph/stabilize/flow.py
+    - src/speechmorph/report/mmm_figures.py
+    - results/synthetic/stabilize/motion
+    - results/synthetic/stabilize/crop.json
+    - results/synthetic/stabilize/utterances
+    - results/synthetic/report/stabilization.png
+    - results/synthetic/metrics/stabilize.json
+    - results/synthetic/masks/reference.json
+    - results/synthetic/masks/masks.npz
+    - results/synthetic/report/figure_5-1_masks.png
+    - results/synthetic/metrics/masks.json
+    params:
+    - seed
+    - mmm
+    - pca
+    - prototypes
+    - flows
+    - analysis
+    - synthesis
+    outs:
+    - results/synthetic/mmm/region:
+        persist: true
+    - results/synthetic/mmm/pca:
+        persist: true
+    - results/synthetic/mmm/prototypes:
+        persist: true
+    - results/synthetic/mmm/flows:
+        persist: true
+    - results/synthetic/mmm/analysis_shards:
+        persist: true
+    - results/synthetic/mmm/analysis:
+        persist: true
+    - results/synthetic/mmm/evaluation/reconstruction.csv:
+        persist: true
+    - results/synthetic/mmm/evaluation/reconstruction.md:
+        persist: true
+    - results/synthetic/mmm/evaluation/examples.npz:
+        persist: true
+    - results/synthetic/report/figure_6-1_prototypes.png:
+        persist: true
+    - results/synthetic/report/figure_6-3_reconstructions.png:
+        persist: true
+    - results/synthetic/report/figure_6-4_parameters.png:
+        persist: true
+    metrics:
+    - results/synthetic/metrics/mmm.json:
+        cache: false
   report:
     cmd: .venv/bin/snakemake report --cores all --rerun-triggers code input params software-env
     deps:

@@ -44,19 +44,33 @@ stabilize:                  # 5.2
   flow_backend: dis         # dis (OpenCV DIS, fast) | ilk (scikit-image iterative Lucas-Kanade)
   crop_margin_px: null      # null: chosen from the largest measured corner motion
   metric_every: 5           # residual motion measured on every n-th frame
+  refine_iterations: 1      # flow + residual-homography passes per frame (tracking from the previous frame)
+  max_jump_share: 0.05      # larger head-box jumps between frames (share of the smaller side) are rejected
 
-pca:                        # 6.2.1 (later stage)
+mmm:                        # chapter 6: the modelled region
+  region: mouth             # mouth | face
+  region_grow: 0.25         # the box around the mask grows by this share on every side
+  holdout_every: 10         # every n-th utterance is kept out of PCA/prototypes and measures reconstruction
+
+pca:                        # 6.2.1
   components: 15            # D
   em_iterations: 10
-  region: mouth             # mouth | face
+  validation_frames: 1500   # EM-PCA against exact PCA on this many frames
 
-prototypes:                 # 6.2.2 (later stage)
+prototypes:                 # 6.2.2
   count: 46                 # N
 
-flows:                      # 6.2.3 (later stage)
+flows:                      # 6.2.3
   neighbours: 20            # k of the corpus graph
+  flow_backend: dis         # dis | ilk
 
-synthesis:                  # 6.3, chapter 9 (later stage)
+analysis:                   # 6.4
+  shards: 4                 # parallel analysis jobs
+  beta_solver: active_set   # active_set | cvxpy (CLARABEL, the reference)
+  evaluate_every: 3         # reconstruction measured on every n-th held-out frame
+  solver_check_frames: 50   # frames where the default QP solver is compared with cvxpy
+
+synthesis:                  # 6.3, chapter 9
   top_k_beta: 10
 
 trajectory:                 # chapter 7 (later stage)

@@ -4,7 +4,8 @@
 
 - alignment: pocketsphinx forced alignment, real-time factor (aligner time / audio time);
 - stabilisation, one core (OpenCV limited to one thread): frames per second of the
-  flow + robust homography fit + warp, for the DIS and ILK flow backends, with
+  head tracking (windowed flow + robust homography fit) + warp, for the DIS and ILK
+  flow backends, with
   plain decoding of the same frames as the baseline measured in the same run.
 """
 
@@ -21,8 +22,10 @@ from speechmorph import media
 from speechmorph.alignment import read_grid_align, words_of
 from speechmorph.masks import auto
 from speechmorph.phonetic.aligner import ForcedAligner
-from speechmorph.stabilize import homography, warp
+from speechmorph.stabilize import warp
 from speechmorph.stabilize.flow import FlowEstimator, to_grey
+from speechmorph.stabilize.stage import head_box
+from speechmorph.stabilize.track import HeadTracker
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -67,11 +70,12 @@ def main() -> None:
         count = sum(len(f) for f in subset)
         t0 = time.perf_counter()
         for clip_frames in subset:
+            own = to_grey(clip_frames[0])              # tracked against its own first frame, as the stage does
+            tracker = HeadTracker(est, own, region, head_box(region), 1, 0.05 * min(ref.shape))
             for frame in clip_frames:
-                h, _ = homography.fit(*homography.correspondences(est(ref, to_grey(frame)), region))
-                warp.to_reference(frame, h)
+                warp.to_reference(frame, tracker(to_grey(frame)).h)
         fps = count / (time.perf_counter() - t0)
-        print(f"stabilisation, {backend}: {count} frames at {fps:.1f} frames/s on one core "
+        print(f"stabilisation (tracking + warp), {backend}: {count} frames at {fps:.1f} frames/s on one core "
               f"({decode_fps / fps:.0f}x the decoding time)")
 
 

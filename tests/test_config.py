@@ -30,7 +30,7 @@ def test_defaults_are_filled_in(params):
     del params["pca"]
     del params["corpus"]["synthetic"]["mix"]
     cfg = config.validate(params, REPO)
-    assert cfg["pca"] == {"components": 15, "em_iterations": 10, "region": "mouth"}
+    assert cfg["pca"] == {"components": 15, "em_iterations": 10, "validation_frames": 1500}
     assert cfg["corpus"]["synthetic"]["mix"]["sentence"] == 0.30
 
 

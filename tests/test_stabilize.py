@@ -10,6 +10,7 @@ from speechmorph.media import iter_frames, read_frames
 from speechmorph.stabilize import homography, stage, warp
 from speechmorph.stabilize.flow import FlowEstimator
 
+STAB = {"flow_backend": "dis", "metric_every": 5, "refine_iterations": 1, "max_jump_share": 0.05}
 H_TRUE = np.array([[1.01, -0.02, 3.0], [0.015, 0.995, -2.0], [2e-5, -1e-5, 1.0]])
 
 
@@ -82,7 +83,7 @@ def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path):
     ingest.mkdir()
     (ingest / "record.json").write_text(json.dumps({"id": c["ids"][3], "status": "ok", "fps": 25.0}))
     (ingest / "frames.mkv").symlink_to(c["frames"][3])
-    record = stage.estimate_motion(ingest, masks, "dis", 5, tmp_path / "motion")
+    record = stage.estimate_motion(ingest, masks, STAB, tmp_path / "motion")
     est = np.load(tmp_path / "motion" / "homographies.npy")
     true = np.load(c["truth"][3])["homographies"] @ np.linalg.inv(ref_pose)
     err = np.array([homography.corner_error(a, b, (h, w)).mean() for a, b in zip(est, true)])
@@ -113,3 +114,43 @@ def test_brightness_is_matched_inside_the_region():
     region = np.ones((40, 40), bool)
     back = match_brightness(darker, ref, region)
     assert np.abs(back.astype(int) - ref.astype(int)).mean() < 1.5
+
+
+def _truth_masks(c):
+    face_truth = np.load(c["root"] / "truth" / "face.npz")
+    return {k: face_truth[f"mask_{k}"] for k in ("head", "mouth", "eyes")}, face_truth["neutral"]
+
+
+def test_registration_recovers_a_zoom_and_shift_under_other_lighting(synthetic_corpus):
+    """Another session: the face 8% larger, moved by (6, -9) px, rotated 1.5 degrees, darker."""
+    from speechmorph.stabilize.register import Registrar
+
+    masks, neutral = _truth_masks(synthetic_corpus)
+    ref = (np.clip(neutral, 0, 1) * 255).astype(np.uint8) if neutral.dtype != np.uint8 else neutral
+    ref = cv2.cvtColor(ref, cv2.COLOR_RGB2GRAY)
+    h, w = ref.shape
+    sim = cv2.getRotationMatrix2D((w / 2, h / 2), 1.5, 1.08)
+    sim[:, 2] += (6, -9)
+    truth = np.vstack([sim, [0, 0, 1]])
+    moved = cv2.warpAffine(ref, sim, (w, h), borderMode=cv2.BORDER_REPLICATE)
+    moved = np.clip(moved.astype(np.float32) * 0.7 + 20, 0, 255).astype(np.uint8)
+    est, score = Registrar(ref, masks["eyes"], masks["mouth"])(moved)
+    assert score > 0.9
+    assert homography.corner_error(est, truth, (h, w)).max() < 1.5
+
+
+def test_tracker_holds_the_pose_on_an_implausible_frame(synthetic_corpus):
+    from speechmorph.stabilize.track import HeadTracker
+
+    masks, _ = _truth_masks(synthetic_corpus)
+    c = synthetic_corpus
+    frames = [cv2.cvtColor(f, cv2.COLOR_RGB2GRAY) for f in read_frames(c["frames"][1])[:3]]
+    region = stage.rigid_region(masks)
+    tracker = HeadTracker(FlowEstimator("dis"), frames[0], region, stage.head_box(masks["head"]), 1, 10.0)
+    assert tracker(frames[0]).how == "tracked"
+    good = tracker(frames[1])
+    assert good.how == "tracked" and good.inlier_share > 0.5
+    noise = np.random.default_rng(0).integers(0, 256, frames[0].shape, dtype=np.uint8)
+    held = tracker(noise)
+    assert held.how == "held" and np.array_equal(held.h, good.h)
+    assert tracker(frames[2]).how == "tracked"

@@ -67,8 +67,19 @@ def test_synthetic_corpus_end_to_end(repo):
     assert masks["iou_with_truth"]["head"] > 0.85
     stab = json.loads((out / "metrics" / "stabilize.json").read_text())
     assert stab["stabilized"] == 3
-    assert stab["residual_motion_px"]["after_median"] < stab["residual_motion_px"]["before_median"]
-    for fig in ("figure_5-1_masks.png", "stabilization.png", "align_boundary_errors.png"):
+    for kind in ("to_reference", "within_utterance"):
+        res = stab["residual_motion_px"][kind]
+        assert res["after"]["median"] < res["before"]["median"]
+    mmm = json.loads((out / "metrics" / "mmm.json").read_text())
+    assert mmm["frames"] == stab["frames"] and mmm["held_out_utterances"] == 1
+    assert mmm["graph"]["bridges"] >= 0 and mmm["analysis"]["beta_sum_error_max"] < 1e-9
+    recon = mmm["reconstruction"]
+    assert recon["mmm"]["psnr_mean_db"] > recon["nearest_prototype"]["psnr_mean_db"]
+    assert mmm["beta_solver_vs_cvxpy"]["max_abs_beta_difference"] < 1e-4
+    assert mmm["flow_error_vs_truth"]["dijkstra"]["mean_px"] < mmm["flow_error_vs_truth"]["zero_flow"]["mean_px"]
+    assert (out / "mmm" / "evaluation" / "reconstruction.md").read_text().startswith("| method |")
+    for fig in ("figure_5-1_masks.png", "stabilization.png", "align_boundary_errors.png", "figure_6-1_prototypes.png",
+                "figure_6-3_reconstructions.png", "figure_6-4_parameters.png"):
         assert (out / "report" / fig).stat().st_size > 10_000
     again = run(repo, "all", "--configfile", "configs/ci.yaml", "--dry-run")
     assert "Nothing to be done" in again.stdout + again.stderr

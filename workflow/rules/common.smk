@@ -9,6 +9,13 @@ from speechmorph.errors import InputError, ParamsError
 from speechmorph.workflow_tools import corpus_ids
 from speechmorph.workflow_tools.code_digest import digest as script_code_digest
 
+import os
+
+# One job, one core: numerical libraries in rule scripts run single-threaded (the jobs run
+# in parallel instead, and the per-core speeds in the metrics mean what they say).
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
 REPO = Path(workflow.basedir)
 #: Where the imported speechmorph package lives (its code is what the rules run).
 PACKAGE_REPO = params_schema.REPO

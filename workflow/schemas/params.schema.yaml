@@ -131,22 +131,34 @@ properties:
       flow_backend: {enum: [dis, ilk], default: dis, description: "dis: OpenCV DIS (fast); ilk: scikit-image iterative Lucas-Kanade (coarse to fine, slower)."}
       crop_margin_px: {type: [integer, "null"], minimum: 0, default: null, description: Pixels cropped on every side after warping; null chooses it from the largest measured corner motion.}
       metric_every: {type: integer, minimum: 1, default: 5, description: Residual head motion is measured on every n-th frame.}
+      refine_iterations: {type: integer, minimum: 1, default: 1, description: "Flow + residual homography passes per frame, each starting from the last pose (the first from the previous frame's)."}
+      max_jump_share: {type: number, exclusiveMinimum: 0, default: 0.05, description: "A fit moving the head box by more than this share of the smaller frame side from the previous frame is implausible: the tracker retries from the identity, then keeps the previous pose."}
+
+  mmm:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: The image region the MMM models, and the utterances held out of it (chapter 6).
+    properties:
+      region: {enum: [mouth, face], default: mouth, description: "mouth: the box around the mouth mask (the thesis: the MMM 'need only be performed on the region around the mouth'); face: around the head mask."}
+      region_grow: {type: number, minimum: 0, default: 0.25, description: The box grows by this share of its size on every side.}
+      holdout_every: {type: integer, minimum: 0, default: 10, description: "Every n-th utterance (sorted ids) is kept out of PCA and prototype selection and used to measure reconstruction; 0 holds none out."}
 
   pca:
     type: object
     additionalProperties: false
     default: {}
-    description: EM-PCA (6.2.1; later stage).
+    description: EM-PCA (6.2.1).
     properties:
       components: {type: integer, minimum: 1, default: 15, description: D, the number of principal components.}
       em_iterations: {type: integer, minimum: 1, default: 10}
-      region: {enum: [mouth, face], default: mouth}
+      validation_frames: {type: integer, minimum: 2, default: 1500, description: EM-PCA is compared with exact PCA (SVD) on this many training frames.}
 
   prototypes:
     type: object
     additionalProperties: false
     default: {}
-    description: k-means prototypes (6.2.2; later stage).
+    description: k-means prototypes (6.2.2).
     properties:
       count: {type: integer, minimum: 2, default: 46, description: N, the number of prototypes.}
 
@@ -154,15 +166,27 @@ properties:
     type: object
     additionalProperties: false
     default: {}
-    description: Corpus graph and Dijkstra flows (6.2.3; later stage).
+    description: Corpus graph and Dijkstra flows (6.2.3).
     properties:
       neighbours: {type: integer, minimum: 1, default: 20, description: k nearest neighbours of the corpus graph.}
+      flow_backend: {enum: [dis, ilk], default: dis, description: "Optical flow between neighbouring region images (see stabilize.flow_backend)."}
+
+  analysis:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: Analysis of every corpus frame (6.4) and its evaluation.
+    properties:
+      shards: {type: integer, minimum: 1, default: 4, description: The corpus frames are analysed in this many parallel jobs.}
+      beta_solver: {enum: [active_set, cvxpy], default: active_set, description: "QP 6.11: active_set (exact, fast) or cvxpy with CLARABEL (the reference)."}
+      evaluate_every: {type: integer, minimum: 1, default: 3, description: Reconstruction is measured on every n-th frame of the held-out utterances.}
+      solver_check_frames: {type: integer, minimum: 0, default: 50, description: Frames on which the default QP solver is compared with cvxpy.}
 
   synthesis:
     type: object
     additionalProperties: false
     default: {}
-    description: MMM synthesis (6.3, chapter 9; later stage).
+    description: MMM synthesis (6.3, chapter 9).
     properties:
       top_k_beta: {type: integer, minimum: 1, default: 10}
 

@@ -12,6 +12,5 @@ cv2.setNumThreads(1)  # one job, one core: the figures in the metrics are per co
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = log_to(sm.log[0])
 masks = dict(np.load(sm.input.masks))
-cfg = sm.params.stabilize
-record = estimate_motion(Path(sm.input.utterance), masks, cfg["flow_backend"], cfg["metric_every"], Path(sm.output.motion))
+record = estimate_motion(Path(sm.input.utterance), masks, sm.params.stabilize, Path(sm.output.motion))
 log.info("%s: %s", sm.wildcards.uid, record.get("reason") or f"{record['frames']} frames in {record['seconds']} s")

@@ -27,7 +27,10 @@ homs = np.load(Path(sm.input.motion[0]).parent / worst / "homographies.npy")
 frame_index = int(np.argmax([np.abs(h - np.eye(3)).sum() for h in homs]))
 raw = next(f for i, f in enumerate(iter_frames(Path(sm.input.utterances[0]).parent / worst / "frames.mkv")) if i == frame_index)
 stable = next(f for i, f in enumerate(iter_frames(Path(sm.input.stable[0]).parent / worst / "frames.mkv")) if i == frame_index)
+res = metrics["residual_motion_px"]
 plot_stabilization(raw, stable, images["mean"], images["std"], sm.output.figure,
-                   f"{sm.params.corpus_name}: {worst} frame {frame_index}; residual head motion "
-                   f"{metrics['residual_motion_px']['before_median']} -> {metrics['residual_motion_px']['after_median']} px")
+                   f"{sm.params.corpus_name}: {worst} frame {frame_index}; median residual head motion "
+                   f"within utterances {res['within_utterance']['before']['median']} -> "
+                   f"{res['within_utterance']['after']['median']} px, to the reference "
+                   f"{res['to_reference']['before']['median']} -> {res['to_reference']['after']['median']} px")
 log.info("stabilisation: %s", metrics)

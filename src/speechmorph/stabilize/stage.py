@@ -4,17 +4,25 @@ Rigid region: the head mask less the (grown) mouth and eye masks; flow
 correspondences are taken there only, and residual motion is measured there.
 
 Per utterance, ``motion/<id>/`` holds ``homographies.npy`` (T, 3, 3) float64
-(reference -> frame) and ``record.json`` (``residual_before_px``: median flow
-magnitude over the rigid region, reference against the raw frame, on every n-th
-frame; ``seconds``); ``utterances/<id>/`` holds ``frames.mkv`` (stabilised,
-cropped, reference eyes pasted), ``homographies.npy`` and ``record.json``
-(``residual_after_px``, ``seconds``).
+(reference -> frame), ``own_reference.npy`` (the utterance's first frame warped onto
+the reference, grey uint8: what its frames are tracked against) and ``record.json``;
+``utterances/<id>/`` holds ``frames.mkv`` (stabilised, cropped, reference eyes
+pasted), ``homographies.npy`` and ``record.json``.
+
+Residual motion (median flow magnitude over the rigid region, px, on every n-th
+frame) is measured two ways: against the corpus reference (``residual_before_px``
+for the raw frame, ``residual_after_px`` for the stabilised one; across recording
+sessions this includes what flow makes of changed hair and lighting), and within the
+utterance (``within_before_px``: raw frame against the raw first frame;
+``within_after_px``: stabilised frame against the utterance's own reference), which
+measures the jitter that stabilisation must remove.
 """
 
 from __future__ import annotations
 
 import json
 import logging
+import itertools
 import math
 import time
 from pathlib import Path
@@ -25,7 +33,9 @@ import numpy as np
 from .. import media
 from ..atomic import atomic_dir, write_json
 from . import homography, warp
-from .flow import FlowEstimator, match_brightness, to_grey
+from .flow import FlowEstimator, to_grey
+from .register import Registrar
+from .track import HeadTracker, Window, median_motion, window_flow
 
 log = logging.getLogger(__name__)
 GROW_PX = 3
@@ -46,10 +56,6 @@ def head_box(head: np.ndarray) -> np.ndarray:
     return np.array([[xs.min(), ys.min()], [xs.max(), ys.min()], [xs.min(), ys.max()], [xs.max(), ys.max()]], float)
 
 
-def _residual(flow: np.ndarray, region: np.ndarray) -> float:
-    return float(np.median(np.hypot(flow[0][region], flow[1][region])))
-
-
 def _skipped(out_dir, ingest_record: dict) -> dict:
     record = {"id": ingest_record["id"], "status": "skipped",
               "reason": f"skipped at ingest: {ingest_record.get('reason')}"}
@@ -58,31 +64,59 @@ def _skipped(out_dir, ingest_record: dict) -> dict:
     return record
 
 
-def estimate_motion(ingest_dir: Path, masks: dict, backend: str, every: int, out_dir: Path) -> dict:
-    """Fit a homography per frame of one utterance to the reference; write ``out_dir``."""
+def _rounded(values) -> list[float]:
+    return [round(float(v), 4) for v in values]
+
+
+def estimate_motion(ingest_dir: Path, masks: dict, cfg: dict, out_dir: Path) -> dict:
+    """Head pose (a homography per frame, reference -> frame) of one utterance; write ``out_dir``.
+
+    The first frame is registered to the reference by its face core (:mod:`.register`; a
+    similarity, robust across recording sessions), refined by flow against the reference when that fit is
+    plausible (same session); the utterance's own first frame, warped onto the reference, is
+    then the image the other frames are tracked against (:mod:`.track`). ``cfg`` is the
+    ``stabilize`` params block.
+    """
     rec = json.loads((Path(ingest_dir) / "record.json").read_text())
     if rec["status"] != "ok":
         return _skipped(out_dir, rec)
     ref = to_grey(masks["reference"])
     region = rigid_region(masks)
-    est = FlowEstimator(backend)
-    homs, before = [], []
-    t0 = time.perf_counter()
-    for i, frame in enumerate(media.iter_frames(Path(ingest_dir) / "frames.mkv")):
-        flow = est(ref, match_brightness(to_grey(frame), ref, region))
-        h, _ = homography.fit(*homography.correspondences(flow, region))
-        homs.append(h)
-        if i % every == 0:
-            before.append(_residual(flow, region))
-    seconds = time.perf_counter() - t0
-    homs = np.stack(homs)
+    window = Window.around(region)
+    est = FlowEstimator(cfg["flow_backend"])
     box = head_box(masks["head"])
+    jump = cfg["max_jump_share"] * min(ref.shape)
+    iterations = cfg["refine_iterations"]
+    greys = (to_grey(f) for f in media.iter_frames(Path(ingest_dir) / "frames.mkv"))
+    t0 = time.perf_counter()
+    first = next(greys)
+    similarity, score = Registrar(ref, masks["eyes"], masks["mouth"])(first)
+    start = HeadTracker(est, ref, region, box, iterations, jump, start=similarity)(first)
+    own_ref = warp.to_reference(first, start.h)
+    tracker = HeadTracker(est, own_ref, region, box, iterations, jump, start=start.h)
+    first_region = cv2.warpPerspective(region.astype(np.uint8), start.h, region.shape[::-1]).astype(bool)
+    first_window = Window.around(first_region)
+    poses, before, within = [], [], []
+    for i, grey in enumerate(itertools.chain([first], greys)):
+        poses.append(tracker(grey))
+        if i % cfg["metric_every"] == 0:
+            before.append(median_motion(window_flow(est, ref, grey, region, window), region, window))
+            within.append(median_motion(window_flow(est, first, grey, first_region, first_window),
+                                        first_region, first_window))
+    seconds = time.perf_counter() - t0
+    homs = np.stack([p.h for p in poses])
     shifts = [float(np.linalg.norm(homography.apply(h, box) - box, axis=1).max()) for h in homs]
+    how = [p.how for p in poses]
     record = {"id": rec["id"], "status": "ok", "frames": len(homs), "seconds": round(seconds, 3),
-              "residual_before_px": [round(v, 4) for v in before],
-              "max_head_shift_px": round(max(shifts), 3)}
+              "registration": {"correlation": round(score, 4),
+                               "how": "flow" if start.how == "tracked" else "face core"},
+              "residual_before_px": _rounded(before), "within_before_px": _rounded(within),
+              "max_head_shift_px": round(max(shifts), 3),
+              "min_inlier_share": round(min(p.inlier_share for p in poses), 4),
+              "restarted_frames": how.count("restarted"), "held_frames": how.count("held")}
     with atomic_dir(out_dir) as tmp:
         np.save(tmp / "homographies.npy", homs)
+        np.save(tmp / "own_reference.npy", own_ref)
         write_json(tmp / "record.json", record)
     return record
 
@@ -107,27 +141,32 @@ def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, margin:
     if rec["status"] != "ok":
         return _skipped(out_dir, rec)
     homs = np.load(Path(motion_dir) / "homographies.npy")
+    own_ref = np.load(Path(motion_dir) / "own_reference.npy")
     reference = masks["reference"]
     eyes = masks["eyes_soft"]
     region = rigid_region(masks)
+    window = Window.around(region)
     ref_grey = to_grey(reference)
     est = FlowEstimator(backend)
-    after = []
+    after, within = [], []
     t0 = time.perf_counter()
 
     def frames():
         for i, frame in enumerate(media.iter_frames(Path(ingest_dir) / "frames.mkv")):
-            stable = warp.paste(warp.to_reference(frame, homs[i]), reference, eyes)
+            warped = warp.to_reference(frame, homs[i])
             if i % every == 0:
-                after.append(_residual(est(ref_grey, match_brightness(to_grey(stable), ref_grey, region)), region))
-            yield warp.crop(stable, margin)
+                grey = to_grey(warped)
+                after.append(median_motion(window_flow(est, ref_grey, grey, region, window), region, window))
+                within.append(median_motion(window_flow(est, own_ref, grey, region, window), region, window))
+            yield warp.crop(warp.paste(warped, reference, eyes), margin)
 
     h, w = reference.shape[:2]
     with atomic_dir(out_dir) as tmp:
         media.write_video(tmp / "frames.mkv", frames(), rec["fps"], (h - 2 * margin, w - 2 * margin))
         np.save(tmp / "homographies.npy", homs)
         record = {"id": rec["id"], "status": "ok", "frames": len(homs), "margin_px": margin,
-                  "seconds": round(time.perf_counter() - t0, 3), "residual_after_px": [round(v, 4) for v in after]}
+                  "seconds": round(time.perf_counter() - t0, 3), "residual_after_px": _rounded(after),
+                  "within_after_px": _rounded(within)}
         write_json(tmp / "record.json", record)
     return record
 
@@ -172,27 +211,35 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], crop: dict, ever
     motion = [json.loads((Path(d) / "record.json").read_text()) for d in motion_dirs]
     stable = [json.loads((Path(d) / "record.json").read_text()) for d in stable_dirs]
     ok = [(m, s, Path(d)) for m, s, d in zip(motion, stable, stable_dirs) if s["status"] == "ok"]
-    before = np.concatenate([m["residual_before_px"] for m, _, _ in ok])
-    after = np.concatenate([s["residual_after_px"] for _, s, _ in ok])
+    def stats(values: list) -> dict:
+        v = np.concatenate(values)
+        return {"median": round(float(np.median(v)), 4), "p90": round(float(np.percentile(v, 90)), 4)}
+
     frames = sum(s["frames"] for _, s, _ in ok)
     motion_s = sum(m["seconds"] for m, _, _ in ok)
     warp_s = sum(s["seconds"] for _, s, _ in ok)
     metrics = {
         "utterances": len(stable), "stabilized": len(ok), "skipped": len(stable) - len(ok), "frames": frames,
         "crop": crop,
-        "residual_motion_px": {"measured_frames": int(before.size), "every_nth_frame": every,
-                               "before_median": round(float(np.median(before)), 4),
-                               "after_median": round(float(np.median(after)), 4),
-                               "before_p90": round(float(np.percentile(before, 90)), 4),
-                               "after_p90": round(float(np.percentile(after, 90)), 4)},
+        "residual_motion_px": {
+            "measured_frames": int(sum(len(s["residual_after_px"]) for _, s, _ in ok)), "every_nth_frame": every,
+            "to_reference": {"before": stats([m["residual_before_px"] for m, _, _ in ok]),
+                             "after": stats([s["residual_after_px"] for _, s, _ in ok])},
+            "within_utterance": {"before": stats([m["within_before_px"] for m, _, _ in ok]),
+                                 "after": stats([s["within_after_px"] for _, s, _ in ok])}},
+        "registration": {"refined_by_flow": sum(m["registration"]["how"] == "flow" for m, _, _ in ok),
+                         "face_core_only": sum(m["registration"]["how"] != "flow" for m, _, _ in ok),
+                         "correlation_min": min(m["registration"]["correlation"] for m, _, _ in ok)},
+        "tracking": {"restarted_frames": sum(m["restarted_frames"] for m, _, _ in ok),
+                     "held_frames": sum(m["held_frames"] for m, _, _ in ok)},
         "frames_per_second_one_core": {"motion": round(frames / motion_s, 2), "warp": round(frames / warp_s, 2),
                                        "total": round(frames / (motion_s + warp_s), 2)},
     }
-    stats = MeanStd()
+    acc = MeanStd()
     for _, _, d in ok:
         for i, frame in enumerate(media.iter_frames(d / "frames.mkv")):
             if i % every == 0:
-                stats.add(frame)
-    mean, std = stats.result()
+                acc.add(frame)
+    mean, std = acc.result()
     worst_m, _, worst_d = max(ok, key=lambda t: t[0]["max_head_shift_px"])
     return metrics, {"worst_id": worst_d.name, "mean": mean, "std": std}

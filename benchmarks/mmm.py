@@ -1,0 +1,84 @@
+"""Benchmark of MMM synthesis and analysis on one core; prints the figures.
+
+    .venv/bin/python benchmarks/mmm.py [--results results/grid_s1] [--frames 300] [--top-k 10]
+
+Needs the MMM stages' outputs (``snakemake mmm``) under ``--results``. Reports, on one
+core (numba, BLAS and OpenCV single-threaded):
+
+- synthesis (6.7) with the top-K β, frames per second, from the analysed (α, β) of
+  corpus frames;
+- analysis (6.9 + the QP 6.11) frames per second, from frames and their correspondences;
+- the baseline measured in the same run: a bilinear backward warp of one region image
+  with OpenCV (``cv2.remap``), and the ratios against it;
+- the wall time and peak memory of the flows stage, from Snakemake's benchmark file.
+"""
+
+from __future__ import annotations
+
+import os
+
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import argparse  # noqa: E402
+import csv  # noqa: E402
+import json  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import cv2  # noqa: E402
+import numpy as np  # noqa: E402
+
+from speechmorph.mmm.stage import load_model  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def _rate(fn, items) -> float:
+    t0 = time.perf_counter()
+    for item in items:
+        fn(item)
+    return len(items) / (time.perf_counter() - t0)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--results", type=Path, default=REPO / "results" / "grid_s1")
+    ap.add_argument("--frames", type=int, default=300)
+    ap.add_argument("--top-k", type=int, default=10)
+    args = ap.parse_args()
+    cv2.setNumThreads(1)
+    mmm_dir = args.results / "mmm"
+    model = load_model(mmm_dir / "flows")
+    frames = np.load(mmm_dir / "region" / "frames.npy", mmap_mode="r")
+    corr = np.load(mmm_dir / "flows" / "correspondences.npy", mmap_mode="r")
+    alpha = np.load(mmm_dir / "analysis" / "alpha.npy")
+    beta = np.load(mmm_dir / "analysis" / "beta.npy")
+    rows = np.linspace(0, len(frames) - 1, min(args.frames, len(frames))).round().astype(int)
+    images = [np.asarray(frames[r], np.float32) / 255 for r in rows]
+    flows = [np.asarray(corr[r]) for r in rows]
+    h, w = images[0].shape[:2]
+    print(f"MMM of {args.results.name}: {model.count} prototypes, region {w}x{h}, {len(rows)} frames")
+
+    model.synthesize(alpha[rows[0]], beta[rows[0]], args.top_k)          # compile the kernels first
+    model.analyze(images[0], flows[0])
+    mx, my = np.meshgrid(np.arange(w, dtype=np.float32), np.arange(h, dtype=np.float32))
+    base = _rate(lambda k: cv2.remap(images[k], mx + flows[k][0], my + flows[k][1], cv2.INTER_LINEAR),
+                 range(len(rows)))
+    synth = _rate(lambda k: model.synthesize(alpha[rows[k]], beta[rows[k]], args.top_k), range(len(rows)))
+    analysis = _rate(lambda k: model.analyze(images[k], flows[k]), range(len(rows)))
+    print(f"baseline, one cv2.remap of a region image: {base:.0f} frames/s")
+    print(f"synthesis, top-{args.top_k} beta: {synth:.1f} frames/s on one core ({base / synth:.1f}x the baseline time)")
+    print(f"analysis (alpha, {model.count} warps, beta QP): {analysis:.1f} frames/s on one core "
+          f"({base / analysis:.1f}x the baseline time)")
+    bench = args.results / "benchmarks" / "mmm" / "compute_flows.tsv"
+    if bench.exists():
+        with open(bench) as fh:
+            row = next(csv.DictReader(fh, delimiter="\t"))
+        graph = json.loads((mmm_dir / "flows" / "graph.json").read_text())
+        print(f"flows stage: {graph['frames']} frames, wall {float(row['s']):.1f} s, peak RSS {float(row['max_rss']):.0f} MB "
+              f"(graph {graph['seconds']['graph']} s, {graph['flows_per_second']} flows/s)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,1 @@
+"""Multidimensional morphable model (thesis ch. 6, appendices A-C)."""

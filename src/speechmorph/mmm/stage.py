@@ -1,0 +1,227 @@
+"""The MMM stages: region frames, EM-PCA, prototypes, Dijkstra flows, analysis.
+
+Outputs (folders under ``results/<corpus>/mmm/``):
+
+- ``region/``: see :mod:`.region`; plus ``masks.npz`` (the reference-frame masks cut
+  to the region, ``mouth``, ``mouth_soft``, ...).
+- ``pca/``: ``pca.npz`` (``mean`` (d,), ``components`` (D, d), ``variances`` (D,);
+  d = height x width x 3 values in [0, 1]), ``coefficients.npy`` (S, D) float32 of every
+  frame, ``validation.json`` (principal angles, degrees, between EM-PCA and exact PCA
+  fitted to the same subset of frames).
+- ``prototypes/``: ``prototypes.npz`` (``rows`` (N,) into the region frames, I_1 first;
+  ``centres`` (N, D) whitened k-means centres), ``prototypes.json`` (their utterance and
+  frame, and the rule that chose I_1).
+- ``flows/``: ``correspondences.npy`` (S, 2, H, W) float32, C^novel of every frame from
+  I_1 by concatenation along the shortest-path tree; ``model.npz`` (``images`` (N, H, W, 3)
+  float32 and ``flows`` (N, 2, H, W) float32 of the MMM, ``direct_flows`` (N, 2, H, W)
+  straight from I_1); ``tree.npz`` (``parent``, ``distance``, ``depth``, ``order``);
+  ``graph.json`` (bridges, path lengths, timing).
+- ``analysis/``: ``alpha.npy``, ``beta.npy`` (S, N) float64 of every frame; ``analysis.json``.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ..atomic import atomic_dir, write_json
+from ..stabilize.flow import FlowEstimator
+from ..workflow_tools.logs import Progress
+from . import empca, flows, graph, prototypes, region
+from .model import MMM
+
+log = logging.getLogger(__name__)
+#: Frames per EM-PCA chunk.
+CHUNK_FRAMES = 256
+
+
+def extract_region(stable_dirs: list[Path], masks: dict, margin: int, cfg: dict, holdout: set[str],
+                   out_dir: Path) -> dict:
+    """Cut every stabilised frame to the MMM region (``cfg`` = the ``mmm`` params block)."""
+    mask = masks["mouth"] if cfg["region"] == "mouth" else masks["head"]
+    box = region.box_of(mask, cfg["region_grow"], margin)
+    with atomic_dir(out_dir) as tmp:
+        total = region.extract(stable_dirs, box, holdout, tmp)
+        np.savez_compressed(tmp / "masks.npz", **{k: region.cut_reference(v, box) for k, v in masks.items()
+                                                  if k != "reference"})
+    log.info("region %dx%d at (%d, %d): %d frames", box["width"], box["height"], box["x"], box["y"], total)
+    return box
+
+
+def _frames(region_dir: Path) -> np.ndarray:
+    return np.load(Path(region_dir) / "frames.npy", mmap_mode="r")
+
+
+def _training_chunks(frames: np.ndarray, keep: np.ndarray) -> empca.Chunks:
+    def gen():
+        for start in range(0, len(frames), CHUNK_FRAMES):
+            sel = keep[start:start + CHUNK_FRAMES]
+            if sel.any():
+                block = np.asarray(frames[start:start + CHUNK_FRAMES])[sel]
+                yield block.reshape(len(block), -1).astype(np.float32) / 255
+    return gen
+
+
+def fit_pca(region_dir: Path, cfg: dict, seed: int, out_dir: Path) -> dict:
+    """EM-PCA on the training frames, every frame projected, and the validation on a subset."""
+    frames = _frames(region_dir)
+    index = region.read_index(Path(region_dir) / "index.tsv")
+    train = ~index["holdout"]
+    t0 = time.perf_counter()
+    model = empca.fit(_training_chunks(frames, train), cfg["components"], cfg["em_iterations"], seed)
+    fit_s = time.perf_counter() - t0
+    coeffs = np.concatenate([model.project(y) for y in empca.chunks_of(frames, CHUNK_FRAMES)()]).astype(np.float32)
+    rng = np.random.default_rng(seed)
+    pool = np.flatnonzero(train)
+    subset = np.sort(rng.choice(pool, min(cfg["validation_frames"], len(pool)), replace=False))
+    sub = np.asarray(frames[subset]).reshape(len(subset), -1)
+    k = min(cfg["components"], len(subset) - 1)
+    em_sub = empca.fit(empca.chunks_of(sub, CHUNK_FRAMES), k, cfg["em_iterations"], seed)
+    exact = empca.exact(sub.astype(np.float32) / 255, k)
+    angles = empca.principal_angles_deg(em_sub.components, exact.components)
+    validation = {"frames": int(len(subset)), "components": k, "iterations": cfg["em_iterations"],
+                  "principal_angles_deg": [round(float(a), 4) for a in angles],
+                  "max_angle_deg": round(float(angles.max()), 4),
+                  "variance_ratio_em_over_exact": [round(float(a / b), 5) for a, b in
+                                                   zip(em_sub.variances, exact.variances)],
+                  "explained_variance_share": round(float(model.variances.sum() / _total_variance(frames, train,
+                                                                                                 model.mean)), 4),
+                  "fit_seconds": round(fit_s, 2), "training_frames": int(train.sum())}
+    with atomic_dir(out_dir) as tmp:
+        np.savez(tmp / "pca.npz", mean=model.mean, components=model.components, variances=model.variances)
+        np.save(tmp / "coefficients.npy", coeffs)
+        write_json(tmp / "validation.json", validation)
+    return validation
+
+
+def _total_variance(frames: np.ndarray, keep: np.ndarray, mean: np.ndarray) -> float:
+    total, n = 0.0, 0
+    for y in _training_chunks(frames, keep)():
+        total += float(((y - mean) ** 2).sum())
+        n += len(y)
+    return total / n
+
+
+def reference_row(index: dict, reference: dict) -> int:
+    """Row of the stabilisation reference frame (utterance id and frame of ``reference.json``)."""
+    hit = np.flatnonzero((index["utterance"] == reference["id"]) & (index["frame"] == reference["frame"]))
+    if not hit.size:
+        raise ValueError(f"reference frame {reference['id']}:{reference['frame']} is not in the region frames")
+    return int(hit[0])
+
+
+def choose_prototypes(region_dir: Path, pca_dir: Path, reference: dict, count: int, seed: int,
+                      out_dir: Path) -> dict:
+    """k-means prototypes among the training frames; I_1 nearest to the stabilisation reference."""
+    index = region.read_index(Path(region_dir) / "index.tsv")
+    pca = np.load(Path(pca_dir) / "pca.npz")
+    z = prototypes.whiten(np.load(Path(pca_dir) / "coefficients.npy"), pca["variances"])
+    ref_row = reference_row(index, reference)
+    chosen = prototypes.choose(z, ~index["holdout"], count, ref_row, seed)
+    rows = chosen["rows"]
+    info = {"count": int(count), "reference_rule": "the prototype nearest (Mahalanobis) to the stabilisation "
+                                                   "reference frame (neutral, closed mouth)",
+            "stabilisation_reference": {"id": reference["id"], "frame": reference["frame"]},
+            "prototypes": [{"row": int(r), "utterance": str(index["utterance"][r]), "frame": int(index["frame"][r]),
+                            "cluster_size": int((chosen["labels"] == i).sum())} for i, r in enumerate(rows)]}
+    with atomic_dir(out_dir) as tmp:
+        np.savez(tmp / "prototypes.npz", rows=rows, centres=chosen["centres"])
+        write_json(tmp / "prototypes.json", info)
+    return info
+
+
+def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, cfg: dict, out_dir: Path) -> dict:
+    """Corpus graph, Dijkstra tree from I_1, concatenated correspondences of every frame."""
+    frames = _frames(region_dir)
+    pca = np.load(Path(pca_dir) / "pca.npz")
+    z = prototypes.whiten(np.load(Path(pca_dir) / "coefficients.npy"), pca["variances"])
+    rows = np.load(Path(prototypes_dir) / "prototypes.npz")["rows"]
+    t0 = time.perf_counter()
+    tree = graph.shortest_path_tree(z, cfg["neighbours"], int(rows[0]))
+    graph_s = time.perf_counter() - t0
+    est = FlowEstimator(cfg["flow_backend"])
+    with atomic_dir(out_dir) as tmp:
+        out = np.lib.format.open_memmap(tmp / "correspondences.npy", mode="w+", dtype=np.float32,
+                                        shape=(len(frames), 2) + frames.shape[1:3])
+        t1 = time.perf_counter()
+        flows.correspondences(frames, tree, est, out, Progress(log, "concatenated flows", len(frames)))
+        flow_s = time.perf_counter() - t1
+        images = np.asarray(frames[rows], np.float32) / 255
+        model_flows = np.asarray(out[rows])
+        direct = flows.direct(frames, int(rows[0]), rows, est)
+        out.flush()
+        del out
+        np.savez(tmp / "model.npz", images=images, flows=model_flows, direct_flows=direct, rows=rows)
+        np.savez(tmp / "tree.npz", parent=tree.parent, distance=tree.distance, depth=tree.depth, order=tree.order)
+        info = {"frames": int(len(frames)), "neighbours": cfg["neighbours"], "bridges": tree.bridges,
+                "flow_backend": cfg["flow_backend"],
+                "path_hops": {"median": float(np.median(tree.depth)), "max": int(tree.depth.max()),
+                              "prototypes_median": float(np.median(tree.depth[rows])),
+                              "prototypes_max": int(tree.depth[rows].max())},
+                "seconds": {"graph": round(graph_s, 2), "flows": round(flow_s, 2)},
+                "flows_per_second": round(len(frames) / max(flow_s, 1e-9), 1)}
+        write_json(tmp / "graph.json", info)
+    return info
+
+
+def load_model(flows_dir: Path, direct: bool = False) -> MMM:
+    """The MMM of the flows stage (with the direct prototype flows when ``direct``)."""
+    m = np.load(Path(flows_dir) / "model.npz")
+    return MMM(m["images"], m["direct_flows"] if direct else m["flows"])
+
+
+def shard_rows(total: int, shards: int, shard: int) -> np.ndarray:
+    """Rows of analysis shard ``shard`` (0-based) of ``shards``: contiguous, near-equal blocks."""
+    bounds = np.linspace(0, total, shards + 1).round().astype(int)
+    return np.arange(bounds[shard], bounds[shard + 1])
+
+
+def analyze_shard(region_dir: Path, flows_dir: Path, shard: int, shards: int, solver: str, out: Path) -> dict:
+    """α, β of one block of frames; ``out`` is an .npz (``rows``, ``alpha``, ``beta``, ``seconds``)."""
+    from ..atomic import atomic_file
+
+    frames = _frames(region_dir)
+    corr = np.load(Path(flows_dir) / "correspondences.npy", mmap_mode="r")
+    model = load_model(flows_dir)
+    rows = shard_rows(len(frames), shards, shard)
+    alpha = np.zeros((len(rows), model.count))
+    beta = np.zeros((len(rows), model.count))
+    progress = Progress(log, f"analysis shard {shard + 1}/{shards}", len(rows))
+    t0 = time.perf_counter()
+    for n, r in enumerate(rows):
+        alpha[n], beta[n] = model.analyze(np.asarray(frames[r], np.float32) / 255, np.asarray(corr[r]), solver)
+        progress.step()
+    seconds = time.perf_counter() - t0
+    with atomic_file(out) as tmp:
+        np.savez(tmp, rows=rows, alpha=alpha, beta=beta, seconds=seconds)
+    return {"frames": int(len(rows)), "seconds": round(seconds, 2)}
+
+
+def merge_analysis(shard_files: list[Path], total: int, out_dir: Path) -> dict:
+    """Concatenate the shards into ``alpha.npy``, ``beta.npy`` (S, N) and ``analysis.json``."""
+    parts = [np.load(p) for p in shard_files]
+    rows = np.concatenate([p["rows"] for p in parts])
+    if not np.array_equal(np.sort(rows), np.arange(total)):
+        raise ValueError(f"analysis shards cover {len(np.unique(rows))} of {total} frames")
+    alpha = np.concatenate([p["alpha"] for p in parts])[np.argsort(rows)]
+    beta = np.concatenate([p["beta"] for p in parts])[np.argsort(rows)]
+    seconds = float(sum(p["seconds"] for p in parts))
+    nonzero = (beta > 1e-6).sum(1)
+    info = {"frames": int(total), "prototypes": int(beta.shape[1]),
+            "frames_per_second_one_core": round(total / max(seconds, 1e-9), 1),
+            "beta_nonzero_per_frame": {"mean": round(float(nonzero.mean()), 2), "median": float(np.median(nonzero)),
+                                       "max": int(nonzero.max())},
+            "beta_sum_error_max": float(np.abs(beta.sum(1) - 1).max())}
+    with atomic_dir(out_dir) as tmp:
+        np.save(tmp / "alpha.npy", alpha)
+        np.save(tmp / "beta.npy", beta)
+        write_json(tmp / "analysis.json", info)
+    return info
+
+
+def read_json(path: Path) -> dict:
+    return json.loads(Path(path).read_text())

@@ -1,0 +1,28 @@
+"""Correspondences concatenated along the shortest-path tree recover a large known motion."""
+
+import cv2
+import numpy as np
+
+from speechmorph.mmm import flows, graph
+from speechmorph.stabilize.flow import FlowEstimator
+
+
+def _texture(h=64, w=80, seed=0):
+    rng = np.random.default_rng(seed)
+    return cv2.GaussianBlur(rng.uniform(0, 255, (h, w + 40)), (0, 0), 2.0)
+
+
+def test_chain_of_small_steps_concatenates_to_the_whole_shift():
+    base = _texture()
+    frames = np.stack([np.repeat(base[:, 20 - k: 100 - k, None], 3, 2) for k in range(0, 13, 2)]).astype(np.uint8)
+    # frame k shows the texture moved k px to the right: I_1 pixel p is at p + (k, 0) in frame k
+    pts = np.arange(len(frames), dtype=float)[:, None]
+    tree = graph.shortest_path_tree(pts, k=1, root=0)
+    assert list(tree.parent[1:]) == list(range(len(frames) - 1))
+    out = np.zeros((len(frames), 2, 64, 80), np.float32)
+    flows.correspondences(frames, tree, FlowEstimator("dis"), out)
+    inner = np.s_[16:-16, 24:-24]
+    for k in range(len(frames)):
+        assert abs(np.median(out[k, 0][inner]) - 2 * k) < 0.2 and abs(np.median(out[k, 1][inner])) < 0.2
+    direct = flows.direct(frames, 0, np.array([0, len(frames) - 1]), FlowEstimator("dis"))
+    assert np.abs(direct[0]).max() == 0

@@ -1,0 +1,52 @@
+"""MMM stage helpers: the region box, held-out utterances, analysis shards, the synthetic truth flow."""
+
+import numpy as np
+import pytest
+
+from speechmorph.mmm import evaluation, region, stage
+
+
+def test_region_box_grows_around_the_mask_in_cropped_coordinates():
+    mask = np.zeros((100, 120), bool)
+    mask[60:70, 40:60] = True                               # 20 wide, 10 high
+    box = region.box_of(mask, 0.5, margin=5)
+    assert box == {"x": 25, "y": 50, "width": 40, "height": 20, "margin_px": 5}
+    ref = np.arange(100 * 120).reshape(100, 120)
+    assert np.array_equal(region.cut_reference(ref, box), ref[55:75, 30:70])
+    with pytest.raises(ValueError, match="empty"):
+        region.box_of(np.zeros((10, 10), bool), 0.2, 0)
+
+
+def test_holdout_takes_every_nth_sorted_utterance():
+    assert region.holdout_ids(["c", "a", "b", "e", "d", "f"], 3) == {"c", "f"}
+    assert region.holdout_ids(["a", "b"], 0) == set()
+
+
+def test_shards_cover_every_frame_once_and_a_gap_is_an_error(tmp_path):
+    parts = [stage.shard_rows(10, 3, k) for k in range(3)]
+    assert np.array_equal(np.concatenate(parts), np.arange(10))
+    files = []
+    for k, rows in enumerate(parts):
+        f = tmp_path / f"{k}.npz"
+        np.savez(f, rows=rows, alpha=np.zeros((len(rows), 2)), beta=np.tile([0.25, 0.75], (len(rows), 1)), seconds=1.0)
+        files.append(f)
+    info = stage.merge_analysis(files, 10, tmp_path / "analysis")
+    assert info["beta_nonzero_per_frame"]["median"] == 2 and np.load(tmp_path / "analysis" / "beta.npy").shape == (10, 2)
+    with pytest.raises(ValueError, match="cover 7 of 10 frames"):
+        stage.merge_analysis(files[:2], 10, tmp_path / "other")
+
+
+def test_true_correspondence_composes_the_fields_and_the_pose():
+    h, w = 40, 50
+    d0 = np.zeros((2, h, w), np.float32)
+    d0[0] = 1.0                                             # I_1: the face moved 1 px right
+    d1 = np.zeros((2, h, w), np.float32)
+    d1[1] = -2.0                                            # the frame: the face moved 2 px up
+    pose = np.array([[1, 0, 3.0], [0, 1, -1.0], [0, 0, 1]])  # a pure shift: it cancels out
+    box = {"x": 10, "y": 10, "width": 20, "height": 16, "margin_px": 2}
+    flow = evaluation.true_correspondence(d0, d1, pose, box)
+    assert flow.shape == (2, 16, 20)
+    assert np.allclose(flow[0], -1.0, atol=1e-4) and np.allclose(flow[1], -2.0, atol=1e-4)
+    mask = np.ones((16, 20), bool)
+    assert evaluation.endpoint_error(flow, flow + np.array([3.0, 4.0], np.float32)[:, None, None], mask) == \
+        pytest.approx(5.0)

@@ -1,0 +1,196 @@
+# MMM stages (thesis chapter 6, appendices A-C): the modelled region of every stabilised
+# frame, EM-PCA, k-means prototypes, the corpus graph with Dijkstra-concatenated flows,
+# analysis (alpha, beta) of every frame, evaluation and the figures 6-1, 6-3, 6-4.
+
+MMM_CODE = [*SHARED_CODE, "src/speechmorph/mmm", "src/speechmorph/stabilize/flow.py",
+            "src/speechmorph/report/mmm_figures.py"]
+MMM_DIR = f"{RESULTS}/mmm"
+SHARDS = list(range(config["analysis"]["shards"]))
+
+
+rule extract_region:
+    input:
+        stable=expand(rules.stabilize_utterance.output.stable, uid=UTTERANCES),
+        masks=rules.derive_masks.output.masks,
+        crop=rules.choose_crop.output.crop,
+    output:
+        region=directory(f"{MMM_DIR}/region"),
+    params:
+        mmm=config["mmm"],
+        ids=UTTERANCES,
+        code=code_digest("extract_region.py"),
+    log:
+        f"{RESULTS}/logs/mmm/extract_region.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/mmm/extract_region.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/extract_region.py"
+
+
+rule fit_pca:
+    input:
+        region=rules.extract_region.output.region,
+    output:
+        pca=directory(f"{MMM_DIR}/pca"),
+    params:
+        pca=config["pca"],
+        seed=config["seed"],
+        code=code_digest("fit_pca.py"),
+    log:
+        f"{RESULTS}/logs/mmm/fit_pca.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/mmm/fit_pca.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/fit_pca.py"
+
+
+rule choose_prototypes:
+    input:
+        region=rules.extract_region.output.region,
+        pca=rules.fit_pca.output.pca,
+        reference=rules.choose_reference.output.reference,
+    output:
+        prototypes=directory(f"{MMM_DIR}/prototypes"),
+    params:
+        prototype_count=config["prototypes"]["count"],
+        seed=config["seed"],
+        code=code_digest("choose_prototypes.py"),
+    log:
+        f"{RESULTS}/logs/mmm/choose_prototypes.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/mmm/choose_prototypes.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/choose_prototypes.py"
+
+
+rule compute_flows:
+    input:
+        region=rules.extract_region.output.region,
+        pca=rules.fit_pca.output.pca,
+        prototypes=rules.choose_prototypes.output.prototypes,
+    output:
+        flows=directory(f"{MMM_DIR}/flows"),
+    params:
+        flows=config["flows"],
+        code=code_digest("compute_flows.py"),
+    log:
+        f"{RESULTS}/logs/mmm/compute_flows.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/mmm/compute_flows.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/compute_flows.py"
+
+
+rule analyze_shard:
+    input:
+        region=rules.extract_region.output.region,
+        flows=rules.compute_flows.output.flows,
+    output:
+        shard=f"{MMM_DIR}/analysis_shards/{{shard}}.npz",
+    params:
+        shards=config["analysis"]["shards"],
+        solver=config["analysis"]["beta_solver"],
+        code=code_digest("analyze_shard.py"),
+    wildcard_constraints:
+        shard=r"\d+",
+    log:
+        f"{RESULTS}/logs/mmm/analyze_shard_{{shard}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/mmm/analyze_shard_{{shard}}.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/analyze_shard.py"
+
+
+rule merge_analysis:
+    input:
+        shards=expand(rules.analyze_shard.output.shard, shard=SHARDS),
+        region=rules.extract_region.output.region,
+    output:
+        analysis=directory(f"{MMM_DIR}/analysis"),
+    params:
+        code=code_digest("merge_analysis.py"),
+    log:
+        f"{RESULTS}/logs/mmm/merge_analysis.log",
+    conda:
+        ENV
+    script:
+        "../scripts/merge_analysis.py"
+
+
+rule evaluate_mmm:
+    input:
+        region=rules.extract_region.output.region,
+        pca=rules.fit_pca.output.pca,
+        prototypes=rules.choose_prototypes.output.prototypes,
+        flows=rules.compute_flows.output.flows,
+        analysis=rules.merge_analysis.output.analysis,
+        reference=rules.choose_reference.output.reference,
+    output:
+        metrics=f"{RESULTS}/metrics/mmm.json",
+        table=f"{MMM_DIR}/evaluation/reconstruction.csv",
+        markdown=f"{MMM_DIR}/evaluation/reconstruction.md",
+        examples=f"{MMM_DIR}/evaluation/examples.npz",
+    params:
+        analysis=config["analysis"],
+        flow_backend=config["flows"]["flow_backend"],
+        top_k=config["synthesis"]["top_k_beta"],
+        truth_dir=(f"{RESULTS}/corpus/truth" if is_synthetic() else None),
+        code=code_digest("evaluate_mmm.py"),
+    log:
+        f"{RESULTS}/logs/mmm/evaluate_mmm.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/mmm/evaluate_mmm.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/evaluate_mmm.py"
+
+
+rule plot_mmm_figures:
+    input:
+        flows=rules.compute_flows.output.flows,
+        prototypes=rules.choose_prototypes.output.prototypes,
+        examples=rules.evaluate_mmm.output.examples,
+        metrics=rules.evaluate_mmm.output.metrics,
+    output:
+        prototypes=report(f"{RESULTS}/report/figure_6-1_prototypes.png", caption="../report/figure_6-1.rst",
+                          category="MMM"),
+        reconstructions=report(f"{RESULTS}/report/figure_6-3_reconstructions.png",
+                               caption="../report/figure_6-3.rst", category="MMM"),
+        parameters=report(f"{RESULTS}/report/figure_6-4_parameters.png", caption="../report/figure_6-4.rst",
+                          category="MMM"),
+    params:
+        corpus_name=CORPUS["name"],
+        code=code_digest("plot_mmm_figures.py"),
+    log:
+        f"{RESULTS}/logs/report/plot_mmm_figures.log",
+    conda:
+        ENV
+    script:
+        "../scripts/plot_mmm_figures.py"
+
+
+rule mmm:
+    input:
+        rules.evaluate_mmm.output,
+        rules.plot_mmm_figures.output,
+
+
+dvc_stage(
+    "mmm",
+    rules=["extract_region", "fit_pca", "choose_prototypes", "compute_flows", "analyze_shard", "merge_analysis",
+           "evaluate_mmm", "plot_mmm_figures"],
+    params=["seed", "mmm", "pca", "prototypes", "flows", "analysis", "synthesis"],
+    code=MMM_CODE,
+    after=["stabilize", "masks"],
+)
