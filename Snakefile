@@ -12,6 +12,7 @@ include: "workflow/rules/align.smk"
 include: "workflow/rules/masks.smk"
 include: "workflow/rules/stabilize.smk"
 include: "workflow/rules/mmm.smk"
+include: "workflow/rules/trajectory.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -23,4 +24,5 @@ rule all:
         rules.masks.input,
         rules.stabilize.input,
         rules.mmm.input,
+        rules.trajectory.input,
         rules.report.input,

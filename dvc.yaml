@@ -231,6 +231,69 @@ stages:
     metrics:
     - results/synthetic/metrics/mmm.json:
         cache: false
+  trajectory:
+    cmd: .venv/bin/snakemake trajectory --cores all --rerun-triggers code input params software-env
+    deps:
+    - Snakefile
+    - workflow/rules/common.smk
+    - workflow/schemas/params.schema.yaml
+    - workflow/rules/trajectory.smk
+    - workflow/scripts/plot_trajectory_figures.py
+    - workflow/scripts/summarize_sweep.py
+    - workflow/scripts/train_trajectory_models.py
+    - workflow/scripts/trajectory_baselines.py
+    - workflow/scripts/trajectory_sweep_point.py
+    - src/speechmorph/atomic.py
+    - src/speechmorph/errors.py
+    - src/speechmorph/media.py
+    - src/speechmorph/alignment.py
+    - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/workflow_tools/code_digest.py
+    - src/speechmorph/trajectory
+    - src/speechmorph/mmm/region.py
+    - src/speechmorph/report/trajectory_figures.py
+    - results/synthetic/mmm/region
+    - results/synthetic/mmm/pca
+    - results/synthetic/mmm/prototypes
+    - results/synthetic/mmm/flows
+    - results/synthetic/mmm/analysis_shards
+    - results/synthetic/mmm/analysis
+    - results/synthetic/mmm/evaluation/reconstruction.csv
+    - results/synthetic/mmm/evaluation/reconstruction.md
+    - results/synthetic/mmm/evaluation/examples.npz
+    - results/synthetic/report/figure_6-1_prototypes.png
+    - results/synthetic/report/figure_6-3_reconstructions.png
+    - results/synthetic/report/figure_6-4_parameters.png
+    - results/synthetic/metrics/mmm.json
+    - results/synthetic/align/vocabulary.json
+    - results/synthetic/align/utterances
+    - results/synthetic/report/align_boundary_errors.png
+    - results/synthetic/metrics/align.json
+    params:
+    - seed
+    - trajectory
+    outs:
+    - results/synthetic/trajectory/sweep/lambda_:
+        persist: true
+    - results/synthetic/trajectory/sweep/baselines.json:
+        persist: true
+    - results/synthetic/trajectory/sweep_table.csv:
+        persist: true
+    - results/synthetic/trajectory/sweep_table.md:
+        persist: true
+    - results/synthetic/trajectory/optimum.json:
+        persist: true
+    - results/synthetic/trajectory/models.npz:
+        persist: true
+    - results/synthetic/trajectory/examples.npz:
+        persist: true
+    - results/synthetic/report/figure_7-1_histograms.png:
+        persist: true
+    - results/synthetic/report/figure_7-2_trajectories.png:
+        persist: true
+    metrics:
+    - results/synthetic/metrics/trajectory.json:
+        cache: false
   report:
     cmd: .venv/bin/snakemake report --cores all --rerun-triggers code input params software-env
     deps:

@@ -73,9 +73,9 @@ analysis:                   # 6.4
 synthesis:                  # 6.3, chapter 9
   top_k_beta: 10
 
-trajectory:                 # chapter 7 (later stage)
-  lambda: 1000
-  order: 4
+trajectory:                 # chapter 7
+  lambda: null              # null: the cross-validated optimum of the sweep; a number pins it (thesis: 1000)
+  order: null               # null: the cross-validated optimum; a number pins it (thesis: 4)
   learning_rate: 1.0e-5     # eta
   iterations: 10
   sweep:

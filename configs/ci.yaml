@@ -23,3 +23,8 @@ analysis:
   shards: 2
   evaluate_every: 2
   solver_check_frames: 5
+trajectory:
+  sweep:
+    lambdas: [10, 1000]
+    orders: [1, 4]
+    folds: 2

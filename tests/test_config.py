@@ -20,7 +20,8 @@ def test_params_yaml_is_valid_and_has_the_thesis_defaults(params):
     cfg = config.validate(params, REPO)
     assert cfg["pca"]["components"] == 15 and cfg["pca"]["em_iterations"] == 10
     assert cfg["prototypes"]["count"] == 46 and cfg["flows"]["neighbours"] == 20
-    assert cfg["trajectory"]["lambda"] == 1000 and cfg["trajectory"]["order"] == 4
+    assert cfg["trajectory"]["lambda"] is None and cfg["trajectory"]["order"] is None   # the sweep's optimum
+    assert 1000 in cfg["trajectory"]["sweep"]["lambdas"] and 4 in cfg["trajectory"]["sweep"]["orders"]
     assert cfg["trajectory"]["learning_rate"] == 1e-5 and cfg["trajectory"]["iterations"] == 10
     assert cfg["synthesis"]["top_k_beta"] == 10 and cfg["render"]["noise_images"] == 200
     assert cfg["corpus"]["kind"] == "synthetic"

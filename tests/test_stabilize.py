@@ -154,3 +154,15 @@ def test_tracker_holds_the_pose_on_an_implausible_frame(synthetic_corpus):
     held = tracker(noise)
     assert held.how == "held" and np.array_equal(held.h, good.h)
     assert tracker(frames[2]).how == "tracked"
+
+
+def test_a_blank_first_frame_is_not_the_utterance_reference():
+    from speechmorph.stabilize.track import Window
+
+    rng = np.random.default_rng(0)
+    textured = rng.integers(0, 256, (60, 80), dtype=np.uint8)
+    blank = np.full((60, 80), 128, np.uint8)
+    window = Window(10, 50, 10, 70)
+    assert stage.own_reference_frame([blank, blank, textured, textured], textured, window) == 2
+    with pytest.raises(ValueError, match="blank"):
+        stage.own_reference_frame([blank], textured, window)

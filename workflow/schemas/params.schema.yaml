@@ -194,20 +194,21 @@ properties:
     type: object
     additionalProperties: false
     default: {}
-    description: Trajectory synthesis and training (chapter 7; later stage).
+    description: Trajectory synthesis and training (chapter 7).
     properties:
-      lambda: {type: number, exclusiveMinimum: 0, default: 1000}
-      order: {type: integer, minimum: 1, default: 4}
-      learning_rate: {type: number, exclusiveMinimum: 0, default: 1.0e-5}
-      iterations: {type: integer, minimum: 0, default: 10}
+      lambda: {type: [number, "null"], exclusiveMinimum: 0, default: null, description: "The regulariser of 7.6 used by the final models and rendering; null: the sweep's optimum."}
+      order: {type: [integer, "null"], minimum: 1, default: null, description: "The smoothness order n of 7.5; null: the sweep's optimum."}
+      learning_rate: {type: number, exclusiveMinimum: 0, default: 1.0e-5, description: "eta of 7.13-7.14."}
+      iterations: {type: integer, minimum: 0, default: 10, description: Passes of online gradient descent over the training utterances.}
       sweep:
         type: object
         additionalProperties: false
         default: {}
+        description: "The cross-validated lambda x order grid (one Snakemake job per point)."
         properties:
           lambdas: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1, default: [10, 100, 1000, 10000]}
           orders: {type: array, items: {type: integer, minimum: 1}, minItems: 1, default: [1, 2, 3, 4]}
-          folds: {type: integer, minimum: 2, default: 5}
+          folds: {type: integer, minimum: 2, default: 5, description: K folds over the training utterances.}
 
   render:
     type: object

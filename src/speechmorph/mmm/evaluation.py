@@ -153,7 +153,7 @@ def endpoint_error(flow: np.ndarray, truth: np.ndarray, mask: np.ndarray) -> flo
 def evaluate(frames: np.ndarray, index: dict, whitened: np.ndarray, prototype_rows: np.ndarray,
              model: MMM, direct_model: MMM, correspondences: np.ndarray, alpha: np.ndarray, beta: np.ndarray,
              est, cfg: dict, top_k: int, truth=None, examples: int = 6) -> dict:
-    """The evaluation on every ``cfg['evaluate_every']``-th frame of the held-out utterances.
+    """The evaluation on every ``cfg['evaluate_every']``-th valid frame of the held-out utterances.
 
     ``frames`` (S, H, W, 3) uint8; ``index`` from :func:`.region.read_index`; ``whitened`` (S, D)
     PCA coefficients; ``prototype_rows`` (N,), I_1 first; ``correspondences`` (S, 2, H, W); ``alpha``,
@@ -165,7 +165,7 @@ def evaluate(frames: np.ndarray, index: dict, whitened: np.ndarray, prototype_ro
     from .flows import direct
     from .prototypes import squared_distances
 
-    held = np.flatnonzero(index["holdout"])
+    held = np.flatnonzero(index["holdout"] & index["valid"])
     rows = held[::cfg["evaluate_every"]]
     if not rows.size:
         raise ValueError("MMM evaluation: no held-out frames (set mmm.holdout_every)")

@@ -8,7 +8,10 @@ performed on the region around the mouth") or of the head mask (``face``), grown
 ``region.json`` holds the box (``x``, ``y``, ``width``, ``height``; px, stabilised
 coordinates; add the crop margin for reference-frame coordinates). ``frames.npy`` holds
 every corpus frame cut to the box, (S, height, width, 3) uint8 RGB, in the row order of
-``index.tsv`` (``row``, ``utterance``, ``frame``, ``holdout``).
+``index.tsv`` (``row``, ``utterance``, ``frame``, ``holdout``, ``valid``). A frame is not
+*valid* when its region is nearly flat (grey standard deviation below
+:data:`MIN_TEXTURE_SHARE` of the corpus median: a blank decoder frame); invalid frames
+take no part in PCA, prototypes, or evaluation.
 """
 
 from __future__ import annotations
@@ -21,6 +24,8 @@ import numpy as np
 
 from .. import media
 from ..atomic import atomic_file, write_json
+
+MIN_TEXTURE_SHARE = 0.25
 
 
 def box_of(mask: np.ndarray, grow: float, margin: int) -> dict:
@@ -61,38 +66,45 @@ def extract(stable_dirs: list[Path], box: dict, holdout: set[str], out_dir: Path
     """Write ``frames.npy``, ``index.tsv`` and ``region.json`` (see the module text) from the
     stabilised utterance folders (skipped ones are left out); returns the frame count S."""
     ok = [Path(d) for d in stable_dirs if json.loads((Path(d) / "record.json").read_text())["status"] == "ok"]
+    if not ok:
+        raise ValueError("region: no stabilised utterance to take frames from")
     counts = [json.loads((d / "record.json").read_text())["frames"] for d in ok]
     total = sum(counts)
     out_dir = Path(out_dir)
     with atomic_file(out_dir / "frames.npy") as tmp:
         frames = np.lib.format.open_memmap(tmp, mode="w+", dtype=np.uint8,
                                            shape=(total, box["height"], box["width"], 3))
-        rows = []
+        rows, texture = [], []
         for d, n in zip(ok, counts):
             start = len(rows)
             for i, frame in enumerate(media.iter_frames(d / "frames.mkv")):
                 if i >= n:
                     raise ValueError(f"{d / 'frames.mkv'}: more frames than its record.json says ({n})")
-                frames[start + i] = cut(frame, box)
-                rows.append((len(rows), d.name, i, int(d.name in holdout)))
+                image = cut(frame, box)
+                frames[start + i] = image
+                texture.append(float(image.mean(2).std()))
+                rows.append([len(rows), d.name, i, int(d.name in holdout)])
             if len(rows) != start + n:
                 raise ValueError(f"{d / 'frames.mkv'}: {len(rows) - start} frames, record.json says {n}")
         frames.flush()
         del frames
+    valid = np.array(texture) >= MIN_TEXTURE_SHARE * np.median(texture)
     with atomic_file(out_dir / "index.tsv") as tmp:
         with open(tmp, "w", newline="") as fh:
             w = csv.writer(fh, delimiter="\t", lineterminator="\n")
-            w.writerow(["row", "utterance", "frame", "holdout"])
-            w.writerows(rows)
+            w.writerow(["row", "utterance", "frame", "holdout", "valid"])
+            w.writerows(r + [int(v)] for r, v in zip(rows, valid))
     write_json(out_dir / "region.json", {**box, "frames": total, "utterances": len(ok),
+                                         "invalid_frames": [f"{r[1]}:{r[2]}" for r, v in zip(rows, valid) if not v],
                                          "holdout_utterances": sorted(holdout & {d.name for d in ok})})
     return total
 
 
 def read_index(path: Path) -> dict:
-    """``index.tsv`` as arrays: utterance (S,) str, frame (S,) int, holdout (S,) bool."""
+    """``index.tsv`` as arrays: utterance (S,) str, frame (S,) int, holdout and valid (S,) bool."""
     with open(path, newline="") as fh:
         rows = list(csv.DictReader(fh, delimiter="\t"))
     return {"utterance": np.array([r["utterance"] for r in rows]),
             "frame": np.array([int(r["frame"]) for r in rows]),
-            "holdout": np.array([r["holdout"] == "1" for r in rows])}
+            "holdout": np.array([r["holdout"] == "1" for r in rows]),
+            "valid": np.array([r["valid"] == "1" for r in rows])}

@@ -70,7 +70,7 @@ def fit_pca(region_dir: Path, cfg: dict, seed: int, out_dir: Path) -> dict:
     """EM-PCA on the training frames, every frame projected, and the validation on a subset."""
     frames = _frames(region_dir)
     index = region.read_index(Path(region_dir) / "index.tsv")
-    train = ~index["holdout"]
+    train = ~index["holdout"] & index["valid"]
     t0 = time.perf_counter()
     model = empca.fit(_training_chunks(frames, train), cfg["components"], cfg["em_iterations"], seed)
     fit_s = time.perf_counter() - t0
@@ -121,7 +121,7 @@ def choose_prototypes(region_dir: Path, pca_dir: Path, reference: dict, count: i
     pca = np.load(Path(pca_dir) / "pca.npz")
     z = prototypes.whiten(np.load(Path(pca_dir) / "coefficients.npy"), pca["variances"])
     ref_row = reference_row(index, reference)
-    chosen = prototypes.choose(z, ~index["holdout"], count, ref_row, seed)
+    chosen = prototypes.choose(z, ~index["holdout"] & index["valid"], count, ref_row, seed)
     rows = chosen["rows"]
     info = {"count": int(count), "reference_rule": "the prototype nearest (Mahalanobis) to the stabilisation "
                                                    "reference frame (neutral, closed mouth)",

@@ -4,7 +4,7 @@ Rigid region: the head mask less the (grown) mouth and eye masks; flow
 correspondences are taken there only, and residual motion is measured there.
 
 Per utterance, ``motion/<id>/`` holds ``homographies.npy`` (T, 3, 3) float64
-(reference -> frame), ``own_reference.npy`` (the utterance's first frame warped onto
+(reference -> frame), ``own_reference.npy`` (the utterance's first non-blank frame warped onto
 the reference, grey uint8: what its frames are tracked against) and ``record.json``;
 ``utterances/<id>/`` holds ``frames.mkv`` (stabilised, cropped, reference eyes
 pasted), ``homographies.npy`` and ``record.json``.
@@ -13,7 +13,7 @@ Residual motion (median flow magnitude over the rigid region, px, on every n-th
 frame) is measured two ways: against the corpus reference (``residual_before_px``
 for the raw frame, ``residual_after_px`` for the stabilised one; across recording
 sessions this includes what flow makes of changed hair and lighting), and within the
-utterance (``within_before_px``: raw frame against the raw first frame;
+utterance (``within_before_px``: raw frame against that raw frame;
 ``within_after_px``: stabilised frame against the utterance's own reference), which
 measures the jitter that stabilisation must remove.
 """
@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import json
 import logging
-import itertools
 import math
 import time
 from pathlib import Path
@@ -39,6 +38,8 @@ from .track import HeadTracker, Window, median_motion, window_flow
 
 log = logging.getLogger(__name__)
 GROW_PX = 3
+#: A frame whose head window varies less than this share of the reference's is blank.
+MIN_TEXTURE_SHARE = 0.5
 #: The crop margin never exceeds this share of the smaller frame side.
 MAX_MARGIN_SHARE = 0.1
 
@@ -68,13 +69,24 @@ def _rounded(values) -> list[float]:
     return [round(float(v), 4) for v in values]
 
 
+def own_reference_frame(greys: list[np.ndarray], ref: np.ndarray, window: Window) -> int:
+    """Index of the utterance's first frame with texture in the head window (grey standard
+    deviation at least :data:`MIN_TEXTURE_SHARE` of the reference's): a decoder can emit a
+    blank first frame (one GRID clip does)."""
+    need = MIN_TEXTURE_SHARE * float(window.cut(ref).std())
+    for i, grey in enumerate(greys):
+        if float(window.cut(grey).std()) >= need:
+            return i
+    raise ValueError("every frame is blank in the head window")
+
+
 def estimate_motion(ingest_dir: Path, masks: dict, cfg: dict, out_dir: Path) -> dict:
     """Head pose (a homography per frame, reference -> frame) of one utterance; write ``out_dir``.
 
-    The first frame is registered to the reference by its face core (:mod:`.register`; a
-    similarity, robust across recording sessions), refined by flow against the reference when that fit is
-    plausible (same session); the utterance's own first frame, warped onto the reference, is
-    then the image the other frames are tracked against (:mod:`.track`). ``cfg`` is the
+    The utterance's first non-blank frame is registered to the reference by its face core
+    (:mod:`.register`; a similarity, robust across recording sessions), refined by flow against
+    the reference when that fit is plausible (same session); that frame, warped onto the
+    reference, is then the image every frame is tracked against (:mod:`.track`). ``cfg`` is the
     ``stabilize`` params block.
     """
     rec = json.loads((Path(ingest_dir) / "record.json").read_text())
@@ -87,9 +99,9 @@ def estimate_motion(ingest_dir: Path, masks: dict, cfg: dict, out_dir: Path) -> 
     box = head_box(masks["head"])
     jump = cfg["max_jump_share"] * min(ref.shape)
     iterations = cfg["refine_iterations"]
-    greys = (to_grey(f) for f in media.iter_frames(Path(ingest_dir) / "frames.mkv"))
+    greys = [to_grey(f) for f in media.iter_frames(Path(ingest_dir) / "frames.mkv")]
     t0 = time.perf_counter()
-    first = next(greys)
+    first = greys[own_reference_frame(greys, ref, window)]
     similarity, score = Registrar(ref, masks["eyes"], masks["mouth"])(first)
     start = HeadTracker(est, ref, region, box, iterations, jump, start=similarity)(first)
     own_ref = warp.to_reference(first, start.h)
@@ -97,7 +109,7 @@ def estimate_motion(ingest_dir: Path, masks: dict, cfg: dict, out_dir: Path) -> 
     first_region = cv2.warpPerspective(region.astype(np.uint8), start.h, region.shape[::-1]).astype(bool)
     first_window = Window.around(first_region)
     poses, before, within = [], [], []
-    for i, grey in enumerate(itertools.chain([first], greys)):
+    for i, grey in enumerate(greys):
         poses.append(tracker(grey))
         if i % cfg["metric_every"] == 0:
             before.append(median_motion(window_flow(est, ref, grey, region, window), region, window))

@@ -1,0 +1,31 @@
+"""Synthetic corpus only: trajectory error in articulatory units (jaw, width, protrusion).
+
+The MMM parameters are mapped to the true articulation by a linear regression fitted on
+the training frames' analysed (α, β); a synthesised trajectory's error is then the RMS
+difference between its mapped articulation and the true one. The analysed trajectory,
+mapped the same way, gives the floor that the mapping itself allows.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def _design(alpha: np.ndarray, beta: np.ndarray) -> np.ndarray:
+    return np.hstack([alpha, beta, np.ones((len(alpha), 1))])
+
+
+def fit_map(alpha: np.ndarray, beta: np.ndarray, articulation: np.ndarray) -> np.ndarray:
+    """Weights ((2N + 1), 3) of articulation ≈ [α, β, 1] W, by ridge-stabilised least squares."""
+    x = _design(alpha, beta)
+    ridge = 1e-6 * np.trace(x.T @ x) / x.shape[1]
+    return np.linalg.solve(x.T @ x + ridge * np.eye(x.shape[1]), x.T @ articulation)
+
+
+def apply_map(weights: np.ndarray, alpha: np.ndarray, beta: np.ndarray) -> np.ndarray:
+    """Articulation (T, 3) predicted from (α, β) (T, N) each."""
+    return _design(alpha, beta) @ weights
+
+
+def rms(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.sqrt(np.mean(np.sum((a - b) ** 2, axis=1))))

@@ -1,0 +1,80 @@
+"""The final trajectory models: trained on every training utterance at the chosen (λ, order),
+tested on the utterances held out of the MMM (never trained on).
+
+``models.npz`` keys, for kind in (alpha, beta): ``{kind}_phones`` (P,), ``{kind}_means``,
+``{kind}_variances`` (P, N) trained, ``{kind}_sample_means``, ``{kind}_sample_variances``
+(the untrained start), ``{kind}_floor``, ``{kind}_pooled_mean``, ``{kind}_pooled_variance``
+(N,); and ``lambda``, ``order``.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from . import dominance, training
+from .crossval import KINDS, _pairs
+from .data import Utterance
+from .synthesis import synthesize
+
+
+def _synth(models: training.PhoneModels, u: Utterance, lam: float, order: int) -> np.ndarray:
+    m = models.covering(u.phones)
+    return synthesize(u.phones, m.means, m.variances, m.index, lam, order)
+
+
+def _rms(pairs) -> float:
+    pairs = list(pairs)
+    return float(np.sqrt(sum(float(((a - b) ** 2).sum()) for a, b in pairs) / sum(len(a) for a, _ in pairs)))
+
+
+def fit_and_test(train: list[Utterance], test: list[Utterance], lam: float, order: int, learning_rate: float,
+                 iterations: int) -> dict:
+    """Models per kind (``start``, ``trained``), held-out RMS errors per method (and the
+    ``dominance`` and ``constant`` baselines of :mod:`.crossval`),
+    training time, and per test utterance the synthesised trajectories (``synth``)."""
+    out = {"models": {}, "heldout_rms": {}, "training_seconds": {}, "synth": {u.id: {} for u in test}}
+    for kind in KINDS:
+        pairs = _pairs(train, kind)
+        start = training.fit_sample(pairs)
+        t0 = time.perf_counter()
+        trained, history = training.train(start, pairs, lam, order, learning_rate, iterations)
+        out["training_seconds"][kind] = round(time.perf_counter() - t0, 2)
+        dom = dominance.fit(pairs)
+        out["models"][kind] = {"start": start, "trained": trained, "history": history}
+        ys = {"untrained": [], "trained": [], "dominance": [], "constant": []}
+        for u in test:
+            ys["untrained"].append(_synth(start, u, lam, order))
+            ys["trained"].append(_synth(trained, u, lam, order))
+            for p in set(u.phones) - set(dom.names):
+                dom.names[p] = len(dom.targets)
+                dom.targets = np.vstack([dom.targets, start.pooled[0]])
+            ys["dominance"].append(dom.synthesize(u.phones))
+            ys["constant"].append(np.tile(start.pooled[0], (len(u.phones), 1)))
+            for method in ys:
+                out["synth"][u.id].setdefault(method, {})[kind] = ys[method][-1]
+        out["heldout_rms"][kind] = {method: round(_rms(zip([u.params(kind) for u in test], y)), 6)
+                                    for method, y in ys.items()}
+    return out
+
+
+def save_models(path, result: dict, lam: float, order: int) -> None:
+    """Write ``models.npz`` (see the module text)."""
+    arrays = {"lambda": lam, "order": order}
+    for kind, m in result["models"].items():
+        s, t = m["start"], m["trained"]
+        arrays |= {f"{kind}_phones": np.array(t.phones), f"{kind}_means": t.means, f"{kind}_variances": t.variances,
+                   f"{kind}_sample_means": s.means, f"{kind}_sample_variances": s.variances, f"{kind}_floor": t.floor,
+                   f"{kind}_pooled_mean": s.pooled[0], f"{kind}_pooled_variance": s.pooled[1]}
+    np.savez(path, **arrays)
+
+
+def load_models(path, kind: str, trained: bool = True) -> tuple[training.PhoneModels, float, int]:
+    """The (trained or sample) models of one kind from ``models.npz``, with λ and the order."""
+    z = np.load(path)
+    prefix = f"{kind}_" if trained else f"{kind}_sample_"
+    models = training.PhoneModels([str(p) for p in z[f"{kind}_phones"]], z[f"{prefix}means"],
+                                  z[f"{prefix}variances"], z[f"{kind}_floor"],
+                                  (z[f"{kind}_pooled_mean"], z[f"{kind}_pooled_variance"]))
+    return models, float(z["lambda"]), int(z["order"])

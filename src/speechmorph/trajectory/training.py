@@ -1,0 +1,109 @@
+"""Phone models and their gradient-descent training (thesis 7.1-7.2, equations 7.7-7.14).
+
+A :class:`PhoneModels` holds, for one parameter set (α or β), a mean μ_p (d,) and a
+diagonal variance σ²_p (d,) per phone. They start as the sample means and variances of
+the analysed training frames, and are then trained by online gradient descent on the
+Euclidean error E = ||z - y||² (7.7) between each training utterance's analysed
+trajectory z and its synthesis y (7.6), one utterance at a time (7.13-7.14).
+
+Gradients (exact, for the variance parametrisation used here): with A y = a ∘ μ, a_t =
+D_t² / σ²_t, and g = A⁻¹ (∂E/∂y) = A⁻¹ (-2 (z - y)) (one adjoint banded solve, A is
+symmetric),
+
+    ∂E/∂μ_t = a_t g_t,      ∂E/∂σ²_t = g_t a_t (y_t - μ_t) / σ²_t,
+
+summed over the frames t of each phone. The thesis (7.12) writes the same derivative for
+a covariance entry σ_ij. Variances are kept positive by projection: after each step
+they are clipped to at least ``floor`` (a fraction of the sample variance).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .synthesis import build
+
+VARIANCE_FLOOR_SHARE = 1e-3
+
+
+@dataclass
+class PhoneModels:
+    """``phones`` (P,) names, ``means`` (P, d), ``variances`` (P, d), ``floor`` (d,); ``pooled``:
+    the mean and variance (d,) of all training frames, the back-off for unseen phones."""
+
+    phones: list[str]
+    means: np.ndarray
+    variances: np.ndarray
+    floor: np.ndarray
+    pooled: tuple[np.ndarray, np.ndarray] | None = None
+    index: dict[str, int] = field(init=False)
+
+    def __post_init__(self):
+        self.index = {p: i for i, p in enumerate(self.phones)}
+
+    def copy(self) -> "PhoneModels":
+        return PhoneModels(list(self.phones), self.means.copy(), self.variances.copy(), self.floor.copy(),
+                           self.pooled)
+
+    def covering(self, phones) -> "PhoneModels":
+        """These models, plus the pooled Gaussian (a broad, uninformative target) for every phone of
+        ``phones`` never seen in training (documented back-off; without ``pooled`` it is an error)."""
+        unseen = sorted({p for p in phones if p not in self.index})
+        if not unseen:
+            return self
+        if self.pooled is None:
+            raise KeyError(f"no model for phone(s) {', '.join(unseen)}")
+        k = len(unseen)
+        return PhoneModels(self.phones + unseen, np.vstack([self.means, np.tile(self.pooled[0], (k, 1))]),
+                           np.vstack([self.variances, np.tile(self.pooled[1], (k, 1))]), self.floor, self.pooled)
+
+
+def fit_sample(utterances: list[tuple[list[str], np.ndarray]]) -> PhoneModels:
+    """Sample means and variances per phone from (phones (T,), z (T, d)) pairs. A phone seen in
+    a single frame gets the pooled variance of all frames."""
+    phones = np.concatenate([np.asarray(p) for p, _ in utterances])
+    z = np.concatenate([z for _, z in utterances])
+    names = sorted(set(phones.tolist()))
+    pooled = z.var(0)
+    floor = np.maximum(VARIANCE_FLOOR_SHARE * pooled, 1e-12)
+    means = np.stack([z[phones == p].mean(0) for p in names])
+    variances = np.stack([z[phones == p].var(0) if (phones == p).sum() > 1 else pooled for p in names])
+    return PhoneModels(names, means, np.maximum(variances, floor), floor, (z.mean(0), np.maximum(pooled, floor)))
+
+
+def error_and_gradients(models: PhoneModels, phones, z: np.ndarray, lam: float, order: int):
+    """E (7.7) of one utterance, and ∂E/∂μ, ∂E/∂σ² (P, d)."""
+    system = build(phones, models.means, models.variances, models.index, lam, order)
+    y = system.solve(system.a * system.mu)
+    resid = z - y
+    g = system.solve(-2 * resid)
+    idx = np.array([models.index[p] for p in phones])
+    var_t = models.variances[idx]
+    d_mu_t = system.a * g
+    d_var_t = g * system.a * (y - system.mu) / var_t
+    d_mu = np.zeros_like(models.means)
+    d_var = np.zeros_like(models.variances)
+    np.add.at(d_mu, idx, d_mu_t)
+    np.add.at(d_var, idx, d_var_t)
+    return float((resid ** 2).sum()), d_mu, d_var
+
+
+def train(models: PhoneModels, utterances: list[tuple[list[str], np.ndarray]], lam: float, order: int,
+          learning_rate: float, iterations: int) -> tuple[PhoneModels, list[float]]:
+    """Online gradient descent (7.13-7.14) for ``iterations`` passes over the utterances (in the
+    given order); returns the trained copy and the summed training error of each pass (while
+    the models change) and after the last."""
+    m = models.copy()
+    history = []
+    for _ in range(iterations):
+        total = 0.0
+        for phones, z in utterances:
+            err, d_mu, d_var = error_and_gradients(m, phones, z, lam, order)
+            total += err
+            m.means -= learning_rate * d_mu
+            m.variances = np.maximum(m.variances - learning_rate * d_var, m.floor)
+        history.append(total)
+    history.append(sum(error_and_gradients(m, p, z, lam, order)[0] for p, z in utterances))
+    return m, history

@@ -1,0 +1,139 @@
+# Trajectory stage (thesis chapter 7): per-phone Gaussians of the analysed alpha and beta,
+# the regularised synthesis 7.6, gradient-descent training, a cross-validated
+# lambda x smoothness-order sweep (one job per grid point) with baselines, the final models
+# and figures 7-1, 7-2.
+
+TRAJ = config["trajectory"]
+TRAJ_DIR = f"{RESULTS}/trajectory"
+TRAJECTORY_CODE = [*SHARED_CODE, "src/speechmorph/trajectory", "src/speechmorph/mmm/region.py",
+                   "src/speechmorph/report/trajectory_figures.py"]
+SWEEP_POINT = f"{TRAJ_DIR}/sweep/lambda_{{lam}}_order_{{order}}.json"
+
+
+def sweep_points():
+    return expand(SWEEP_POINT, lam=[f"{v:g}" for v in TRAJ["sweep"]["lambdas"]], order=TRAJ["sweep"]["orders"])
+
+
+TRAJ_INPUTS = dict(region=rules.extract_region.output.region, analysis=rules.merge_analysis.output.analysis,
+                   aligned=rules.summarize_alignment.output.metrics)
+
+
+rule trajectory_sweep_point:
+    input:
+        **TRAJ_INPUTS,
+    output:
+        point=SWEEP_POINT,
+    params:
+        trajectory=TRAJ,
+        seed=config["seed"],
+        align_dir=f"{RESULTS}/align",
+        code=code_digest("trajectory_sweep_point.py"),
+    wildcard_constraints:
+        lam=r"[0-9.e+-]+",
+        order=r"\d+",
+    log:
+        f"{RESULTS}/logs/trajectory/sweep_{{lam}}_{{order}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/trajectory/sweep_{{lam}}_{{order}}.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/trajectory_sweep_point.py"
+
+
+rule trajectory_baselines:
+    input:
+        **TRAJ_INPUTS,
+    output:
+        baseline=f"{TRAJ_DIR}/sweep/baselines.json",
+    params:
+        trajectory=TRAJ,
+        seed=config["seed"],
+        align_dir=f"{RESULTS}/align",
+        code=code_digest("trajectory_baselines.py"),
+    log:
+        f"{RESULTS}/logs/trajectory/baselines.log",
+    conda:
+        ENV
+    script:
+        "../scripts/trajectory_baselines.py"
+
+
+rule summarize_sweep:
+    input:
+        points=sweep_points(),
+        baseline=rules.trajectory_baselines.output.baseline,
+    output:
+        table=f"{TRAJ_DIR}/sweep_table.csv",
+        markdown=f"{TRAJ_DIR}/sweep_table.md",
+        optimum=f"{TRAJ_DIR}/optimum.json",
+    params:
+        code=code_digest("summarize_sweep.py"),
+    log:
+        f"{RESULTS}/logs/trajectory/summarize_sweep.log",
+    conda:
+        ENV
+    script:
+        "../scripts/summarize_sweep.py"
+
+
+rule train_trajectory_models:
+    input:
+        **TRAJ_INPUTS,
+        optimum=rules.summarize_sweep.output.optimum,
+        table=rules.summarize_sweep.output.table,
+    output:
+        models=f"{TRAJ_DIR}/models.npz",
+        metrics=f"{RESULTS}/metrics/trajectory.json",
+        examples=f"{TRAJ_DIR}/examples.npz",
+    params:
+        trajectory=TRAJ,
+        align_dir=f"{RESULTS}/align",
+        truth_dir=(f"{RESULTS}/corpus/truth" if is_synthetic() else None),
+        code=code_digest("train_trajectory_models.py"),
+    log:
+        f"{RESULTS}/logs/trajectory/train_trajectory_models.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/trajectory/train_trajectory_models.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/train_trajectory_models.py"
+
+
+rule plot_trajectory_figures:
+    input:
+        examples=rules.train_trajectory_models.output.examples,
+        **TRAJ_INPUTS,
+    output:
+        histograms=report(f"{RESULTS}/report/figure_7-1_histograms.png", caption="../report/figure_7-1.rst",
+                          category="Trajectory"),
+        trajectories=report(f"{RESULTS}/report/figure_7-2_trajectories.png", caption="../report/figure_7-2.rst",
+                            category="Trajectory"),
+    params:
+        corpus_name=CORPUS["name"],
+        align_dir=f"{RESULTS}/align",
+        code=code_digest("plot_trajectory_figures.py"),
+    log:
+        f"{RESULTS}/logs/report/plot_trajectory_figures.log",
+    conda:
+        ENV
+    script:
+        "../scripts/plot_trajectory_figures.py"
+
+
+rule trajectory:
+    input:
+        rules.summarize_sweep.output,
+        rules.train_trajectory_models.output,
+        rules.plot_trajectory_figures.output,
+
+
+dvc_stage(
+    "trajectory",
+    rules=["trajectory_sweep_point", "trajectory_baselines", "summarize_sweep", "train_trajectory_models",
+           "plot_trajectory_figures"],
+    params=["seed", "trajectory"],
+    code=TRAJECTORY_CODE,
+    after=["mmm", "align"],
+)
