@@ -277,8 +277,6 @@ stages:
         persist: true
     - results/synthetic/trajectory/sweep/baselines.json:
         persist: true
-    - results/synthetic/trajectory/sweep_table.csv:
-        persist: true
     - results/synthetic/trajectory/sweep_table.md:
         persist: true
     - results/synthetic/trajectory/optimum.json:
@@ -294,6 +292,11 @@ stages:
     metrics:
     - results/synthetic/metrics/trajectory.json:
         cache: false
+    plots:
+    - results/synthetic/metrics/trajectory_sweep.csv:
+        cache: false
+        x: lambda
+        y: alpha_trained
   report:
     cmd: .venv/bin/snakemake report --cores all --rerun-triggers code input params software-env
     deps:

@@ -56,7 +56,7 @@ def main() -> None:
     beta = np.load(mmm_dir / "analysis" / "beta.npy")
     rows = np.linspace(0, len(frames) - 1, min(args.frames, len(frames))).round().astype(int)
     images = [np.asarray(frames[r], np.float32) / 255 for r in rows]
-    flows = [np.asarray(corr[r]) for r in rows]
+    flows = [np.array(corr[r]) for r in rows]                            # read into memory before timing
     h, w = images[0].shape[:2]
     print(f"MMM of {args.results.name}: {model.count} prototypes, region {w}x{h}, {len(rows)} frames")
 

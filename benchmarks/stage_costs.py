@@ -18,7 +18,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 
 
-SHARD = re.compile(r"_\d+$")
+SHARD = re.compile(r"(_[0-9][0-9.e+-]*)+$")
 
 
 def rule_of(path: Path, root: Path, ids: set[str]) -> str:

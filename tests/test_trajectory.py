@@ -102,3 +102,15 @@ def test_training_lowers_the_training_error_and_keeps_variances_positive():
     assert history[-1] < history[0]
     assert (trained.variances >= trained.floor).all()
     assert not np.allclose(trained.means, start.means)
+
+
+def test_dominance_model_recovers_targets_of_a_blend():
+    from speechmorph.trajectory import dominance
+
+    names = {"a": 0, "b": 1, "sil": 2}
+    targets = np.array([[2.0], [-1.0], [0.0]])
+    streams = [["sil"] * 4 + ["a"] * 5 + ["b"] * 4 + ["sil"] * 3, ["sil"] * 3 + ["b"] * 6 + ["a"] * 3 + ["sil"] * 4]
+    utts = [(s, dominance.mixing(s, names, 0.4, 2.0) @ targets) for s in streams]
+    model = dominance.fit(utts)
+    assert (model.rate, model.power) == (0.4, 2.0)
+    assert np.allclose(model.targets[[model.names[p] for p in ("a", "b", "sil")]], targets, atol=0.05)

@@ -8,11 +8,7 @@ TRAJ_DIR = f"{RESULTS}/trajectory"
 TRAJECTORY_CODE = [*SHARED_CODE, "src/speechmorph/trajectory", "src/speechmorph/mmm/region.py",
                    "src/speechmorph/report/trajectory_figures.py"]
 SWEEP_POINT = f"{TRAJ_DIR}/sweep/lambda_{{lam}}_order_{{order}}.json"
-
-
-def sweep_points():
-    return expand(SWEEP_POINT, lam=[f"{v:g}" for v in TRAJ["sweep"]["lambdas"]], order=TRAJ["sweep"]["orders"])
-
+SWEEP_POINTS = expand(SWEEP_POINT, lam=[f"{v:g}" for v in TRAJ["sweep"]["lambdas"]], order=TRAJ["sweep"]["orders"])
 
 TRAJ_INPUTS = dict(region=rules.extract_region.output.region, analysis=rules.merge_analysis.output.analysis,
                    aligned=rules.summarize_alignment.output.metrics)
@@ -61,10 +57,10 @@ rule trajectory_baselines:
 
 rule summarize_sweep:
     input:
-        points=sweep_points(),
+        points=SWEEP_POINTS,
         baseline=rules.trajectory_baselines.output.baseline,
     output:
-        table=f"{TRAJ_DIR}/sweep_table.csv",
+        table=f"{RESULTS}/metrics/trajectory_sweep.csv",
         markdown=f"{TRAJ_DIR}/sweep_table.md",
         optimum=f"{TRAJ_DIR}/optimum.json",
     params:

@@ -4,7 +4,9 @@ Each phone segment s (phone p_s, centre c_s in frames) has a target T_{p_s} (d,)
 dominance function D_s(t) = exp(-θ |t - c_s|^c); the trajectory is the dominance-weighted
 average of the targets, y(t) = Σ_s D_s(t) T_{p_s} / Σ_s D_s(t). The rate θ and the power
 c are chosen from a grid by training error; for each choice the targets are the least-
-squares solution over all training frames (y is linear in the targets).
+squares solution over all training frames (y is linear in the targets), with a small
+ridge pull towards the phones' sample means (:data:`RIDGE` of the mean diagonal of the
+normal matrix): phones that always occur together make the plain solution ill-posed.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import numpy as np
 from .synthesis import segments
 
 RATES = (0.02, 0.05, 0.1, 0.2, 0.4, 0.8, 1.6)
+RIDGE = 1e-2
 POWERS = (1.0, 2.0)
 
 
@@ -48,11 +51,15 @@ def fit(utterances: list[tuple[list[str], np.ndarray]]) -> DominanceModel:
     """Grid search over (θ, c), least-squares targets for each; the lowest training error wins."""
     names = {p: i for i, p in enumerate(sorted({p for ph, _ in utterances for p in ph}))}
     z = np.concatenate([z for _, z in utterances])
+    phones = np.concatenate([np.asarray(ph) for ph, _ in utterances])
+    means = np.stack([z[phones == p].mean(0) for p in names])
     best = None
     for rate in RATES:
         for power in POWERS:
             m = np.concatenate([mixing(ph, names, rate, power) for ph, _ in utterances])
-            targets = np.linalg.lstsq(m, z, rcond=None)[0]
+            normal = m.T @ m
+            rho = RIDGE * np.trace(normal) / len(names)
+            targets = np.linalg.solve(normal + rho * np.eye(len(names)), m.T @ z + rho * means)
             err = float(((m @ targets - z) ** 2).sum())
             if best is None or err < best[0]:
                 best = (err, DominanceModel(names, targets, rate, power))

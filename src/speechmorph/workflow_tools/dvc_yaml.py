@@ -5,7 +5,8 @@ of the rerun triggers (DVC restores files with new mtimes). Outs are marked
 ``persist``: DVC leaves them in place when it reruns a stage, and Snakemake
 redoes only the jobs whose inputs, params or code changed. Its outs are the
 output folders of the stage's rules (the path up to the first wildcard), its
-metrics the JSON files they write under ``results/<corpus>/metrics/``, its deps
+metrics the JSON files they write under ``results/<corpus>/metrics/`` (CSV files
+there are its plots, drawn by ``dvc plots show``), its deps
 the Snakefile, common.smk, the params schema, its rules file, the rule scripts,
 the declared package code and the outs of the stages it runs after; its params
 the declared params.yaml keys.
@@ -55,6 +56,10 @@ def _out_root(path: str) -> str:
     return os.path.dirname(path.split("{", 1)[0].rstrip("/") + "/x")
 
 
+#: Axes of the CSV plots DVC draws (``dvc plots show``), by file name.
+PLOT_AXES = {"trajectory_sweep.csv": {"x": "lambda", "y": "alpha_trained"}}
+
+
 def _collapse(paths: list[str]) -> list[str]:
     """Drop paths that lie inside another path of the list; keep order."""
     out = []
@@ -73,9 +78,10 @@ def stages(workflow) -> dict:
     for name, decl in declared.items():
         rules = [workflow.get_rule(r) for r in decl["rules"] if workflow.is_rule(r)]
         outputs = [str(f) for r in rules for f in r.output]
-        metrics = sorted(p for p in outputs if p.startswith(metrics_dir))
-        outs = _collapse([_out_root(p) for p in outputs if p not in metrics])
-        outs_of[name] = outs + metrics
+        metrics = sorted(p for p in outputs if p.startswith(metrics_dir) and p.endswith(".json"))
+        plots = sorted(p for p in outputs if p.startswith(metrics_dir) and p.endswith(".csv"))
+        outs = _collapse([_out_root(p) for p in outputs if p not in metrics + plots])
+        outs_of[name] = outs + metrics + plots
         rule_files = sorted({os.path.relpath(r.snakefile, REPO) for r in rules})
         scripts = sorted({os.path.normpath(os.path.join(os.path.relpath(r.basedir, REPO), r.script))
                           for r in rules if r.script})
@@ -88,6 +94,8 @@ def stages(workflow) -> dict:
         }
         if metrics:
             stage["metrics"] = [{m: {"cache": False}} for m in metrics]
+        if plots:
+            stage["plots"] = [{p: {"cache": False, **PLOT_AXES.get(os.path.basename(p), {})}} for p in plots]
         result[name] = stage
     return result
 
