@@ -13,6 +13,7 @@ include: "workflow/rules/masks.smk"
 include: "workflow/rules/stabilize.smk"
 include: "workflow/rules/mmm.smk"
 include: "workflow/rules/trajectory.smk"
+include: "workflow/rules/render.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -25,4 +26,5 @@ rule all:
         rules.stabilize.input,
         rules.mmm.input,
         rules.trajectory.input,
+        rules.render.input,
         rules.report.input,

@@ -297,6 +297,74 @@ stages:
         cache: false
         x: lambda
         y: alpha_trained
+  render:
+    cmd: .venv/bin/snakemake render --cores all --rerun-triggers code input params software-env
+    deps:
+    - Snakefile
+    - workflow/rules/common.smk
+    - workflow/schemas/params.schema.yaml
+    - workflow/rules/render.smk
+    - workflow/scripts/evaluate_renders.py
+    - workflow/scripts/fit_noise.py
+    - workflow/scripts/render_heldout.py
+    - src/speechmorph/atomic.py
+    - src/speechmorph/errors.py
+    - src/speechmorph/media.py
+    - src/speechmorph/alignment.py
+    - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/workflow_tools/code_digest.py
+    - src/speechmorph/render
+    - src/speechmorph/mmm
+    - src/speechmorph/trajectory
+    - src/speechmorph/report/render_figures.py
+    - results/synthetic/mmm/region
+    - results/synthetic/mmm/pca
+    - results/synthetic/mmm/prototypes
+    - results/synthetic/mmm/flows
+    - results/synthetic/mmm/analysis_shards
+    - results/synthetic/mmm/analysis
+    - results/synthetic/mmm/evaluation/reconstruction.csv
+    - results/synthetic/mmm/evaluation/reconstruction.md
+    - results/synthetic/mmm/evaluation/examples.npz
+    - results/synthetic/report/figure_6-1_prototypes.png
+    - results/synthetic/report/figure_6-3_reconstructions.png
+    - results/synthetic/report/figure_6-4_parameters.png
+    - results/synthetic/metrics/mmm.json
+    - results/synthetic/trajectory/sweep/lambda_
+    - results/synthetic/trajectory/sweep/baselines.json
+    - results/synthetic/trajectory/sweep_table.md
+    - results/synthetic/trajectory/optimum.json
+    - results/synthetic/trajectory/models.npz
+    - results/synthetic/trajectory/examples.npz
+    - results/synthetic/report/figure_7-1_histograms.png
+    - results/synthetic/report/figure_7-2_trajectories.png
+    - results/synthetic/metrics/trajectory.json
+    - results/synthetic/metrics/trajectory_sweep.csv
+    - results/synthetic/stabilize/motion
+    - results/synthetic/stabilize/crop.json
+    - results/synthetic/stabilize/utterances
+    - results/synthetic/report/stabilization.png
+    - results/synthetic/metrics/stabilize.json
+    params:
+    - seed
+    - render
+    - synthesis
+    outs:
+    - results/synthetic/render/noise.npz:
+        persist: true
+    - results/synthetic/report/figure_8-1_noise.png:
+        persist: true
+    - results/synthetic/render/heldout:
+        persist: true
+    - results/synthetic/render/heldout_table.md:
+        persist: true
+    - results/synthetic/report/render_heldout_frames.png:
+        persist: true
+    - results/synthetic/report/figure_8-2_compositing.png:
+        persist: true
+    metrics:
+    - results/synthetic/metrics/render.json:
+        cache: false
   report:
     cmd: .venv/bin/snakemake report --cores all --rerun-triggers code input params software-env
     deps:

@@ -83,8 +83,9 @@ trajectory:                 # chapter 7
     orders: [1, 2, 3, 4]
     folds: 5
 
-render:                     # chapter 8 (later stage)
-  noise_images: 200
+render:                     # chapter 8
+  noise_images: 200         # frames whose original - synthetic difference makes the noise model (8.1)
+  heldout_utterances: 10    # held-out utterances re-synthesised onto their own frames and compared
 
 turing:                     # chapter 10 (later stage)
   utterances: 16            # M

@@ -78,8 +78,14 @@ def test_synthetic_corpus_end_to_end(repo):
     assert mmm["beta_solver_vs_cvxpy"]["max_abs_beta_difference"] < 1e-4
     assert mmm["flow_error_vs_truth"]["dijkstra"]["mean_px"] < mmm["flow_error_vs_truth"]["zero_flow"]["mean_px"]
     assert (out / "mmm" / "evaluation" / "reconstruction.md").read_text().startswith("| method |")
+    traj = json.loads((out / "metrics" / "trajectory.json").read_text())
+    assert traj["heldout_utterances"] == 1 and (traj["lambda"], traj["order"]) in {(10, 1), (10, 4), (1000, 1), (1000, 4)}
+    render = json.loads((out / "metrics" / "render.json").read_text())
+    assert render["utterances"] == 1 and render["frames"] == next(r["frames"] for r in rows if r["id"] == "syn0002")
+    assert (out / "render" / "heldout" / "syn0002.mp4").stat().st_size > 5_000
     for fig in ("figure_5-1_masks.png", "stabilization.png", "align_boundary_errors.png", "figure_6-1_prototypes.png",
-                "figure_6-3_reconstructions.png", "figure_6-4_parameters.png"):
+                "figure_6-3_reconstructions.png", "figure_6-4_parameters.png", "figure_7-1_histograms.png",
+                "figure_7-2_trajectories.png", "figure_8-1_noise.png", "figure_8-2_compositing.png"):
         assert (out / "report" / fig).stat().st_size > 10_000
     again = run(repo, "all", "--configfile", "configs/ci.yaml", "--dry-run")
     assert "Nothing to be done" in again.stdout + again.stderr

@@ -214,9 +214,10 @@ properties:
     type: object
     additionalProperties: false
     default: {}
-    description: Noise and compositing (chapter 8; later stage).
+    description: Noise, compositing and rendering (chapter 8).
     properties:
-      noise_images: {type: integer, minimum: 1, default: 200}
+      noise_images: {type: integer, minimum: 1, default: 200, description: "Frames whose original minus synthetic difference gives the noise model (8.1)."}
+      heldout_utterances: {type: integer, minimum: 1, default: 10, description: "Held-out utterances (the first, sorted) re-synthesised from their alignment onto their own frames and compared with the real video."}
 
   turing:
     type: object

@@ -1,0 +1,123 @@
+"""The render stage: the noise model, and utterances rendered from their phones onto a
+background sequence, with held-out re-synthesis measured against the real video.
+
+Rendering one utterance (phones per frame, T frames): α and β trajectories by 7.6 with the
+final trained models (:mod:`speechmorph.trajectory.final`); each frame's mouth by MMM
+synthesis (6.7, top-K β of the positive weights, renormalised); camera noise (8.1);
+composited onto the background frame through its stabilisation homography (8.2); H.264 +
+AAC mp4 with the utterance's audio.
+
+Lip opening (for the held-out comparison) is measured the same way on real and synthetic
+region images: the darkness of the mouth's centre (1 - mean grey over the central third of
+the mouth mask), which rises as the lips part and show the mouth cavity.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from .. import media
+from ..mmm.evaluation import psnr, ssim
+from ..mmm.model import MMM
+from ..trajectory.final import load_models
+from ..trajectory.synthesis import synthesize
+from . import composite, noise
+from .encode import write_mp4
+
+
+def trajectories(models_path: Path, phones: list[str]) -> tuple[np.ndarray, np.ndarray]:
+    """α and β (T, N) of 7.6 for a phone stream, with the final trained models."""
+    out = []
+    for kind in ("alpha", "beta"):
+        m, lam, order = load_models(models_path, kind)
+        m = m.covering(phones)
+        out.append(synthesize(phones, m.means, m.variances, m.index, lam, order))
+    return out[0], out[1]
+
+
+def positive_beta(beta: np.ndarray) -> np.ndarray:
+    """A synthesised β row made a blend: negatives clipped to 0, renormalised (the largest
+    weight alone if none is positive)."""
+    b = np.maximum(beta, 0)
+    if b.sum() <= 0:
+        b = (beta == beta.max()).astype(float)
+    return b / b.sum()
+
+
+def lip_opening(region: np.ndarray, mouth: np.ndarray) -> float:
+    """1 - mean grey (float [0, 1] RGB region) over the central third of the mouth mask's rows."""
+    rows = np.flatnonzero(mouth.any(1))
+    third = max(1, len(rows) // 3)
+    centre = np.zeros_like(mouth)
+    centre[rows[third]: rows[-third] + 1 if len(rows) > 2 else rows[-1] + 1] = True
+    sel = mouth & centre
+    return float(1 - region.mean(2)[sel].mean())
+
+
+def fit_noise(frames: np.ndarray, valid_rows: np.ndarray, model: MMM, alpha: np.ndarray, beta: np.ndarray,
+              masks: dict, count: int, top_k: int, seed: int) -> noise.NoiseModel:
+    """The noise model from ``count`` seeded valid corpus frames: original - reconstruction."""
+    rng = np.random.default_rng(seed)
+    rows = np.sort(rng.choice(valid_rows, min(count, len(valid_rows)), replace=False))
+    diffs = np.stack([np.asarray(frames[r], np.float32) / 255 - model.synthesize(alpha[r], beta[r], top_k)
+                      for r in rows])
+    return noise.fit(diffs, masks["mouth"], masks["mouth_soft"])
+
+
+def ring_of(mouth: np.ndarray) -> np.ndarray:
+    """Region pixels outside the mouth mask grown by a few pixels: skin in both images."""
+    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * noise.CHEEK_GROW_PX + 1,) * 2)
+    return ~cv2.dilate(mouth.astype(np.uint8), kernel).astype(bool)
+
+
+def render(phones: list[str], models_path: Path, model: MMM, noise_model: noise.NoiseModel, masks: dict,
+           box: dict, backgrounds: np.ndarray, homographies: np.ndarray, fps: float, out: Path, top_k: int,
+           seed: int, audio: tuple[np.ndarray, int] | None = None) -> dict:
+    """Render ``phones`` (T,) onto ``backgrounds`` (at least T frames (H, W, 3) uint8) whose
+    homographies (>= T, 3, 3) map reference -> frame; write ``out`` (mp4). Returns the
+    synthetic regions as composited (T, h, w, 3) float32: noise added, colour matched to the
+    background), the frame count and seconds."""
+    if len(backgrounds) < len(phones):
+        raise ValueError(f"{out}: {len(backgrounds)} background frames for {len(phones)} phone frames")
+    t0 = time.perf_counter()
+    alpha, beta = trajectories(models_path, phones)
+    rng = np.random.default_rng(seed)
+    corner = composite.corner_of(box)
+    shape = masks["mouth"].shape
+    mouths = np.stack([noise_model.add(model.synthesize(alpha[t], positive_beta(beta[t]), top_k), rng)
+                       for t in range(len(phones))])
+    own = np.stack([composite.background_region(backgrounds[t], corner, homographies[t], shape)
+                    for t in range(len(phones))])
+    gain, offset = composite.colour_transform(mouths, own, ring_of(masks["mouth"]))
+    shown = np.clip(mouths * gain + offset, 0, 1).astype(np.float32)
+    frames = (composite.composite(backgrounds[t], shown[t], masks["mouth_soft"], corner, homographies[t])
+              for t in range(len(phones)))
+    n = write_mp4(out, frames, fps, backgrounds[0].shape[:2], *(audio if audio is not None else (None, None)))
+    return {"regions": shown, "frames": n, "seconds": time.perf_counter() - t0}
+
+
+def compare(real: np.ndarray, synthetic: np.ndarray, mouth: np.ndarray) -> dict:
+    """Per-frame PSNR and SSIM of synthetic against real regions (T, h, w, 3) float, and the
+    correlation of their lip-opening trajectories."""
+    p = [psnr(s, r) for s, r in zip(synthetic, real)]
+    s_ = [ssim(s, r) for s, r in zip(synthetic, real)]
+    lo_real = np.array([lip_opening(r, mouth) for r in real])
+    lo_syn = np.array([lip_opening(s, mouth) for s in synthetic])
+    corr = float(np.corrcoef(lo_real, lo_syn)[0, 1]) if lo_real.std() > 0 and lo_syn.std() > 0 else float("nan")
+    return {"psnr_db": p, "ssim": s_, "lip_opening_real": lo_real.tolist(), "lip_opening_synthetic": lo_syn.tolist(),
+            "lip_opening_correlation": corr}
+
+
+def read_record(path: Path) -> dict:
+    return json.loads(Path(path).read_text())
+
+
+def audio_of(ingest_dir: Path) -> tuple[np.ndarray, int]:
+    """The utterance's original audio (C, N) float32 and rate."""
+    samples, rate = media.read_wav(Path(ingest_dir) / "audio_orig.wav")
+    return samples, rate
