@@ -5,15 +5,17 @@ VENV := .venv
 BIN := $(VENV)/bin
 UV_VERSION := 0.13.15
 STAMP := $(VENV)/.installed
+NODE_STAMP := node_modules/.installed
+BROWSER_STAMP := $(VENV)/.browser
 CORES ?= all
 export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 
-.PHONY: all test venv lock lint dvc-yaml report clean
+.PHONY: all test venv lock lint dvc-yaml report clean node_modules browser
 
-all: $(STAMP)
+all: $(STAMP) $(NODE_STAMP)
 	$(BIN)/snakemake all --cores $(CORES) --workflow-profile workflow/profiles/default
 
-test: $(STAMP)
+test: $(STAMP) $(NODE_STAMP) $(BROWSER_STAMP)
 	$(BIN)/python -m pytest -q
 
 venv: $(STAMP)
@@ -24,6 +26,21 @@ $(STAMP): requirements.lock pyproject.toml
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check uv==$(UV_VERSION)
 	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements.lock
 	$(BIN)/uv pip install --quiet --python $(BIN)/python --no-deps -e .
+	touch $@
+
+# jsPsych and its video plugin at the versions pinned in package.json / package-lock.json
+# (never committed; the Turing export copies their browser builds into the experiment).
+node_modules: $(NODE_STAMP)
+$(NODE_STAMP): package.json package-lock.json
+	npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+
+# The browser test: Debian's chromium (apt, needs root; without it the test is skipped and
+# says why) and the Playwright client pinned in requirements-browser.lock.
+browser: $(BROWSER_STAMP)
+$(BROWSER_STAMP): $(STAMP) requirements-browser.lock
+	command -v chromium >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; } || echo "chromium could not be installed: the browser test will be skipped"
+	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements-browser.lock
 	touch $@
 
 # Re-resolve the pinned versions (needs the package registry).

@@ -307,6 +307,7 @@ stages:
     - workflow/scripts/evaluate_renders.py
     - workflow/scripts/fit_noise.py
     - workflow/scripts/render_heldout.py
+    - workflow/scripts/render_new.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
     - src/speechmorph/media.py
@@ -362,8 +363,56 @@ stages:
         persist: true
     - results/synthetic/report/figure_8-2_compositing.png:
         persist: true
+    - results/synthetic/render/utterances:
+        persist: true
+    - results/synthetic/render/novel:
+        persist: true
     metrics:
     - results/synthetic/metrics/render.json:
+        cache: false
+  turing:
+    cmd: .venv/bin/snakemake turing --cores all --rerun-triggers code input params software-env
+    deps:
+    - Snakefile
+    - workflow/rules/common.smk
+    - workflow/schemas/params.schema.yaml
+    - workflow/rules/turing.smk
+    - workflow/scripts/analyze_turing.py
+    - workflow/scripts/encode_real_clip.py
+    - workflow/scripts/export_turing.py
+    - src/speechmorph/atomic.py
+    - src/speechmorph/errors.py
+    - src/speechmorph/media.py
+    - src/speechmorph/alignment.py
+    - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/workflow_tools/code_digest.py
+    - src/speechmorph/turing
+    - src/speechmorph/render/encode.py
+    - package.json
+    - package-lock.json
+    - results/synthetic/render/noise.npz
+    - results/synthetic/report/figure_8-1_noise.png
+    - results/synthetic/render/heldout
+    - results/synthetic/render/heldout_table.md
+    - results/synthetic/report/render_heldout_frames.png
+    - results/synthetic/report/figure_8-2_compositing.png
+    - results/synthetic/render/utterances
+    - results/synthetic/render/novel
+    - results/synthetic/metrics/render.json
+    params:
+    - seed
+    - turing
+    outs:
+    - results/synthetic/turing/real:
+        persist: true
+    - results/synthetic/turing/export:
+        persist: true
+    - results/synthetic/report/table_10-1.md:
+        persist: true
+    - results/synthetic/turing/simulated:
+        persist: true
+    metrics:
+    - results/synthetic/metrics/turing.json:
         cache: false
   report:
     cmd: .venv/bin/snakemake report --cores all --rerun-triggers code input params software-env
@@ -373,6 +422,7 @@ stages:
     - workflow/schemas/params.schema.yaml
     - workflow/rules/report.smk
     - workflow/scripts/plot_contact_sheet.py
+    - workflow/scripts/timing_table.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
     - src/speechmorph/media.py
@@ -388,8 +438,52 @@ stages:
     - results/synthetic/corpus/validation.json
     - results/synthetic/corpus/validation.md
     - results/synthetic/metrics/corpus.json
+    - results/synthetic/stabilize/motion
+    - results/synthetic/stabilize/crop.json
+    - results/synthetic/stabilize/utterances
+    - results/synthetic/report/stabilization.png
+    - results/synthetic/metrics/stabilize.json
+    - results/synthetic/mmm/region
+    - results/synthetic/mmm/pca
+    - results/synthetic/mmm/prototypes
+    - results/synthetic/mmm/flows
+    - results/synthetic/mmm/analysis_shards
+    - results/synthetic/mmm/analysis
+    - results/synthetic/mmm/evaluation/reconstruction.csv
+    - results/synthetic/mmm/evaluation/reconstruction.md
+    - results/synthetic/mmm/evaluation/examples.npz
+    - results/synthetic/report/figure_6-1_prototypes.png
+    - results/synthetic/report/figure_6-3_reconstructions.png
+    - results/synthetic/report/figure_6-4_parameters.png
+    - results/synthetic/metrics/mmm.json
+    - results/synthetic/trajectory/sweep/lambda_
+    - results/synthetic/trajectory/sweep/baselines.json
+    - results/synthetic/trajectory/sweep_table.md
+    - results/synthetic/trajectory/optimum.json
+    - results/synthetic/trajectory/models.npz
+    - results/synthetic/trajectory/examples.npz
+    - results/synthetic/report/figure_7-1_histograms.png
+    - results/synthetic/report/figure_7-2_trajectories.png
+    - results/synthetic/metrics/trajectory.json
+    - results/synthetic/metrics/trajectory_sweep.csv
+    - results/synthetic/render/noise.npz
+    - results/synthetic/report/figure_8-1_noise.png
+    - results/synthetic/render/heldout
+    - results/synthetic/render/heldout_table.md
+    - results/synthetic/report/render_heldout_frames.png
+    - results/synthetic/report/figure_8-2_compositing.png
+    - results/synthetic/render/utterances
+    - results/synthetic/render/novel
+    - results/synthetic/metrics/render.json
+    - results/synthetic/turing/real
+    - results/synthetic/turing/export
+    - results/synthetic/report/table_10-1.md
+    - results/synthetic/turing/simulated
+    - results/synthetic/metrics/turing.json
     params:
     - report
     outs:
     - results/synthetic/report/corpus_contact_sheet.png:
+        persist: true
+    - results/synthetic/report/table_timing.md:
         persist: true

@@ -2,7 +2,6 @@
 # defaults (section and equation numbers refer to Ezzat 2002). Validated against
 # workflow/schemas/params.schema.yaml before any job runs; the schema documents
 # every key. Overlays in configs/ change a few keys (e.g. configs/grid_s1.yaml).
-# Stages marked "(later stage)" are specified here but not built yet.
 
 seed: 20020606              # seeds every random choice of the pipeline
 
@@ -86,9 +85,15 @@ trajectory:                 # chapter 7
 render:                     # chapter 8
   noise_images: 200         # frames whose original - synthetic difference makes the noise model (8.1)
   heldout_utterances: 10    # held-out utterances re-synthesised onto their own frames and compared
+  background: null          # utterance whose frames (played back and forth) new renders are composited onto; null: the first training utterance
+  inputs: null              # folder of <name>.TextGrid (phones tier) [+ <name>.wav], or <name>.wav + <name>.txt, to render
 
-turing:                     # chapter 10 (later stage)
-  utterances: 16            # M
+turing:                     # chapter 10
+  utterances: 16            # M: held-out utterances whose real and synthetic clips are the stimuli
+  subjects: 24              # trial lists written per paradigm
+  simulated_subjects: 22    # the simulated (chance-level) run analysed by the pipeline
+  responses: null           # folder of jsPsych CSVs from a real experiment (its data/ folder) to analyse instead
+  node_modules: node_modules
 
 report:
   contact_sheet:

@@ -30,6 +30,8 @@ def repo(tmp_path) -> Path:
         shutil.copy(REPO / name, dst / name)
     for name in ("workflow", "configs"):
         shutil.copytree(REPO / name, dst / name, ignore=shutil.ignore_patterns("__pycache__"))
+    if (REPO / "node_modules").is_dir():
+        (dst / "node_modules").symlink_to(REPO / "node_modules")       # jsPsych, installed by make
     return dst
 
 
@@ -44,8 +46,23 @@ def run(repo: Path, *args: str, overlay: dict | None = None, check: bool = True)
     return proc
 
 
-def test_synthetic_corpus_end_to_end(repo):
-    run(repo, "all", "--configfile", "configs/ci.yaml")
+def _render_inputs(folder: Path, grid_root: Path) -> None:
+    """A phone alignment to render, and a real GRID clip's audio with its transcript to align."""
+    from speechmorph import media
+    from speechmorph.alignment import Segment, write_textgrid
+
+    folder.mkdir()
+    phones = [Segment(0.0, 0.2, "sil"), Segment(0.2, 0.3, "b"), Segment(0.3, 0.6, "aa"), Segment(0.6, 0.8, "sil")]
+    write_textgrid(folder / "ba.TextGrid", {"words": [Segment(0.0, 0.8, "ba")], "phones": phones}, 0.8)
+    media.write_wav(folder / "grid.wav", media.to_mono_16k(grid_root / "video" / "bbaf3s.mpg"), 16000)
+    (folder / "grid.txt").write_text("bin blue at f three soon\n")
+
+
+def test_synthetic_corpus_end_to_end(repo, tmp_path, grid_root):
+    overlay = yaml.safe_load((repo / "configs" / "ci.yaml").read_text())
+    _render_inputs(tmp_path / "inputs", grid_root)
+    overlay["render"] = {"inputs": str(tmp_path / "inputs")}
+    run(repo, "all", overlay=overlay)
     out = repo / "results" / "ci"
     rows = read_manifest(out / "corpus" / "manifest.tsv")
     assert [r["id"] for r in rows] == ["syn0000", "syn0001", "syn0002"]
@@ -83,11 +100,21 @@ def test_synthetic_corpus_end_to_end(repo):
     render = json.loads((out / "metrics" / "render.json").read_text())
     assert render["utterances"] == 1 and render["frames"] == next(r["frames"] for r in rows if r["id"] == "syn0002")
     assert (out / "render" / "heldout" / "syn0002.mp4").stat().st_size > 5_000
+    from speechmorph import media
+    assert len(media.read_frames(out / "render" / "novel" / "ba.mp4")) == 20                    # 0.8 s at 25 fps
+    assert abs(len(media.read_frames(out / "render" / "novel" / "grid.mp4")) - 75) <= 2         # a 3 s clip
+    turing = json.loads((out / "metrics" / "turing.json").read_text())
+    assert [r["paradigm"] for r in turing["table_10_1"]] == ["single", "fast", "double"]
+    exp = out / "turing" / "export"
+    assert len(list((exp / "experiment" / "stimuli").glob("clip_*.mp4"))) == 2
+    assert (exp / "answer_key.csv").is_file() and not (exp / "experiment" / "answer_key.csv").exists()
+    assert (exp / "experiment" / "jspsych" / "jspsych.js").stat().st_size > 10_000
     for fig in ("figure_5-1_masks.png", "stabilization.png", "align_boundary_errors.png", "figure_6-1_prototypes.png",
                 "figure_6-3_reconstructions.png", "figure_6-4_parameters.png", "figure_7-1_histograms.png",
-                "figure_7-2_trajectories.png", "figure_8-1_noise.png", "figure_8-2_compositing.png"):
+                "figure_7-2_trajectories.png", "figure_8-1_noise.png", "figure_8-2_compositing.png",
+                "render_heldout_frames.png"):
         assert (out / "report" / fig).stat().st_size > 10_000
-    again = run(repo, "all", "--configfile", "configs/ci.yaml", "--dry-run")
+    again = run(repo, "all", "--dry-run", overlay=overlay)
     assert "Nothing to be done" in again.stdout + again.stderr
 
 

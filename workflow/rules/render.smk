@@ -1,12 +1,22 @@
-# Render stage (thesis chapter 8): the camera-noise model, and held-out utterances
+# Render stage (thesis chapter 8): the camera-noise model; held-out utterances
 # re-synthesised from their own alignment onto their own real frames (the error table),
-# with figures 8-1 and 8-2.
+# with figures 8-1 and 8-2; and new utterances rendered onto the background sequence:
+#   snakemake results/<corpus>/render/utterances/<id>.mp4     any corpus utterance's alignment
+#   snakemake render   (with render.inputs: a folder of <name>.TextGrid, or <name>.wav + <name>.txt)
 
 RENDER = config["render"]
 RENDER_DIR = f"{RESULTS}/render"
 RENDER_CODE = [*SHARED_CODE, "src/speechmorph/render", "src/speechmorph/mmm", "src/speechmorph/trajectory",
                "src/speechmorph/report/render_figures.py"]
 RENDERED = sorted(holdout_ids(UTTERANCES, config["mmm"]["holdout_every"]))[: RENDER["heldout_utterances"]]
+_HELD = holdout_ids(UTTERANCES, config["mmm"]["holdout_every"])
+BACKGROUND = RENDER["background"] or next((u for u in sorted(UTTERANCES) if u not in _HELD), UTTERANCES[0])
+if BACKGROUND not in UTTERANCES:
+    raise WorkflowError(f"params: render.background: {BACKGROUND} is not an utterance of the corpus")
+try:
+    NOVEL = input_names(RENDER["inputs"])
+except FileNotFoundError as err:
+    raise WorkflowError(f"params: {err}")
 
 
 rule fit_noise:
@@ -82,14 +92,66 @@ rule evaluate_renders:
         "../scripts/evaluate_renders.py"
 
 
+RENDER_COMMON = dict(
+    background=expand(rules.ingest_utterance.output.utterance, uid=BACKGROUND),
+    background_motion=expand(rules.estimate_head_motion.output.motion, uid=BACKGROUND),
+    region=rules.extract_region.output.region,
+    flows=rules.compute_flows.output.flows,
+    models=rules.train_trajectory_models.output.models,
+    noise=rules.fit_noise.output.noise,
+)
+
+
+rule render_utterance:
+    input:
+        **RENDER_COMMON,
+        utterance=rules.ingest_utterance.output.utterance,
+        aligned=rules.align_utterance.output.aligned,
+    output:
+        video=f"{RENDER_DIR}/utterances/{{uid}}.mp4",
+    params:
+        top_k=config["synthesis"]["top_k_beta"],
+        seed=config["seed"],
+        fps=CORPUS["fps"],
+        code=code_digest("render_new.py"),
+    log:
+        f"{RESULTS}/logs/render/utterances/{{uid}}.log",
+    conda:
+        ENV
+    script:
+        "../scripts/render_new.py"
+
+
+rule render_novel:
+    input:
+        **RENDER_COMMON,
+        sources=lambda wc: sorted(str(p) for p in Path(RENDER["inputs"]).glob(f"{wc.name}.*")),
+    output:
+        video=f"{RENDER_DIR}/novel/{{name}}.mp4",
+    params:
+        top_k=config["synthesis"]["top_k_beta"],
+        seed=config["seed"],
+        fps=CORPUS["fps"],
+        inputs=RENDER["inputs"],
+        dictionary_extra=config["align"]["dictionary_extra"],
+        code=code_digest("render_new.py"),
+    log:
+        f"{RESULTS}/logs/render/novel/{{name}}.log",
+    conda:
+        ENV
+    script:
+        "../scripts/render_new.py"
+
+
 rule render:
     input:
         rules.evaluate_renders.output,
+        expand(rules.render_novel.output.video, name=NOVEL),
 
 
 dvc_stage(
     "render",
-    rules=["fit_noise", "render_heldout", "evaluate_renders"],
+    rules=["fit_noise", "render_heldout", "evaluate_renders", "render_utterance", "render_novel"],
     params=["seed", "render", "synthesis"],
     code=RENDER_CODE,
     after=["mmm", "trajectory", "stabilize"],

@@ -26,15 +26,36 @@ rule plot_contact_sheet:
         "../scripts/plot_contact_sheet.py"
 
 
+rule timing_table:
+    input:
+        stabilize=f"{RESULTS}/metrics/stabilize.json",
+        mmm=f"{RESULTS}/metrics/mmm.json",
+        render=f"{RESULTS}/metrics/render.json",
+        trajectory=f"{RESULTS}/metrics/trajectory.json",
+        turing=f"{RESULTS}/metrics/turing.json",
+    output:
+        table=report(f"{RESULTS}/report/table_timing.md", caption="../report/table_timing.rst", category="Timing"),
+    params:
+        corpus_name=CORPUS["name"],
+        code=code_digest("timing_table.py"),
+    log:
+        f"{RESULTS}/logs/report/timing_table.log",
+    conda:
+        ENV
+    script:
+        "../scripts/timing_table.py"
+
+
 rule report:
     input:
         rules.plot_contact_sheet.output,
+        rules.timing_table.output,
 
 
 dvc_stage(
     "report",
-    rules=["plot_contact_sheet"],
+    rules=["plot_contact_sheet", "timing_table"],
     params=["report"],
     code=REPORT_CODE,
-    after=["corpus"],
+    after=["corpus", "stabilize", "mmm", "trajectory", "render", "turing"],
 )

@@ -218,14 +218,20 @@ properties:
     properties:
       noise_images: {type: integer, minimum: 1, default: 200, description: "Frames whose original minus synthetic difference gives the noise model (8.1)."}
       heldout_utterances: {type: integer, minimum: 1, default: 10, description: "Held-out utterances (the first, sorted) re-synthesised from their alignment onto their own frames and compared with the real video."}
+      background: {type: [string, "null"], default: null, description: "The utterance whose real frames (played forwards then backwards as long as needed) new renders are composited onto; null: the first training utterance."}
+      inputs: {type: [string, "null"], default: null, description: "A folder of inputs to render: <name>.TextGrid with a phones tier (and <name>.wav for sound), or <name>.wav with <name>.txt (aligned by pocketsphinx)."}
 
   turing:
     type: object
     additionalProperties: false
     default: {}
-    description: Visual Turing tests (chapter 10; later stage).
+    description: Visual Turing tests (chapter 10).
     properties:
-      utterances: {type: integer, minimum: 2, default: 16}
+      utterances: {type: integer, minimum: 1, default: 16, description: "M: held-out utterances (the first, sorted) whose real and synthetic clips are the stimuli."}
+      subjects: {type: integer, minimum: 1, default: 24, description: Per-subject trial lists written for each paradigm.}
+      simulated_subjects: {type: integer, minimum: 2, default: 22, description: "Subjects of the simulated run (chance-level answers) whose Table 10.1 the pipeline reports."}
+      responses: {type: [string, "null"], default: null, description: "A folder of jsPsych CSV files from a real experiment (the experiment's data/ folder); null analyses the simulated run."}
+      node_modules: {type: string, default: node_modules, description: "Where `make node_modules` installed jsPsych (relative to the repository)."}
 
   report:
     type: object

@@ -43,6 +43,7 @@ with atomic_file(sm.output.comparison) as tmp:
     np.savez(tmp, id=uid, psnr_db=cmp["psnr_db"], ssim=cmp["ssim"], lip_real=cmp["lip_opening_real"],
              lip_synthetic=cmp["lip_opening_synthetic"], lip_correlation=cmp["lip_opening_correlation"],
              frames=result["frames"], seconds=result["seconds"], real_example=real[len(real) // 2],
-             synthetic_example=result["regions"][len(real) // 2], background=backgrounds[len(real) // 2])
+             synthetic_example=result["regions"][len(real) // 2], background=backgrounds[len(real) // 2],
+             synthetic_regions=np.clip(np.round(result["regions"] * 255), 0, 255).astype(np.uint8))
 log.info("%s: %d frames in %.2f s; PSNR %.2f dB, SSIM %.3f, lip-opening r = %.3f", uid, result["frames"],
          result["seconds"], np.mean(cmp["psnr_db"]), np.mean(cmp["ssim"]), cmp["lip_opening_correlation"])

@@ -1,0 +1,64 @@
+"""Inputs for rendering new utterances: a phone alignment (Praat TextGrid with a ``phones``
+tier, optionally with ``<name>.wav`` beside it), or audio with a transcript (``<name>.wav``
+and ``<name>.txt``, aligned with the align stage's pocketsphinx aligner); and the background
+sequence they are composited onto.
+
+A folder named by ``render.inputs`` may hold any number of these; each ``<name>`` renders
+to ``results/<corpus>/render/novel/<name>.mp4``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .. import media
+from ..alignment import read_textgrid
+from ..phonetic.aligner import frame_phones
+from ..phonetic.pronunciations import normalise
+from ..phonetic.stage import load_aligner
+
+
+def input_names(folder: str | Path | None) -> list[str]:
+    """Names of the renderable inputs in ``folder`` (a TextGrid, or a wav with a txt)."""
+    if not folder:
+        return []
+    root = Path(folder)
+    if not root.is_dir():
+        raise FileNotFoundError(f"render.inputs: folder {root} does not exist")
+    names = {p.stem for p in root.glob("*.TextGrid")}
+    names |= {p.stem for p in root.glob("*.wav") if (root / f"{p.stem}.txt").is_file()}
+    return sorted(names)
+
+
+def phones_of(folder: Path, name: str, fps: float, dictionary_extra: str | None = None) -> tuple[list[str], tuple | None]:
+    """The frame phones of input ``name`` and its audio ((C, N) float32, rate) if it has any."""
+    folder = Path(folder)
+    wav = folder / f"{name}.wav"
+    audio = media.read_wav(wav) if wav.is_file() else None
+    grid = folder / f"{name}.TextGrid"
+    if grid.is_file():
+        tiers, duration = read_textgrid(grid)
+        if "phones" not in tiers:
+            raise ValueError(f"{grid}: no 'phones' tier (tiers: {', '.join(tiers)})")
+        phones = tiers["phones"]
+    else:
+        words = normalise((folder / f"{name}.txt").read_text())
+        if not words:
+            raise ValueError(f"{folder / f'{name}.txt'}: empty transcript")
+        _, phones = load_aligner(dictionary_extra).align(media.to_mono_16k(wav), words)
+        duration = phones[-1].end
+    n = int(round(duration * fps))
+    if n < 1:
+        raise ValueError(f"{grid if grid.is_file() else wav}: shorter than one frame")
+    return frame_phones(phones, n, fps), audio
+
+
+def ping_pong(count: int, length: int) -> np.ndarray:
+    """Indices into a background of ``count`` frames covering ``length`` frames, playing it
+    forwards then backwards (the head and eye motion stays continuous at the turns)."""
+    if count == 1:
+        return np.zeros(length, int)
+    cycle = np.r_[np.arange(count), np.arange(count - 2, 0, -1)]
+    return np.resize(cycle, length)

@@ -1,0 +1,115 @@
+"""Analysis of visual Turing test responses (Table 10.1) and an objective observer.
+
+Responses are jsPsych CSV files (one per subject and paradigm) with the columns the
+experiment writes: ``paradigm``, ``subject``, ``trial``, ``stimuli``, ``response``. With the
+answer key, each trial is scored correct or not; per paradigm the table gives the number of
+subjects, the mean % correct, and a two-sided one-sample t-test of the subjects' % correct
+against 50% (``t``, ``p``), as in Table 10.1.
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+from scipy import stats
+
+KEYS = {"single": {"r": "real", "s": "synthetic"}, "fast": {"r": "real", "s": "synthetic"},
+        "double": {"1": 1, "2": 2}}
+
+
+def read_key(path: Path) -> dict[str, dict]:
+    """The answer key: clip name -> {utterance, kind}."""
+    with open(path, newline="") as fh:
+        return {r["clip"]: {"utterance": r["utterance"], "kind": r["kind"]} for r in csv.DictReader(fh)}
+
+
+def score_trial(paradigm: str, stimuli: list[str], response: str, key: dict) -> bool:
+    """Whether a response names the real clip (or the right kind) correctly."""
+    answer = KEYS[paradigm].get(str(response).strip().lower())
+    if paradigm == "double":
+        real_at = 1 + [key[s]["kind"] for s in stimuli].index("real")
+        return answer == real_at
+    return answer == key[stimuli[0]]["kind"]
+
+
+def read_responses(paths: list[Path]) -> list[dict]:
+    """Response rows of jsPsych CSVs (rows without a ``response`` to a stimulus are skipped)."""
+    rows = []
+    for p in paths:
+        with open(p, newline="") as fh:
+            for r in csv.DictReader(fh):
+                if r.get("stimuli") and r.get("response") not in (None, "", "null"):
+                    rows.append(r)
+    return rows
+
+
+def table(rows: list[dict], key: dict) -> list[dict]:
+    """Table 10.1 rows (paradigm, subjects, percent_correct, t, p) from scored responses."""
+    per = {}
+    for r in rows:
+        ok = score_trial(r["paradigm"], r["stimuli"].split("|"), r["response"], key)
+        per.setdefault(r["paradigm"], {}).setdefault(r["subject"], []).append(ok)
+    out = []
+    for paradigm in ("single", "fast", "double"):
+        if paradigm not in per:
+            continue
+        scores = np.array([100 * np.mean(v) for v in per[paradigm].values()])
+        t, p = stats.ttest_1samp(scores, 50.0) if len(scores) > 1 and scores.std() > 0 else (float("nan"),) * 2
+        out.append({"paradigm": paradigm, "subjects": len(scores), "percent_correct": round(float(scores.mean()), 2),
+                    "t": round(float(t), 3), "p": round(float(p), 4)})
+    return out
+
+
+NAMES = {"single": "Single pres.", "fast": "Fast single pres.", "double": "Double pres."}
+
+
+def markdown(rows: list[dict]) -> str:
+    lines = ["| Experiment | # subjects | % correct | t | p |", "|---|---:|---:|---:|---:|"]
+    lines += [f"| {NAMES[r['paradigm']]} | {r['subjects']} | {r['percent_correct']:.1f}% | {r['t']:.3f} | {r['p']:.3f} |"
+              for r in rows]
+    return "\n".join(lines) + "\n"
+
+
+def clip_features(frames: np.ndarray) -> np.ndarray:
+    """Clip-level features of (T, h, w, 3) float mouth-region frames: temporal change (mean and
+    std of frame-difference energy), sharpness (mean gradient energy), and fine noise (std of
+    the difference from a 3x3 box blur) — cues a synthetic mouth could give away."""
+    import cv2
+
+    grey = frames.mean(3).astype(np.float32)
+    diff = np.abs(np.diff(grey, axis=0)).mean((1, 2)) if len(grey) > 1 else np.zeros(1)
+    gx, gy = np.gradient(grey, axis=(1, 2))
+    blur = np.stack([cv2.blur(g, (3, 3)) for g in grey])
+    return np.array([diff.mean(), diff.std(), (gx ** 2 + gy ** 2).mean(), (grey - blur).std()])
+
+
+def observer_accuracy(features: np.ndarray, labels: np.ndarray, groups: np.ndarray, folds: int, seed: int) -> dict:
+    """Cross-validated accuracy of a logistic-regression observer telling real (1) from synthetic
+    (0) clips; folds split by utterance (``groups``) so a pair never straddles train and test."""
+    rng = np.random.default_rng(seed)
+    uniq = rng.permutation(np.unique(groups))
+    fold_of = {g: i % folds for i, g in enumerate(uniq)}
+    correct = 0
+    for k in range(folds):
+        test = np.array([fold_of[g] == k for g in groups])
+        if not test.any() or test.all():
+            continue
+        mu, sd = features[~test].mean(0), features[~test].std(0) + 1e-12
+        w = _logistic((features[~test] - mu) / sd, labels[~test])
+        x = np.c_[(features[test] - mu) / sd, np.ones(test.sum())]
+        correct += int(((x @ w > 0).astype(int) == labels[test]).sum())
+    return {"clips": int(len(labels)), "folds": folds, "accuracy": round(correct / len(labels), 4)}
+
+
+def _logistic(x: np.ndarray, y: np.ndarray, ridge: float = 1e-2, iters: int = 50) -> np.ndarray:
+    """Newton's method for L2-regularised logistic regression; weights (d + 1,) with the bias last."""
+    x = np.c_[x, np.ones(len(x))]
+    w = np.zeros(x.shape[1])
+    for _ in range(iters):
+        p = 1 / (1 + np.exp(-x @ w))
+        grad = x.T @ (p - y) + ridge * w
+        hess = (x * (p * (1 - p))[:, None]).T @ x + ridge * np.eye(len(w))
+        w -= np.linalg.solve(hess, grad)
+    return w

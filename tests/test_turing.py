@@ -1,0 +1,75 @@
+"""Turing tests: balanced, reproducible trial lists; Table 10.1 statistics; the objective observer."""
+
+import csv
+
+import numpy as np
+import pytest
+
+from speechmorph.turing import analysis, trials
+
+UIDS = [f"u{i:02d}" for i in range(16)]
+
+
+def test_single_trial_lists_are_balanced_and_reproducible_from_the_seed():
+    names = trials.clip_names(UIDS, 5)
+    assert len(set(names.values())) == 32
+    a = trials.subject_trials(UIDS, "single", 3, names, 5)
+    assert a == trials.subject_trials(UIDS, "single", 3, names, 5)
+    assert a != trials.subject_trials(UIDS, "single", 4, names, 5)
+    assert sorted(t["utterance"] for t in a) == UIDS                 # every utterance once
+    assert sum(t["truth"] == "real" for t in a) == 8                 # half real, half synthetic
+    key = {n: k for (u, k), n in names.items()}
+    assert all(key[t["stimuli"][0]] == t["truth"] for t in a)
+
+
+def test_double_trials_pair_the_real_and_synthetic_clip_of_one_utterance():
+    names = trials.clip_names(UIDS, 5)
+    key = {n: (u, k) for (u, k), n in names.items()}
+    d = trials.subject_trials(UIDS, "double", 0, names, 5)
+    for t in d:
+        (u1, k1), (u2, k2) = key[t["stimuli"][0]], key[t["stimuli"][1]]
+        assert u1 == u2 == t["utterance"] and {k1, k2} == {"real", "synthetic"}
+        assert (k1 == "real") == (t["truth"] == 1)
+    firsts = [t["truth"] for s in range(40) for t in trials.subject_trials(UIDS, "double", s, names, 5)]
+    assert 0.4 < np.mean(np.array(firsts) == 1) < 0.6
+    with pytest.raises(ValueError, match="unknown paradigm"):
+        trials.subject_trials(UIDS, "triple", 0, names, 5)
+
+
+def test_table_10_1_statistics_match_a_hand_computed_example(tmp_path):
+    key = {"a.mp4": {"utterance": "u", "kind": "real"}, "b.mp4": {"utterance": "u", "kind": "synthetic"}}
+    # three subjects, four single trials each: 3/4, 2/4, 4/4 correct -> 75%, 50%, 100%
+    answers = {0: ["r", "s", "r", "r"], 1: ["s", "s", "r", "r"], 2: ["r", "s", "r", "s"]}
+    stimuli = ["a.mp4", "b.mp4", "a.mp4", "b.mp4"]
+    rows = [{"paradigm": "single", "subject": str(s), "stimuli": st, "response": r}
+            for s, resp in answers.items() for st, r in zip(stimuli, resp)]
+    (t,) = analysis.table(rows, key)
+    scores = np.array([75.0, 50.0, 100.0])
+    mean, sd = scores.mean(), scores.std(ddof=1)
+    t_hand = (mean - 50) / (sd / np.sqrt(3))                         # = 25 / (25 / sqrt 3) = sqrt 3
+    assert t["subjects"] == 3 and t["percent_correct"] == 75.0
+    assert t["t"] == pytest.approx(t_hand, abs=1e-3) == pytest.approx(np.sqrt(3), abs=1e-3)
+    assert t["p"] == pytest.approx(0.2254, abs=1e-3)                 # two-sided, 2 degrees of freedom
+    path = tmp_path / "single_0.csv"
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=["paradigm", "subject", "stimuli", "response", "rt"])
+        w.writeheader()
+        w.writerow({"paradigm": "single", "subject": 0, "stimuli": "a.mp4", "response": "r", "rt": 800})
+        w.writerow({"paradigm": "single", "subject": 0, "stimuli": "b.mp4", "response": "null", "rt": ""})
+    assert len(analysis.read_responses([path])) == 1                 # a missed trial has no answer
+
+
+def test_objective_observer_separates_clearly_different_clips_and_not_identical_ones():
+    rng = np.random.default_rng(0)
+    feats, labels, groups = [], [], []
+    for i in range(10):
+        base = rng.uniform(0.3, 0.7, (20, 16, 16, 3)).astype(np.float32)
+        for label, clip in ((1, base), (0, np.clip(base * 0.5 + 0.25, 0, 1))):    # synthetic: lower contrast
+            feats.append(analysis.clip_features(clip))
+            labels.append(label)
+            groups.append(f"u{i}")
+    sep = analysis.observer_accuracy(np.array(feats), np.array(labels), np.array(groups), 5, 0)
+    assert sep["accuracy"] >= 0.9
+    same = analysis.observer_accuracy(np.array([f for f, l in zip(feats, labels) if l == 1] * 2),
+                                      np.array([1] * 10 + [0] * 10), np.array(groups[::2] * 2), 5, 0)
+    assert same["accuracy"] <= 0.6

@@ -1,0 +1,82 @@
+# Turing stage (thesis chapter 10): real and synthetic clips of M held-out utterances,
+# per-subject trial lists for the three paradigms, a jsPsych experiment folder with its
+# answer key kept apart, Table 10.1 (from a simulated run, or a real experiment's CSVs),
+# and an objective observer.
+
+TURING = config["turing"]
+TURING_DIR = f"{RESULTS}/turing"
+TURING_CODE = [*SHARED_CODE, "src/speechmorph/turing", "src/speechmorph/render/encode.py", "package.json",
+               "package-lock.json"]
+TURING_UIDS = sorted(holdout_ids(UTTERANCES, config["mmm"]["holdout_every"]))[: TURING["utterances"]]
+
+
+rule encode_real_clip:
+    input:
+        utterance=rules.ingest_utterance.output.utterance,
+    output:
+        video=f"{TURING_DIR}/real/{{uid}}.mp4",
+    params:
+        code=code_digest("encode_real_clip.py"),
+    log:
+        f"{RESULTS}/logs/turing/real/{{uid}}.log",
+    conda:
+        ENV
+    script:
+        "../scripts/encode_real_clip.py"
+
+
+rule export_turing:
+    input:
+        real=expand(rules.encode_real_clip.output.video, uid=TURING_UIDS),
+        synthetic=expand(rules.render_heldout.output.video, uid=TURING_UIDS),
+        node_modules=f"{TURING['node_modules']}/.installed",
+    output:
+        export=directory(f"{TURING_DIR}/export"),
+    params:
+        uids=TURING_UIDS,
+        turing=TURING,
+        seed=config["seed"],
+        code=code_digest("export_turing.py"),
+    log:
+        f"{RESULTS}/logs/turing/export_turing.log",
+    conda:
+        ENV
+    script:
+        "../scripts/export_turing.py"
+
+
+rule analyze_turing:
+    input:
+        export=rules.export_turing.output.export,
+        comparisons=expand(rules.render_heldout.output.comparison, uid=TURING_UIDS),
+        region=rules.extract_region.output.region,
+    output:
+        metrics=f"{RESULTS}/metrics/turing.json",
+        table=report(f"{RESULTS}/report/table_10-1.md", caption="../report/table_10-1.rst", category="Turing tests"),
+        simulated=directory(f"{TURING_DIR}/simulated"),
+    params:
+        uids=TURING_UIDS,
+        turing=TURING,
+        seed=config["seed"],
+        code=code_digest("analyze_turing.py"),
+    log:
+        f"{RESULTS}/logs/turing/analyze_turing.log",
+    conda:
+        ENV
+    script:
+        "../scripts/analyze_turing.py"
+
+
+rule turing:
+    input:
+        rules.export_turing.output,
+        rules.analyze_turing.output,
+
+
+dvc_stage(
+    "turing",
+    rules=["encode_real_clip", "export_turing", "analyze_turing"],
+    params=["seed", "turing"],
+    code=TURING_CODE,
+    after=["render"],
+)
