@@ -1,7 +1,6 @@
 """Prototypes by Mahalanobis k-means, and the corpus graph's shortest-path tree."""
 
 import numpy as np
-import pytest
 
 from speechmorph.mmm import graph, prototypes
 

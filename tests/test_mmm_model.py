@@ -2,7 +2,6 @@
 
 import numpy as np
 
-from speechmorph.mmm import warping
 from speechmorph.mmm.model import MMM, top_k
 
 

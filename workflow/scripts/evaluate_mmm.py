@@ -44,10 +44,8 @@ if sm.params.truth_dir:
 
     first = field(int(rows[0]))
 
-    def truth(r):
-        return evaluation.true_correspondence(first, field(r), ref_pose, box)
-
-    truth.mouth = np.load(region_dir / "masks.npz")["mouth"]
+    truth = evaluation.Truth(lambda r: evaluation.true_correspondence(first, field(r), ref_pose, box),
+                             np.load(region_dir / "masks.npz")["mouth"])
 
 result = evaluation.evaluate(frames, index, z, rows, load_model(flows_dir), load_model(flows_dir, direct=True), corr,
                              alpha, beta, FlowEstimator(sm.params.flow_backend), sm.params.analysis, sm.params.top_k,

@@ -16,6 +16,8 @@ region, PSNR (dB, images in [0, 1]) and SSIM (scikit-image, colour), for
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
+from typing import Callable
 
 import cv2
 import numpy as np
@@ -31,6 +33,15 @@ METHODS = {
     "blend_no_flow": "beta blend without flow (Cosatto & Graf)",
     "nearest_prototype": "nearest prototype",
 }
+
+
+@dataclass
+class Truth:
+    """Synthetic corpus only: ``flow(row)`` is the true correspondence (2, H, W) from I_1 to a
+    frame, ``mouth`` (H, W) bool the region's mouth mask where its error is measured."""
+
+    flow: Callable[[int], np.ndarray]
+    mouth: np.ndarray
 
 
 def psnr(a: np.ndarray, b: np.ndarray) -> float:
@@ -152,14 +163,13 @@ def endpoint_error(flow: np.ndarray, truth: np.ndarray, mask: np.ndarray) -> flo
 
 def evaluate(frames: np.ndarray, index: dict, whitened: np.ndarray, prototype_rows: np.ndarray,
              model: MMM, direct_model: MMM, correspondences: np.ndarray, alpha: np.ndarray, beta: np.ndarray,
-             est, cfg: dict, top_k: int, truth=None, examples: int = 6) -> dict:
+             est, cfg: dict, top_k: int, truth: Truth | None = None, examples: int = 6) -> dict:
     """The evaluation on every ``cfg['evaluate_every']``-th valid frame of the held-out utterances.
 
     ``frames`` (S, H, W, 3) uint8; ``index`` from :func:`.region.read_index`; ``whitened`` (S, D)
     PCA coefficients; ``prototype_rows`` (N,), I_1 first; ``correspondences`` (S, 2, H, W); ``alpha``,
     ``beta`` (S, N) from the analysis; ``est`` the flow estimator for direct flows; ``truth``:
-    for the synthetic corpus, a callable row -> true correspondence (2, H, W) and the mouth
-    mask of the region as ``truth.mouth``. Returns {"table", "solver", "flow_error",
+    the synthetic corpus' :class:`Truth`. Returns {"table", "solver", "flow_error",
     "examples"}.
     """
     from .flows import direct
@@ -185,7 +195,7 @@ def evaluate(frames: np.ndarray, index: dict, whitened: np.ndarray, prototype_ro
                          ("alpha", alpha[r]), ("beta", beta[r])):
                 shown[k].append(v)
         if truth is not None:
-            t = truth(int(r))
+            t = truth.flow(int(r))
             epe["dijkstra"].append(endpoint_error(np.asarray(correspondences[r]), t, truth.mouth))
             epe["direct"].append(endpoint_error(direct_flows[n], t, truth.mouth))
             epe["zero_flow"].append(endpoint_error(np.zeros_like(t), t, truth.mouth))

@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..atomic import atomic_dir, write_json
+from ..atomic import atomic_dir, atomic_file, write_json
 from ..stabilize.flow import FlowEstimator
 from ..workflow_tools.logs import Progress
 from . import empca, flows, graph, prototypes, region
@@ -182,8 +182,6 @@ def shard_rows(total: int, shards: int, shard: int) -> np.ndarray:
 
 def analyze_shard(region_dir: Path, flows_dir: Path, shard: int, shards: int, solver: str, out: Path) -> dict:
     """α, β of one block of frames; ``out`` is an .npz (``rows``, ``alpha``, ``beta``, ``seconds``)."""
-    from ..atomic import atomic_file
-
     frames = _frames(region_dir)
     corr = np.load(Path(flows_dir) / "correspondences.npy", mmap_mode="r")
     model = load_model(flows_dir)

@@ -14,7 +14,6 @@ the mouth mask), which rises as the lips part and show the mouth cavity.
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 
@@ -111,10 +110,6 @@ def compare(real: np.ndarray, synthetic: np.ndarray, mouth: np.ndarray) -> dict:
     corr = float(np.corrcoef(lo_real, lo_syn)[0, 1]) if lo_real.std() > 0 and lo_syn.std() > 0 else float("nan")
     return {"psnr_db": p, "ssim": s_, "lip_opening_real": lo_real.tolist(), "lip_opening_synthetic": lo_syn.tolist(),
             "lip_opening_correlation": corr}
-
-
-def read_record(path: Path) -> dict:
-    return json.loads(Path(path).read_text())
 
 
 def audio_of(ingest_dir: Path) -> tuple[np.ndarray, int]:
