@@ -60,12 +60,19 @@ def lip_opening(region: np.ndarray, mouth: np.ndarray) -> float:
 
 def fit_noise(frames: np.ndarray, valid_rows: np.ndarray, model: MMM, alpha: np.ndarray, beta: np.ndarray,
               masks: dict, count: int, top_k: int, seed: int) -> noise.NoiseModel:
-    """The noise model from ``count`` seeded valid corpus frames: original - reconstruction."""
+    """The noise model from ``count`` seeded valid corpus frames: original - reconstruction, the
+    reconstruction first colour-matched to the original as compositing matches it to the
+    background (otherwise the difference holds each session's lighting, not camera noise)."""
     rng = np.random.default_rng(seed)
     rows = np.sort(rng.choice(valid_rows, min(count, len(valid_rows)), replace=False))
-    diffs = np.stack([np.asarray(frames[r], np.float32) / 255 - model.synthesize(alpha[r], beta[r], top_k)
-                      for r in rows])
-    return noise.fit(diffs, masks["mouth"], masks["mouth_soft"])
+    ring = ring_of(masks["mouth"])
+    diffs = []
+    for r in rows:
+        original = np.asarray(frames[r], np.float32) / 255
+        synthetic = model.synthesize(alpha[r], beta[r], top_k)
+        gain, offset = composite.colour_transform(synthetic[None], original[None], ring)
+        diffs.append(original - np.clip(synthetic * gain + offset, 0, 1))
+    return noise.fit(np.stack(diffs), masks["mouth"], masks["mouth_soft"])
 
 
 def ring_of(mouth: np.ndarray) -> np.ndarray:
