@@ -273,9 +273,7 @@ stages:
     - seed
     - trajectory
     outs:
-    - results/synthetic/trajectory/sweep/lambda_:
-        persist: true
-    - results/synthetic/trajectory/sweep/baselines.json:
+    - results/synthetic/trajectory/sweep:
         persist: true
     - results/synthetic/trajectory/sweep_table.md:
         persist: true
@@ -307,7 +305,6 @@ stages:
     - workflow/scripts/evaluate_renders.py
     - workflow/scripts/fit_noise.py
     - workflow/scripts/render_heldout.py
-    - workflow/scripts/render_new.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
     - src/speechmorph/media.py
@@ -331,8 +328,7 @@ stages:
     - results/synthetic/report/figure_6-3_reconstructions.png
     - results/synthetic/report/figure_6-4_parameters.png
     - results/synthetic/metrics/mmm.json
-    - results/synthetic/trajectory/sweep/lambda_
-    - results/synthetic/trajectory/sweep/baselines.json
+    - results/synthetic/trajectory/sweep
     - results/synthetic/trajectory/sweep_table.md
     - results/synthetic/trajectory/optimum.json
     - results/synthetic/trajectory/models.npz
@@ -363,10 +359,6 @@ stages:
         persist: true
     - results/synthetic/report/figure_8-2_compositing.png:
         persist: true
-    - results/synthetic/render/utterances:
-        persist: true
-    - results/synthetic/render/novel:
-        persist: true
     metrics:
     - results/synthetic/metrics/render.json:
         cache: false
@@ -396,8 +388,6 @@ stages:
     - results/synthetic/render/heldout_table.md
     - results/synthetic/report/render_heldout_frames.png
     - results/synthetic/report/figure_8-2_compositing.png
-    - results/synthetic/render/utterances
-    - results/synthetic/render/novel
     - results/synthetic/metrics/render.json
     params:
     - seed
@@ -456,8 +446,7 @@ stages:
     - results/synthetic/report/figure_6-3_reconstructions.png
     - results/synthetic/report/figure_6-4_parameters.png
     - results/synthetic/metrics/mmm.json
-    - results/synthetic/trajectory/sweep/lambda_
-    - results/synthetic/trajectory/sweep/baselines.json
+    - results/synthetic/trajectory/sweep
     - results/synthetic/trajectory/sweep_table.md
     - results/synthetic/trajectory/optimum.json
     - results/synthetic/trajectory/models.npz
@@ -472,8 +461,6 @@ stages:
     - results/synthetic/render/heldout_table.md
     - results/synthetic/report/render_heldout_frames.png
     - results/synthetic/report/figure_8-2_compositing.png
-    - results/synthetic/render/utterances
-    - results/synthetic/render/novel
     - results/synthetic/metrics/render.json
     - results/synthetic/turing/real
     - results/synthetic/turing/export

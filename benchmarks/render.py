@@ -48,8 +48,7 @@ def main() -> None:
     region_dir = r / "mmm" / "region"
     box = json.loads((region_dir / "region.json").read_text())
     masks = dict(np.load(region_dir / "masks.npz"))
-    n = np.load(r / "render" / "noise.npz")
-    noise_model = noise.NoiseModel(n["mean"], n["std"], n["raw_mean"], n["raw_std"])
+    noise_model = noise.load(r / "render" / "noise.npz")
     model = load_model(r / "mmm" / "flows")
     index = read_index(region_dir / "index.tsv")
     uids = sorted(set(index["utterance"][index["holdout"]].tolist()))[: args.utterances]

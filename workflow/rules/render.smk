@@ -151,7 +151,8 @@ rule render:
 
 dvc_stage(
     "render",
-    rules=["fit_noise", "render_heldout", "evaluate_renders", "render_utterance", "render_novel"],
+    # render_utterance and render_novel are on-request targets: their videos are not stage outputs
+    rules=["fit_noise", "render_heldout", "evaluate_renders"],
     params=["seed", "render", "synthesis"],
     code=RENDER_CODE,
     after=["mmm", "trajectory", "stabilize"],

@@ -13,6 +13,9 @@ from speechmorph.workflow_tools.logs import log_to
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = log_to(sm.log[0])
 parts = [np.load(p) for p in sm.input.comparisons]
+if not parts:
+    raise ValueError("render: no held-out utterance to evaluate (the corpus has fewer utterances than "
+                     "mmm.holdout_every; set it smaller)")
 rows = [{"utterance": str(p["id"]), "frames": int(p["frames"]), "psnr_db": float(np.mean(p["psnr_db"])),
          "ssim": float(np.mean(p["ssim"])), "lip_opening_correlation": float(p["lip_correlation"])} for p in parts]
 frames = sum(r["frames"] for r in rows)

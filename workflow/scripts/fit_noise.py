@@ -7,6 +7,7 @@ import numpy as np
 from speechmorph.atomic import atomic_file
 from speechmorph.mmm import region
 from speechmorph.mmm.stage import load_model
+from speechmorph.render import noise
 from speechmorph.render.stage import fit_noise
 from speechmorph.report.render_figures import plot_noise
 from speechmorph.workflow_tools.logs import log_to
@@ -22,7 +23,7 @@ beta = np.load(Path(sm.input.analysis) / "beta.npy")
 model = fit_noise(frames, np.flatnonzero(index["valid"] & ~index["holdout"]), load_model(Path(sm.input.flows)),
                   alpha, beta, masks, sm.params.noise_images, sm.params.top_k, sm.params.seed)
 with atomic_file(sm.output.noise) as tmp:
-    np.savez(tmp, mean=model.mean, std=model.std, raw_mean=model.raw_mean, raw_std=model.raw_std)
+    noise.save(tmp, model)
 plot_noise(model, sm.output.figure, f"{sm.params.corpus_name}: camera noise from {sm.params.noise_images} frames "
                                     "(original - synthetic), before and after the mouth replacement")
 log.info("noise std (mean over the region): raw %.4f, final %.4f", model.raw_std.mean(), model.std.mean())

@@ -30,9 +30,7 @@ frames = media.read_frames(background_dir / "frames.mkv")
 homs = np.load(Path(sm.input.background_motion[0]) / "homographies.npy")
 order = ping_pong(len(frames), len(phones))
 region_dir = Path(sm.input.region)
-n = np.load(sm.input.noise)
-result = render(phones, Path(sm.input.models), load_model(Path(sm.input.flows)),
-                noise.NoiseModel(n["mean"], n["std"], n["raw_mean"], n["raw_std"]),
+result = render(phones, Path(sm.input.models), load_model(Path(sm.input.flows)), noise.load(sm.input.noise),
                 dict(np.load(region_dir / "masks.npz")), json.loads((region_dir / "region.json").read_text()),
                 frames[order], homs[order], sm.params.fps, Path(sm.output.video), sm.params.top_k, sm.params.seed,
                 audio)

@@ -34,20 +34,7 @@ metrics = {"lambda": lam, "order": order,
            "sweep_optimum": optimum, "sweep_rows": len(sweep)}
 if sm.params.truth_dir:
     truth = {u.id: np.load(Path(sm.params.truth_dir) / f"{u.id}.npz")["articulation"] for u in train + test}
-    weights = articulation.fit_map(np.concatenate([u.alpha for u in train]), np.concatenate([u.beta for u in train]),
-                                   np.concatenate([truth[u.id] for u in train]))
-    true = np.concatenate([truth[u.id] for u in test])
-
-    def mapped(method):
-        if method == "analysed":
-            return articulation.apply_map(weights, np.concatenate([u.alpha for u in test]),
-                                          np.concatenate([u.beta for u in test]))
-        s = result["synth"]
-        return articulation.apply_map(weights, np.concatenate([s[u.id][method]["alpha"] for u in test]),
-                                      np.concatenate([s[u.id][method]["beta"] for u in test]))
-
-    metrics["articulation_rms_vs_truth"] = {m: round(articulation.rms(mapped(m), true), 5)
-                                            for m in ("analysed", "untrained", "trained", "dominance", "constant")}
+    metrics["articulation_rms_vs_truth"] = articulation.heldout_errors(train, test, result["synth"], truth)
 write_json(sm.output.metrics, metrics)
 example = max(test, key=lambda u: len(u.phones))
 s = result["synth"][example.id]

@@ -178,7 +178,8 @@ def evaluate(frames: np.ndarray, index: dict, whitened: np.ndarray, prototype_ro
     held = np.flatnonzero(index["holdout"] & index["valid"])
     rows = held[::cfg["evaluate_every"]]
     if not rows.size:
-        raise ValueError("MMM evaluation: no held-out frames (set mmm.holdout_every)")
+        raise ValueError("MMM evaluation: no held-out frames (the corpus has fewer utterances than "
+                         "mmm.holdout_every; set it smaller)")
     nearest = squared_distances(whitened[rows], whitened[prototype_rows]).argmin(1)
     direct_flows = direct(frames, int(prototype_rows[0]), rows, est)
     scores = {m: [] for m in METHODS}

@@ -22,11 +22,15 @@ def corner_of(box: dict) -> tuple[int, int]:
     return box["x"] + box["margin_px"], box["y"] + box["margin_px"]
 
 
+def _at(corner: tuple[int, int]) -> np.ndarray:
+    """The translation (3, 3) from region to reference-frame coordinates."""
+    return np.array([[1, 0, corner[0]], [0, 1, corner[1]], [0, 0, 1]], float)
+
+
 def warp_region(image: np.ndarray, corner: tuple[int, int], h: np.ndarray, size: tuple[int, int]) -> np.ndarray:
     """``image`` (h, w, C) placed at ``corner`` (x, y) of the reference frame, warped by the
     homography ``h`` (reference -> frame) into a frame of (height, width) ``size``; float32."""
-    shift = np.array([[1, 0, corner[0]], [0, 1, corner[1]], [0, 0, 1]], float)
-    out = cv2.warpPerspective(image.astype(np.float32), h @ shift, (size[1], size[0]), flags=cv2.INTER_LINEAR,
+    out = cv2.warpPerspective(image.astype(np.float32), h @ _at(corner), (size[1], size[0]), flags=cv2.INTER_LINEAR,
                               borderMode=cv2.BORDER_CONSTANT, borderValue=0)
     return out if out.ndim == 3 else out[..., None]
 
@@ -35,8 +39,7 @@ def background_region(background: np.ndarray, corner: tuple[int, int], h: np.nda
                       shape: tuple[int, int]) -> np.ndarray:
     """The background frame's own MMM region ((h, w) ``shape``), resampled into reference
     coordinates through ``h``; float32 [0, 1]."""
-    shift = np.array([[1, 0, corner[0]], [0, 1, corner[1]], [0, 0, 1]], float)
-    return cv2.warpPerspective(background.astype(np.float32) / 255, h @ shift, (shape[1], shape[0]),
+    return cv2.warpPerspective(background.astype(np.float32) / 255, h @ _at(corner), (shape[1], shape[0]),
                                flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP, borderMode=cv2.BORDER_REPLICATE)
 
 

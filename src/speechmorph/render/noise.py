@@ -34,14 +34,30 @@ class NoiseModel:
         return np.clip(image + noise, 0, 1).astype(np.float32)
 
 
-def cheeks(mouth: np.ndarray) -> np.ndarray:
-    """Region pixels (H, W) bool outside the mouth mask grown by CHEEK_GROW_PX, level with it."""
+def grown_mouth(mouth: np.ndarray) -> np.ndarray:
+    """The mouth mask (H, W) bool grown by CHEEK_GROW_PX: outside it, the region shows skin."""
     kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * CHEEK_GROW_PX + 1,) * 2)
-    grown = cv2.dilate(mouth.astype(np.uint8), kernel).astype(bool)
+    return cv2.dilate(mouth.astype(np.uint8), kernel).astype(bool)
+
+
+def cheeks(mouth: np.ndarray) -> np.ndarray:
+    """Region pixels (H, W) bool outside the grown mouth mask, level with it."""
+    grown = grown_mouth(mouth)
     rows = np.flatnonzero(mouth.any(1))
     level = np.zeros_like(mouth)
     level[rows.min(): rows.max() + 1] = True
     return level & ~grown
+
+
+def save(path, model: NoiseModel) -> None:
+    """Write a noise model as .npz (``mean``, ``std``, ``raw_mean``, ``raw_std``)."""
+    np.savez(path, mean=model.mean, std=model.std, raw_mean=model.raw_mean, raw_std=model.raw_std)
+
+
+def load(path) -> NoiseModel:
+    """Read a noise model written by :func:`save`."""
+    z = np.load(path)
+    return NoiseModel(z["mean"], z["std"], z["raw_mean"], z["raw_std"])
 
 
 def fit(differences: np.ndarray, mouth: np.ndarray, mouth_soft: np.ndarray) -> NoiseModel:

@@ -17,14 +17,12 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-import cv2
 import numpy as np
 
 from .. import media
 from ..mmm.evaluation import psnr, ssim
 from ..mmm.model import MMM
 from ..trajectory.final import load_models
-from ..trajectory.synthesis import synthesize
 from . import composite, noise
 from .encode import write_mp4
 
@@ -34,8 +32,7 @@ def trajectories(models_path: Path, phones: list[str]) -> tuple[np.ndarray, np.n
     out = []
     for kind in ("alpha", "beta"):
         m, lam, order = load_models(models_path, kind)
-        m = m.covering(phones)
-        out.append(synthesize(phones, m.means, m.variances, m.index, lam, order))
+        out.append(m.trajectory(phones, lam, order))
     return out[0], out[1]
 
 
@@ -77,8 +74,7 @@ def fit_noise(frames: np.ndarray, valid_rows: np.ndarray, model: MMM, alpha: np.
 
 def ring_of(mouth: np.ndarray) -> np.ndarray:
     """Region pixels outside the mouth mask grown by a few pixels: skin in both images."""
-    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * noise.CHEEK_GROW_PX + 1,) * 2)
-    return ~cv2.dilate(mouth.astype(np.uint8), kernel).astype(bool)
+    return ~noise.grown_mouth(mouth)
 
 
 def render(phones: list[str], models_path: Path, model: MMM, noise_model: noise.NoiseModel, masks: dict,

@@ -38,10 +38,11 @@ def rule_costs(results: Path) -> list[dict]:
             for rule, v in jobs.items()]
 
 
-def markdown(rows: list[dict], speeds: dict[str, float]) -> str:
-    """The timing table, and the per-frame speeds (frames/s on one core) below it."""
+def markdown(rows: list[dict], speeds: dict[str, float] | None = None) -> str:
+    """The timing table, and the per-frame speeds (frames/s on one core) below it when given."""
     lines = ["| rule | jobs | summed time (s) | longest job (s) | peak memory (MB) |", "|---|---:|---:|---:|---:|"]
     lines += [f"| {r['rule']} | {r['jobs']} | {r['summed_s']:.1f} | {r['longest_s']:.1f} | {r['peak_mb']} |" for r in rows]
-    lines += ["", "| per-frame work | frames/s on one core |", "|---|---:|"]
-    lines += [f"| {k} | {v:.1f} |" for k, v in speeds.items()]
+    if speeds:
+        lines += ["", "| per-frame work | frames/s on one core |", "|---|---:|"]
+        lines += [f"| {k} | {v:.1f} |" for k, v in speeds.items()]
     return "\n".join(lines) + "\n"

@@ -28,4 +28,23 @@ def apply_map(weights: np.ndarray, alpha: np.ndarray, beta: np.ndarray) -> np.nd
 
 
 def rms(a: np.ndarray, b: np.ndarray) -> float:
+    """RMS over frames of the Euclidean distance between (T, 3) articulations."""
     return float(np.sqrt(np.mean(np.sum((a - b) ** 2, axis=1))))
+
+
+def heldout_errors(train, test, synth: dict, truth: dict[str, np.ndarray]) -> dict[str, float]:
+    """Articulation RMS against the truth on the ``test`` utterances, per method.
+
+    ``train``, ``test``: :class:`~speechmorph.trajectory.data.Utterance` lists; ``synth``:
+    ``{utterance id: {method: {"alpha": (T, N), "beta": (T, N)}}}`` (as
+    :func:`speechmorph.trajectory.final.fit_and_test` returns); ``truth``: id -> (T, 3). The
+    analysed trajectories are scored too (``analysed``: the floor the mapping allows).
+    """
+    weights = fit_map(np.concatenate([u.alpha for u in train]), np.concatenate([u.beta for u in train]),
+                      np.concatenate([truth[u.id] for u in train]))
+    true = np.concatenate([truth[u.id] for u in test])
+    sources = {"analysed": {u.id: {"alpha": u.alpha, "beta": u.beta} for u in test}}
+    sources |= {m: {u.id: synth[u.id][m] for u in test} for m in next(iter(synth.values()))}
+    return {m: round(rms(apply_map(weights, np.concatenate([s[u.id]["alpha"] for u in test]),
+                                   np.concatenate([s[u.id]["beta"] for u in test])), true), 5)
+            for m, s in sources.items()}

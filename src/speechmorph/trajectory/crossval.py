@@ -17,7 +17,6 @@ import numpy as np
 
 from . import dominance, training
 from .data import Utterance
-from .synthesis import synthesize
 
 KINDS = ("alpha", "beta")
 
@@ -30,8 +29,7 @@ def sse(models: training.PhoneModels, utts: list[Utterance], kind: str, lam: flo
     """Σ ||z - y||² over the utterances' frames (unseen phones backed off to the pooled Gaussian)."""
     total = 0.0
     for u in utts:
-        m = models.covering(u.phones)
-        total += float(((u.params(kind) - synthesize(u.phones, m.means, m.variances, m.index, lam, order)) ** 2).sum())
+        total += float(((u.params(kind) - models.trajectory(u.phones, lam, order)) ** 2).sum())
     return total
 
 
@@ -64,14 +62,8 @@ def evaluate_baselines(utts: list[Utterance], test_sets: list[set[str]]) -> dict
         fold = {"fold": k, "frames": int(sum(len(u.phones) for u in test_u))}
         for kind in KINDS:
             model = dominance.fit(_pairs(train_u, kind))
-            pooled = np.concatenate([u.params(kind) for u in train_u]).mean(0)
-            total = 0.0
-            for u in test_u:
-                for p in set(u.phones) - set(model.names):      # unseen phone: the pooled mean as target
-                    model.names[p] = len(model.targets)
-                    model.targets = np.vstack([model.targets, pooled])
-                total += float(((u.params(kind) - model.synthesize(u.phones)) ** 2).sum())
-            constant = sum(float(((u.params(kind) - pooled) ** 2).sum()) for u in test_u)
+            total = sum(float(((u.params(kind) - model.synthesize(u.phones)) ** 2).sum()) for u in test_u)
+            constant = sum(float(((u.params(kind) - model.fallback) ** 2).sum()) for u in test_u)
             fold[kind] = {"sse": total, "constant_sse": constant, "rate": model.rate, "power": model.power}
         folds.append(fold)
     return {"folds": folds}

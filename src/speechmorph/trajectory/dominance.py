@@ -33,18 +33,21 @@ def mixing(phones, names: dict[str, int], rate: float, power: float) -> np.ndarr
 
 @dataclass
 class DominanceModel:
-    """``targets`` (P, d) per phone of ``names``, the fitted ``rate`` and ``power``."""
+    """``targets`` (P, d) per phone of ``names``, the fitted ``rate`` and ``power``; ``fallback``
+    (d,), the mean of the training frames, is the target of a phone never seen in training."""
 
     names: dict[str, int]
     targets: np.ndarray
     rate: float
     power: float
+    fallback: np.ndarray
 
     def synthesize(self, phones) -> np.ndarray:
-        missing = sorted({p for p in phones if p not in self.names})
-        if missing:
-            raise KeyError(f"no target for phone(s) {', '.join(missing)}")
-        return mixing(phones, self.names, self.rate, self.power) @ self.targets
+        """The trajectory (T, d) of a phone stream."""
+        unseen = sorted({p for p in phones if p not in self.names})
+        names = self.names | {p: len(self.names) + i for i, p in enumerate(unseen)}
+        targets = np.vstack([self.targets, np.tile(self.fallback, (len(unseen), 1))])
+        return mixing(phones, names, self.rate, self.power) @ targets
 
 
 def fit(utterances: list[tuple[list[str], np.ndarray]]) -> DominanceModel:
@@ -62,5 +65,5 @@ def fit(utterances: list[tuple[list[str], np.ndarray]]) -> DominanceModel:
             targets = np.linalg.solve(normal + rho * np.eye(len(names)), m.T @ z + rho * means)
             err = float(((m @ targets - z) ** 2).sum())
             if best is None or err < best[0]:
-                best = (err, DominanceModel(names, targets, rate, power))
+                best = (err, DominanceModel(names, targets, rate, power, z.mean(0)))
     return best[1]

@@ -16,12 +16,6 @@ import numpy as np
 from . import dominance, training
 from .crossval import KINDS, _pairs
 from .data import Utterance
-from .synthesis import synthesize
-
-
-def _synth(models: training.PhoneModels, u: Utterance, lam: float, order: int) -> np.ndarray:
-    m = models.covering(u.phones)
-    return synthesize(u.phones, m.means, m.variances, m.index, lam, order)
 
 
 def _rms(pairs) -> float:
@@ -45,11 +39,8 @@ def fit_and_test(train: list[Utterance], test: list[Utterance], lam: float, orde
         out["models"][kind] = {"start": start, "trained": trained, "history": history}
         ys = {"untrained": [], "trained": [], "dominance": [], "constant": []}
         for u in test:
-            ys["untrained"].append(_synth(start, u, lam, order))
-            ys["trained"].append(_synth(trained, u, lam, order))
-            for p in set(u.phones) - set(dom.names):
-                dom.names[p] = len(dom.targets)
-                dom.targets = np.vstack([dom.targets, start.pooled[0]])
+            ys["untrained"].append(start.trajectory(u.phones, lam, order))
+            ys["trained"].append(trained.trajectory(u.phones, lam, order))
             ys["dominance"].append(dom.synthesize(u.phones))
             ys["constant"].append(np.tile(start.pooled[0], (len(u.phones), 1)))
             for method in ys:

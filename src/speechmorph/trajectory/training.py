@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .synthesis import build
+from .synthesis import build, synthesize
 
 VARIANCE_FLOOR_SHARE = 1e-3
 
@@ -58,6 +58,12 @@ class PhoneModels:
         k = len(unseen)
         return PhoneModels(self.phones + unseen, np.vstack([self.means, np.tile(self.pooled[0], (k, 1))]),
                            np.vstack([self.variances, np.tile(self.pooled[1], (k, 1))]), self.floor, self.pooled)
+
+
+    def trajectory(self, phones, lam: float, order: int) -> np.ndarray:
+        """The trajectory (T, d) of 7.6 for a phone stream (unseen phones backed off, see :meth:`covering`)."""
+        m = self.covering(phones)
+        return synthesize(phones, m.means, m.variances, m.index, lam, order)
 
 
 def fit_sample(utterances: list[tuple[list[str], np.ndarray]]) -> PhoneModels:

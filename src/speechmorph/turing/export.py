@@ -35,6 +35,9 @@ def export(clips: dict[tuple[str, str], Path], node_modules: Path, subjects: int
     if missing:
         raise FileNotFoundError(f"{node_modules}: missing {', '.join(missing)} (run `make node_modules`)")
     uids = sorted({u for u, _ in clips})
+    if not uids:
+        raise ValueError("Turing export: no held-out utterance (the corpus has fewer utterances than "
+                         "mmm.holdout_every; set it smaller)")
     incomplete = [u for u in uids if (u, "real") not in clips or (u, "synthetic") not in clips]
     if incomplete:
         raise ValueError(f"Turing export: utterances without both clips: {', '.join(incomplete)}")

@@ -50,10 +50,11 @@ def render_workflow(snakefile: Path = REPO / "Snakefile") -> str:
 
 
 def _out_root(path: str) -> str:
-    """The fixed part of an output path: up to its first wildcard, as a folder."""
+    """The fixed part of an output path: the folder holding its first wildcard
+    (``a/b/{uid}`` and ``a/b/x_{lam}.json`` -> ``a/b``), or the path itself without one."""
     if "{" not in path:
         return path
-    return os.path.dirname(path.split("{", 1)[0].rstrip("/") + "/x")
+    return os.path.dirname(path.split("{", 1)[0])
 
 
 #: Axes of the CSV plots DVC draws (``dvc plots show``), by file name.
