@@ -14,6 +14,7 @@ include: "workflow/rules/stabilize.smk"
 include: "workflow/rules/mmm.smk"
 include: "workflow/rules/trajectory.smk"
 include: "workflow/rules/render.smk"
+include: "workflow/rules/lipsync.smk"
 include: "workflow/rules/turing.smk"
 include: "workflow/rules/report.smk"
 
@@ -28,5 +29,6 @@ rule all:
         rules.mmm.input,
         rules.trajectory.input,
         rules.render.input,
+        rules.lipsync.input,
         rules.turing.input,
         rules.report.input,

@@ -272,6 +272,7 @@ stages:
     params:
     - seed
     - trajectory
+    - articulation
     outs:
     - results/synthetic/trajectory/sweep:
         persist: true
@@ -280,6 +281,10 @@ stages:
     - results/synthetic/trajectory/optimum.json:
         persist: true
     - results/synthetic/trajectory/models.npz:
+        persist: true
+    - results/synthetic/trajectory/articulator.npz:
+        persist: true
+    - results/synthetic/trajectory/articulation_table.md:
         persist: true
     - results/synthetic/trajectory/examples.npz:
         persist: true
@@ -302,8 +307,10 @@ stages:
     - workflow/rules/common.smk
     - workflow/schemas/params.schema.yaml
     - workflow/rules/render.smk
+    - workflow/scripts/choose_background.py
     - workflow/scripts/evaluate_renders.py
     - workflow/scripts/fit_noise.py
+    - workflow/scripts/render_from_audio.py
     - workflow/scripts/render_heldout.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
@@ -315,6 +322,7 @@ stages:
     - src/speechmorph/mmm
     - src/speechmorph/trajectory
     - src/speechmorph/report/render_figures.py
+    - src/speechmorph/report/side_by_side.py
     - results/synthetic/mmm/region
     - results/synthetic/mmm/pca
     - results/synthetic/mmm/prototypes
@@ -332,6 +340,8 @@ stages:
     - results/synthetic/trajectory/sweep_table.md
     - results/synthetic/trajectory/optimum.json
     - results/synthetic/trajectory/models.npz
+    - results/synthetic/trajectory/articulator.npz
+    - results/synthetic/trajectory/articulation_table.md
     - results/synthetic/trajectory/examples.npz
     - results/synthetic/report/figure_7-1_histograms.png
     - results/synthetic/report/figure_7-2_trajectories.png
@@ -359,8 +369,52 @@ stages:
         persist: true
     - results/synthetic/report/figure_8-2_compositing.png:
         persist: true
+    - results/synthetic/render/background.json:
+        persist: true
+    - results/synthetic/render/from_audio:
+        persist: true
     metrics:
     - results/synthetic/metrics/render.json:
+        cache: false
+  lipsync:
+    cmd: .venv/bin/snakemake lipsync --cores all --rerun-triggers code input params software-env
+    deps:
+    - Snakefile
+    - workflow/rules/common.smk
+    - workflow/schemas/params.schema.yaml
+    - workflow/rules/lipsync.smk
+    - workflow/scripts/evaluate_lipsync.py
+    - workflow/scripts/lipsync_landmarks.py
+    - src/speechmorph/atomic.py
+    - src/speechmorph/errors.py
+    - src/speechmorph/media.py
+    - src/speechmorph/alignment.py
+    - src/speechmorph/workflow_tools/logs.py
+    - src/speechmorph/workflow_tools/code_digest.py
+    - src/speechmorph/lipsync
+    - src/speechmorph/render/encode.py
+    - src/speechmorph/report/lipsync_figures.py
+    - results/synthetic/render/noise.npz
+    - results/synthetic/report/figure_8-1_noise.png
+    - results/synthetic/render/heldout
+    - results/synthetic/render/heldout_table.md
+    - results/synthetic/report/render_heldout_frames.png
+    - results/synthetic/report/figure_8-2_compositing.png
+    - results/synthetic/render/background.json
+    - results/synthetic/render/from_audio
+    - results/synthetic/metrics/render.json
+    params:
+    - seed
+    - articulation
+    outs:
+    - results/synthetic/lipsync/landmarks:
+        persist: true
+    - results/synthetic/render/lipsync_table.md:
+        persist: true
+    - results/synthetic/report/lipsync_openings.png:
+        persist: true
+    metrics:
+    - results/synthetic/metrics/lipsync.json:
         cache: false
   turing:
     cmd: .venv/bin/snakemake turing --cores all --rerun-triggers code input params software-env
@@ -379,7 +433,9 @@ stages:
     - src/speechmorph/workflow_tools/logs.py
     - src/speechmorph/workflow_tools/code_digest.py
     - src/speechmorph/turing
-    - src/speechmorph/render/encode.py
+    - src/speechmorph/render
+    - src/speechmorph/mmm
+    - src/speechmorph/trajectory
     - package.json
     - package-lock.json
     - results/synthetic/render/noise.npz
@@ -388,6 +444,8 @@ stages:
     - results/synthetic/render/heldout_table.md
     - results/synthetic/report/render_heldout_frames.png
     - results/synthetic/report/figure_8-2_compositing.png
+    - results/synthetic/render/background.json
+    - results/synthetic/render/from_audio
     - results/synthetic/metrics/render.json
     params:
     - seed
@@ -450,6 +508,8 @@ stages:
     - results/synthetic/trajectory/sweep_table.md
     - results/synthetic/trajectory/optimum.json
     - results/synthetic/trajectory/models.npz
+    - results/synthetic/trajectory/articulator.npz
+    - results/synthetic/trajectory/articulation_table.md
     - results/synthetic/trajectory/examples.npz
     - results/synthetic/report/figure_7-1_histograms.png
     - results/synthetic/report/figure_7-2_trajectories.png
@@ -461,6 +521,8 @@ stages:
     - results/synthetic/render/heldout_table.md
     - results/synthetic/report/render_heldout_frames.png
     - results/synthetic/report/figure_8-2_compositing.png
+    - results/synthetic/render/background.json
+    - results/synthetic/render/from_audio
     - results/synthetic/metrics/render.json
     - results/synthetic/turing/real
     - results/synthetic/turing/export

@@ -78,14 +78,30 @@ trajectory:                 # chapter 7
   learning_rate: 1.0e-5     # eta
   iterations: 10
   sweep:
-    lambdas: [10, 100, 1000, 10000]
+    lambdas: [1, 10, 100, 1000, 10000]
     orders: [1, 2, 3, 4]
     folds: 5
 
+articulation:               # how phones drive the mouth (beyond the thesis: README "Articulation")
+  method: default           # thesis: the thesis-exact path (Gaussians of plain phones on alpha and beta, 7.6,
+                            # independent noise) | default: the shape space below, temporal noise.
+                            # Held-out renders and every table measure both; on-request renders use this one.
+  shape_dims: 6             # principal components of the mouth's flow field the phone models live in
+  appearance_dims: 6        # and the first EM-PCA coefficients of the region (0: shape only)
+  states: 3                 # sub-phone states per phone segment of the context-dependent labels
+  min_frames: 30            # a context-dependent label needs this many training frames (else it backs off)
+  global_variance: 2.0      # strength s: deviations scaled by 1 + s (g - 1), g = analysed / synthesised std
+                            # (0: none; 1: Toda & Tokuda's compensation; 2: also makes up for the MMM's
+                            # own under-articulation, measured in README "Articulation")
+  beta_neighbours: 8        # beta: the mean of this many training frames nearest to the synthesised shape
+  beta_smooth_frames: 1.5   # beta: Gaussian smoothing over time (frames; 0: none)
+
 render:                     # chapter 8
   noise_images: 200         # frames whose original - synthetic difference makes the noise model (8.1)
+  noise_clips: 6            # training utterances whose real frames give the temporal noise's level and correlation
   heldout_utterances: 10    # held-out utterances re-synthesised onto their own frames and compared
   background: null          # utterance whose frames (played back and forth) new renders are composited onto; null: the first training utterance
+  side_by_side: 3           # held-out utterances shown as report/side_by_side_<id>.mp4 (real | thesis | default)
   inputs: null              # folder of <name>.TextGrid (phones tier) [+ <name>.wav], or <name>.wav + <name>.txt, to render
 
 turing:                     # chapter 10

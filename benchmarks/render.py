@@ -2,10 +2,12 @@
 
     .venv/bin/python benchmarks/render.py [--results results/grid_s1] [--utterances 3]
 
-Renders held-out utterances as the render stage does (trajectory 7.6, MMM synthesis with
-the top-K β, camera noise, compositing onto the utterance's own frames, H.264 + AAC
-encoding) and reports frames per second; the baseline measured in the same run is
-encoding the same real frames to the same mp4 settings (no synthesis, no compositing).
+Renders held-out utterances as the render stage does, by both articulation methods
+(thesis-exact: trajectory 7.6 on α and β; default: context-dependent models in the session-
+normalised space, variance compensation, β from the nearest training frames; then MMM
+synthesis with the top-K β, camera noise, compositing onto the utterance's own frames,
+H.264 + AAC encoding) and reports frames per second; the baseline measured in the same run
+is encoding the same real frames to the same mp4 settings (no synthesis, no compositing).
 Target: real time, 25 frames/s, at GRID resolution.
 """
 
@@ -17,7 +19,6 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMB
     os.environ.setdefault(_var, "1")
 
 import argparse  # noqa: E402
-import json  # noqa: E402
 import tempfile  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
@@ -28,10 +29,9 @@ import yaml  # noqa: E402
 
 from speechmorph import media  # noqa: E402
 from speechmorph.mmm.region import read_index  # noqa: E402
-from speechmorph.mmm.stage import load_model  # noqa: E402
-from speechmorph.render import noise  # noqa: E402
 from speechmorph.render.encode import write_mp4  # noqa: E402
-from speechmorph.render.stage import audio_of, render  # noqa: E402
+from speechmorph.render.stage import MouthModel, audio_of, render  # noqa: E402
+from speechmorph.trajectory import articulator  # noqa: E402
 from speechmorph.trajectory.data import read_frame_phones  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
@@ -46,10 +46,6 @@ def main() -> None:
     top_k = yaml.safe_load((REPO / "params.yaml").read_text())["synthesis"]["top_k_beta"]
     r = args.results
     region_dir = r / "mmm" / "region"
-    box = json.loads((region_dir / "region.json").read_text())
-    masks = dict(np.load(region_dir / "masks.npz"))
-    noise_model = noise.load(r / "render" / "noise.npz")
-    model = load_model(r / "mmm" / "flows")
     index = read_index(region_dir / "index.tsv")
     uids = sorted(set(index["utterance"][index["holdout"]].tolist()))[: args.utterances]
     work = []
@@ -58,29 +54,34 @@ def main() -> None:
         work.append((uid, read_frame_phones(r / "align" / "utterances" / uid / "frame_phones.tsv"),
                      media.read_frames(ingest / "frames.mkv"), np.load(r / "stabilize" / "motion" / uid /
                                                                        "homographies.npy"), audio_of(ingest)))
+    frames = sum(len(w[1]) for w in work)
+    methods = {"thesis": r / "trajectory" / "models.npz", "default": r / "trajectory" / "articulator.npz"}
+    rates = {}
     with tempfile.TemporaryDirectory() as tmp:
-        models = r / "trajectory" / "models.npz"
-        render(*_args(work[0], models, model, noise_model, masks, box, Path(tmp) / "warm.mp4", top_k))  # compile
-        frames = sum(len(w[1]) for w in work)
         t0 = time.perf_counter()
         for w in work:
             write_mp4(Path(tmp) / f"{w[0]}_real.mp4", iter(w[2]), 25, w[2].shape[1:3], *w[4])
         base = frames / (time.perf_counter() - t0)
-        t0 = time.perf_counter()
-        for w in work:
-            render(*_args(w, models, model, noise_model, masks, box, Path(tmp) / f"{w[0]}.mp4", top_k))
-        rate = frames / (time.perf_counter() - t0)
+        for method, path in methods.items():
+            mouth = MouthModel.load(region_dir, r / "mmm" / "flows", r / "render" / "noise.npz", method)
+            art = articulator.load(path)
+            _render(work[0], art, mouth, Path(tmp) / "warm.mp4", top_k)                          # compile
+            t0 = time.perf_counter()
+            for w in work:
+                _render(w, art, mouth, Path(tmp) / f"{w[0]}_{method}.mp4", top_k)
+            rates[method] = frames / (time.perf_counter() - t0)
     h, w_ = work[0][2].shape[1:3]
     print(f"{len(work)} held-out utterances, {frames} frames at {w_}x{h}")
     print(f"baseline, encoding the real frames (H.264 + AAC): {base:.1f} frames/s on one core")
-    print(f"rendering (trajectory, synthesis, noise, compositing, encoding): {rate:.1f} frames/s on one core "
-          f"({base / rate:.1f}x the baseline time; real time is 25 frames/s)")
+    for method, rate in rates.items():
+        print(f"rendering, {method} method (trajectory, synthesis, noise, compositing, encoding): {rate:.1f} frames/s "
+              f"on one core ({base / rate:.1f}x the baseline time; real time is 25 frames/s)")
 
 
-def _args(work, models_path, model, noise_model, masks, box, out, top_k):
-    """The arguments of :func:`render` for one (uid, phones, frames, homographies, audio)."""
-    _, phones, frames, homs, audio = work
-    return phones, models_path, model, noise_model, masks, box, frames, homs, 25, out, top_k, 0, audio
+def _render(work, art, mouth, out, top_k):
+    """Render one (uid, phones, frames, homographies, audio) onto its own frames."""
+    uid, phones, frames, homs, audio = work
+    render(phones, art, mouth, frames, homs, out, fps=25, top_k=top_k, seed=0, audio=audio, session=uid)
 
 
 if __name__ == "__main__":

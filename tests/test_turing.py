@@ -65,7 +65,7 @@ def test_objective_observer_separates_clearly_different_clips_and_not_identical_
     for i in range(10):
         base = rng.uniform(0.3, 0.7, (20, 16, 16, 3)).astype(np.float32)
         for label, clip in ((1, base), (0, np.clip(base * 0.5 + 0.25, 0, 1))):    # synthetic: lower contrast
-            feats.append(analysis.clip_features(clip))
+            feats.append(analysis.clip_features(clip, np.ones((16, 16), bool)))
             labels.append(label)
             groups.append(f"u{i}")
     sep = analysis.observer_accuracy(np.array(feats), np.array(labels), np.array(groups), 5, 0)

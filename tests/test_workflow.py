@@ -99,8 +99,20 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path, grid_root):
     assert traj["heldout_utterances"] == 1 and (traj["lambda"], traj["order"]) in {(10, 1), (10, 4), (1000, 1), (1000, 4)}
     render = json.loads((out / "metrics" / "render.json").read_text())
     assert render["utterances"] == 1 and render["frames"] == next(r["frames"] for r in rows if r["id"] == "syn0002")
-    assert (out / "render" / "heldout" / "syn0002.mp4").stat().st_size > 5_000
     from speechmorph import media
+    assert render["method"] == "default" and set(render["methods"]) == {"thesis", "default"}
+    for method in ("thesis", "default"):
+        assert (out / "render" / "heldout" / method / "syn0002.mp4").stat().st_size > 5_000
+        assert (out / "render" / "from_audio" / method / "syn0002.mp4").stat().st_size > 5_000
+    lipsync = json.loads((out / "metrics" / "lipsync.json").read_text())["summary"]
+    ceiling = lipsync["heldout"]["reencoded"]
+    assert ceiling["frames_without_face"] == 0 and ceiling["opening_r_mean"] > 0.9
+    assert ceiling["lmd_mean"] < lipsync["heldout"]["frozen"]["lmd_mean"]
+    assert (out / "render" / "lipsync_table.md").read_text().count("| from_audio |") == 5
+    side = media.read_frames(out / "report" / "side_by_side_syn0002.mp4")
+    assert side.shape[1:] == (120, 300, 3) and len(side) == render["frames"]
+    traj_table = (out / "trajectory" / "articulation_table.md").read_text()
+    assert "global-variance compensation" in traj_table and traj["spaces"]["default"]["phone_r2"] > 0
     assert len(media.read_frames(out / "render" / "novel" / "ba.mp4")) == 20                    # 0.8 s at 25 fps
     assert abs(len(media.read_frames(out / "render" / "novel" / "grid.mp4")) - 75) <= 2         # a 3 s clip
     turing = json.loads((out / "metrics" / "turing.json").read_text())
@@ -112,7 +124,7 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path, grid_root):
     for fig in ("figure_5-1_masks.png", "stabilization.png", "align_boundary_errors.png", "figure_6-1_prototypes.png",
                 "figure_6-3_reconstructions.png", "figure_6-4_parameters.png", "figure_7-1_histograms.png",
                 "figure_7-2_trajectories.png", "figure_8-1_noise.png", "figure_8-2_compositing.png",
-                "render_heldout_frames.png"):
+                "render_heldout_frames.png", "lipsync_openings.png"):
         assert (out / "report" / fig).stat().st_size > 10_000
     again = run(repo, "all", "--dry-run", overlay=overlay)
     assert "Nothing to be done" in again.stdout + again.stderr

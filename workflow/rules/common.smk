@@ -11,6 +11,7 @@ from speechmorph.render.novel import input_names
 from speechmorph.workflow_tools import corpus_ids
 from speechmorph.workflow_tools.code_digest import digest as script_code_digest
 
+import json
 import os
 
 # One job, one core: numerical libraries in rule scripts run single-threaded (the jobs run
@@ -92,3 +93,9 @@ def dvc_stage(name, *, rules, params, code, after=()):
     code: package folders/files it runs; after: stages whose outputs it reads.
     """
     DVC_STAGES[name] = {"rules": list(rules), "params": list(params), "code": list(code), "after": list(after)}
+
+
+def background_uid() -> str:
+    """The background utterance of new renders (the checkpoint choose_background of render.smk)."""
+    with open(checkpoints.choose_background.get().output.background) as fh:
+        return json.load(fh)["id"]

@@ -3,16 +3,23 @@
 # with figures 8-1 and 8-2; and new utterances rendered onto the background sequence:
 #   snakemake results/<corpus>/render/utterances/<id>.mp4     any corpus utterance's alignment
 #   snakemake render   (with render.inputs: a folder of <name>.TextGrid, or <name>.wav + <name>.txt)
+# Held-out utterances are rendered by both articulation methods (thesis-exact and the new
+# default) so that every table shows both; on-request renders use articulation.method.
 
 RENDER = config["render"]
 RENDER_DIR = f"{RESULTS}/render"
 RENDER_CODE = [*SHARED_CODE, "src/speechmorph/render", "src/speechmorph/mmm", "src/speechmorph/trajectory",
-               "src/speechmorph/report/render_figures.py"]
+               "src/speechmorph/report/render_figures.py", "src/speechmorph/report/side_by_side.py"]
+METHODS = ["thesis", "default"]
+METHOD = config["articulation"]["method"]
+ARTICULATORS = {"thesis": rules.train_trajectory_models.output.models,
+                "default": rules.train_trajectory_models.output.articulator}
 RENDERED = sorted(holdout_ids(UTTERANCES, config["mmm"]["holdout_every"]))[: RENDER["heldout_utterances"]]
+SIDE_BY_SIDE = RENDERED[: RENDER["side_by_side"]]
 _HELD = holdout_ids(UTTERANCES, config["mmm"]["holdout_every"])
-BACKGROUND = RENDER["background"] or next((u for u in sorted(UTTERANCES) if u not in _HELD), UTTERANCES[0])
-if BACKGROUND not in UTTERANCES:
-    raise WorkflowError(f"params: render.background: {BACKGROUND} is not an utterance of the corpus")
+HELDOUT = sorted(_HELD)
+if RENDER["background"] is not None and RENDER["background"] not in UTTERANCES:
+    raise WorkflowError(f"params: render.background: {RENDER['background']} is not an utterance of the corpus")
 try:
     NOVEL = input_names(RENDER["inputs"])
 except FileNotFoundError as err:
@@ -30,6 +37,7 @@ rule fit_noise:
                       category="Rendering"),
     params:
         noise_images=RENDER["noise_images"],
+        noise_clips=RENDER["noise_clips"],
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
         corpus_name=CORPUS["name"],
@@ -49,19 +57,21 @@ rule render_heldout:
         aligned=rules.align_utterance.output.aligned,
         region=rules.extract_region.output.region,
         flows=rules.compute_flows.output.flows,
-        models=rules.train_trajectory_models.output.models,
+        articulator=lambda wc: ARTICULATORS[wc.method],
         noise=rules.fit_noise.output.noise,
     output:
-        video=f"{RENDER_DIR}/heldout/{{uid}}.mp4",
-        comparison=f"{RENDER_DIR}/heldout/{{uid}}.npz",
+        video=f"{RENDER_DIR}/heldout/{{method}}/{{uid}}.mp4",
+        comparison=f"{RENDER_DIR}/heldout/{{method}}/{{uid}}.npz",
     params:
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
         code=code_digest("render_heldout.py"),
+    wildcard_constraints:
+        method="|".join(METHODS),
     log:
-        f"{RESULTS}/logs/render/heldout/{{uid}}.log",
+        f"{RESULTS}/logs/render/heldout/{{method}}/{{uid}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/render/heldout/{{uid}}.tsv"
+        f"{RESULTS}/benchmarks/render/heldout/{{method}}/{{uid}}.tsv"
     conda:
         ENV
     script:
@@ -70,9 +80,8 @@ rule render_heldout:
 
 rule evaluate_renders:
     input:
-        comparisons=expand(rules.render_heldout.output.comparison, uid=RENDERED),
-        videos=expand(rules.render_heldout.output.video, uid=RENDERED),
-        region=rules.extract_region.output.region,
+        comparisons=expand(rules.render_heldout.output.comparison, method=METHODS, uid=RENDERED),
+        videos=expand(rules.render_heldout.output.video, method=[METHOD], uid=RENDERED),
     output:
         metrics=f"{RESULTS}/metrics/render.json",
         table=f"{RENDER_DIR}/heldout_table.md",
@@ -82,7 +91,7 @@ rule evaluate_renders:
                            category="Rendering"),
     params:
         corpus_name=CORPUS["name"],
-        utterance_dirs=f"{RESULTS}/corpus/utterances",
+        method=METHOD,
         code=code_digest("evaluate_renders.py"),
     log:
         f"{RESULTS}/logs/render/evaluate_renders.log",
@@ -92,12 +101,27 @@ rule evaluate_renders:
         "../scripts/evaluate_renders.py"
 
 
+checkpoint choose_background:
+    input:
+        articulator=rules.train_trajectory_models.output.articulator,
+    output:
+        background=f"{RENDER_DIR}/background.json",
+    params:
+        background=RENDER["background"],
+        code=code_digest("choose_background.py"),
+    log:
+        f"{RESULTS}/logs/render/choose_background.log",
+    conda:
+        ENV
+    script:
+        "../scripts/choose_background.py"
+
+
 RENDER_COMMON = dict(
-    background=expand(rules.ingest_utterance.output.utterance, uid=BACKGROUND),
-    background_motion=expand(rules.estimate_head_motion.output.motion, uid=BACKGROUND),
+    background=lambda wc: expand(rules.ingest_utterance.output.utterance, uid=background_uid()),
+    background_motion=lambda wc: expand(rules.estimate_head_motion.output.motion, uid=background_uid()),
     region=rules.extract_region.output.region,
     flows=rules.compute_flows.output.flows,
-    models=rules.train_trajectory_models.output.models,
     noise=rules.fit_noise.output.noise,
 )
 
@@ -105,11 +129,13 @@ RENDER_COMMON = dict(
 rule render_utterance:
     input:
         **RENDER_COMMON,
+        articulator=ARTICULATORS[METHOD],
         utterance=rules.ingest_utterance.output.utterance,
         aligned=rules.align_utterance.output.aligned,
     output:
         video=f"{RENDER_DIR}/utterances/{{uid}}.mp4",
     params:
+        method=METHOD,
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
         fps=CORPUS["fps"],
@@ -125,10 +151,12 @@ rule render_utterance:
 rule render_novel:
     input:
         **RENDER_COMMON,
+        articulator=ARTICULATORS[METHOD],
         sources=lambda wc: sorted(str(p) for p in Path(RENDER["inputs"]).glob(f"{wc.name}.*")),
     output:
         video=f"{RENDER_DIR}/novel/{{name}}.mp4",
     params:
+        method=METHOD,
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
         fps=CORPUS["fps"],
@@ -143,16 +171,61 @@ rule render_novel:
         "../scripts/render_new.py"
 
 
+rule render_from_audio:
+    input:
+        **RENDER_COMMON,
+        articulator=lambda wc: ARTICULATORS[wc.method],
+        utterances=expand(rules.ingest_utterance.output.utterance, uid=HELDOUT),
+    output:
+        renders=directory(f"{RENDER_DIR}/from_audio/{{method}}"),
+    params:
+        top_k=config["synthesis"]["top_k_beta"],
+        seed=config["seed"],
+        fps=CORPUS["fps"],
+        dictionary_extra=config["align"]["dictionary_extra"],
+        code=code_digest("render_from_audio.py"),
+    wildcard_constraints:
+        method="|".join(METHODS),
+    log:
+        f"{RESULTS}/logs/render/from_audio_{{method}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/render/from_audio_{{method}}.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/render_from_audio.py"
+
+
+rule side_by_side:
+    input:
+        utterance=rules.ingest_utterance.output.utterance,
+        thesis=f"{RENDER_DIR}/heldout/thesis/{{uid}}.mp4",
+        default=f"{RENDER_DIR}/heldout/default/{{uid}}.mp4",
+    output:
+        video=f"{RESULTS}/report/side_by_side_{{uid}}.mp4",
+    params:
+        fps=CORPUS["fps"],
+        code=code_digest("side_by_side.py"),
+    log:
+        f"{RESULTS}/logs/report/side_by_side_{{uid}}.log",
+    conda:
+        ENV
+    script:
+        "../scripts/side_by_side.py"
+
+
 rule render:
     input:
         rules.evaluate_renders.output,
+        expand(rules.side_by_side.output.video, uid=SIDE_BY_SIDE),
         expand(rules.render_novel.output.video, name=NOVEL),
 
 
 dvc_stage(
     "render",
-    # render_utterance and render_novel are on-request targets: their videos are not stage outputs
-    rules=["fit_noise", "render_heldout", "evaluate_renders"],
+    # render_utterance and render_novel are on-request targets: their videos are not stage outputs;
+    # the side-by-side videos are made by the stage's command but live in report/, another stage's folder
+    rules=["fit_noise", "render_heldout", "evaluate_renders", "choose_background", "render_from_audio"],
     params=["seed", "render", "synthesis"],
     code=RENDER_CODE,
     after=["mmm", "trajectory", "stabilize"],

@@ -17,10 +17,13 @@ TRAJ_INPUTS = dict(region=rules.extract_region.output.region, analysis=rules.mer
 rule trajectory_sweep_point:
     input:
         **TRAJ_INPUTS,
+        flows=rules.compute_flows.output.flows,
+        pca=rules.fit_pca.output.pca,
     output:
         point=SWEEP_POINT,
     params:
         trajectory=TRAJ,
+        articulation=config["articulation"],
         seed=config["seed"],
         align_dir=f"{RESULTS}/align",
         code=code_digest("trajectory_sweep_point.py"),
@@ -76,14 +79,19 @@ rule summarize_sweep:
 rule train_trajectory_models:
     input:
         **TRAJ_INPUTS,
+        flows=rules.compute_flows.output.flows,
+        pca=rules.fit_pca.output.pca,
         optimum=rules.summarize_sweep.output.optimum,
         table=rules.summarize_sweep.output.table,
     output:
         models=f"{TRAJ_DIR}/models.npz",
+        articulator=f"{TRAJ_DIR}/articulator.npz",
         metrics=f"{RESULTS}/metrics/trajectory.json",
+        ablation=f"{TRAJ_DIR}/articulation_table.md",
         examples=f"{TRAJ_DIR}/examples.npz",
     params:
         trajectory=TRAJ,
+        articulation=config["articulation"],
         align_dir=f"{RESULTS}/align",
         truth_dir=(f"{RESULTS}/corpus/truth" if is_synthetic() else None),
         code=code_digest("train_trajectory_models.py"),
@@ -129,7 +137,7 @@ dvc_stage(
     "trajectory",
     rules=["trajectory_sweep_point", "trajectory_baselines", "summarize_sweep", "train_trajectory_models",
            "plot_trajectory_figures"],
-    params=["seed", "trajectory"],
+    params=["seed", "trajectory", "articulation"],
     code=TRAJECTORY_CODE,
     after=["mmm", "align"],
 )

@@ -5,8 +5,8 @@
 
 TURING = config["turing"]
 TURING_DIR = f"{RESULTS}/turing"
-TURING_CODE = [*SHARED_CODE, "src/speechmorph/turing", "src/speechmorph/render/encode.py", "package.json",
-               "package-lock.json"]
+TURING_CODE = [*SHARED_CODE, "src/speechmorph/turing", "src/speechmorph/render", "src/speechmorph/mmm",
+               "src/speechmorph/trajectory", "package.json", "package-lock.json"]
 TURING_UIDS = sorted(holdout_ids(UTTERANCES, config["mmm"]["holdout_every"]))[: TURING["utterances"]]
 
 
@@ -28,7 +28,7 @@ rule encode_real_clip:
 rule export_turing:
     input:
         real=expand(rules.encode_real_clip.output.video, uid=TURING_UIDS),
-        synthetic=expand(rules.render_heldout.output.video, uid=TURING_UIDS),
+        synthetic=expand(rules.render_heldout.output.video, method=[METHOD], uid=TURING_UIDS),
         node_modules=f"{TURING['node_modules']}/.installed",
     output:
         export=directory(f"{TURING_DIR}/export"),
@@ -48,7 +48,7 @@ rule export_turing:
 rule analyze_turing:
     input:
         export=rules.export_turing.output.export,
-        comparisons=expand(rules.render_heldout.output.comparison, uid=TURING_UIDS),
+        comparisons=expand(rules.render_heldout.output.comparison, method=METHODS, uid=TURING_UIDS),
         region=rules.extract_region.output.region,
     output:
         metrics=f"{RESULTS}/metrics/turing.json",
@@ -57,6 +57,7 @@ rule analyze_turing:
     params:
         uids=TURING_UIDS,
         turing=TURING,
+        method=METHOD,
         seed=config["seed"],
         code=code_digest("analyze_turing.py"),
     log:

@@ -206,9 +206,24 @@ properties:
         default: {}
         description: "The cross-validated lambda x order grid (one Snakemake job per point)."
         properties:
-          lambdas: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1, default: [10, 100, 1000, 10000]}
+          lambdas: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1, default: [1, 10, 100, 1000, 10000]}
           orders: {type: array, items: {type: integer, minimum: 1}, minItems: 1, default: [1, 2, 3, 4]}
           folds: {type: integer, minimum: 2, default: 5, description: K folds over the training utterances.}
+
+  articulation:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: "How phones drive the mouth. thesis: the thesis-exact path; default: phone models in the flow-shape space (see src/speechmorph/trajectory/articulator.py)."
+    properties:
+      method: {enum: [thesis, default], default: default, description: "The method of on-request renders and the Turing stimuli; held-out renders and the tables use both."}
+      shape_dims: {type: integer, minimum: 1, default: 6, description: "Principal components of the flow field (whitened) that the default's phone models live in."}
+      appearance_dims: {type: integer, minimum: 0, default: 6, description: "The region's first EM-PCA coefficients that join the shape in the default's space (at most pca.components)."}
+      states: {type: integer, minimum: 1, default: 3, description: "Sub-phone states per phone segment in the context-dependent labels."}
+      min_frames: {type: integer, minimum: 1, default: 30, description: "Training frames a context-dependent label needs; rarer labels back off to less specific ones."}
+      global_variance: {type: number, minimum: 0, default: 2.0, description: "Strength s of the global-variance compensation (Toda & Tokuda 2007): deviations scaled by 1 + s (g - 1), g the ratio of analysed to synthesised standard deviations; 0: none, 1: the plain compensation."}
+      beta_neighbours: {type: integer, minimum: 1, default: 8, description: "beta is the mean beta of this many training frames nearest to the synthesised shape."}
+      beta_smooth_frames: {type: number, minimum: 0, default: 1.5, description: "Gaussian smoothing of beta over time (frames)."}
 
   render:
     type: object
@@ -217,6 +232,8 @@ properties:
     description: Noise, compositing and rendering (chapter 8).
     properties:
       noise_images: {type: integer, minimum: 1, default: 200, description: "Frames whose original minus synthetic difference gives the noise model (8.1)."}
+      noise_clips: {type: integer, minimum: 1, default: 6, description: "Training utterances whose real frames, against their reconstructions, give the temporal noise model's level and frame-to-frame correlation."}
+      side_by_side: {type: integer, minimum: 0, default: 3, description: "Held-out utterances written as report/side_by_side_<id>.mp4 (real | thesis-exact | default, with audio)."}
       heldout_utterances: {type: integer, minimum: 1, default: 10, description: "Held-out utterances (the first, sorted) re-synthesised from their alignment onto their own frames and compared with the real video."}
       background: {type: [string, "null"], default: null, description: "The utterance whose real frames (played forwards then backwards as long as needed) new renders are composited onto; null: the first training utterance."}
       inputs: {type: [string, "null"], default: null, description: "A folder of inputs to render: <name>.TextGrid with a phones tier (and <name>.wav for sound), or <name>.wav with <name>.txt (aligned by pocketsphinx)."}

@@ -33,17 +33,15 @@ write_text(sm.output.table, f"Table 10.1 ({source})\n\n" + analysis.markdown(row
 region_dir = Path(sm.input.region)
 index = region.read_index(region_dir / "index.tsv")
 frames = np.load(region_dir / "frames.npy", mmap_mode="r")
-features, labels, groups = [], [], []
-for uid, comparison in zip(uids, sm.input.comparisons):
-    real = np.asarray(frames[np.flatnonzero(index["utterance"] == uid)], np.float32) / 255
-    synthetic = np.load(comparison)["synthetic_regions"].astype(np.float32) / 255
-    for clip, label in ((real, 1), (synthetic, 0)):
-        features.append(analysis.clip_features(clip))
-        labels.append(label)
-        groups.append(uid)
-observer = (analysis.observer_accuracy(np.array(features), np.array(labels), np.array(groups),
-                                       min(5, len(uids)), sm.params.seed) if len(uids) >= 2 else
-            {"clips": len(labels), "accuracy": None, "note": "needs at least 2 utterances"})
+mouth = np.load(region_dir / "masks.npz")["mouth"]
+real = {uid: np.asarray(frames[np.flatnonzero(index["utterance"] == uid)], np.float32) / 255 for uid in uids}
+observers = {}
+for method in ("thesis", "default"):
+    synthetic = {uid: np.load(p)["synthetic_regions"].astype(np.float32) / 255
+                 for uid, p in zip(uids, [c for c in sm.input.comparisons if Path(c).parent.name == method])}
+    observers[method] = analysis.observe(real, synthetic, mouth, min(5, len(uids)), sm.params.seed)
+observer = observers[sm.params.method]
 write_json(sm.output.metrics, {"table_10_1": rows, "source": source, "objective_observer": observer,
+                               "objective_observer_by_method": observers, "method": sm.params.method,
                                "utterances": len(uids)})
 log.info("Table 10.1 (%s):\n%s\nobjective observer: %s", source, analysis.markdown(rows), observer)

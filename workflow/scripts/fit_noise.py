@@ -20,10 +20,11 @@ index = region.read_index(region_dir / "index.tsv")
 masks = dict(np.load(region_dir / "masks.npz"))
 alpha = np.load(Path(sm.input.analysis) / "alpha.npy")
 beta = np.load(Path(sm.input.analysis) / "beta.npy")
-model = fit_noise(frames, np.flatnonzero(index["valid"] & ~index["holdout"]), load_model(Path(sm.input.flows)),
-                  alpha, beta, masks, sm.params.noise_images, sm.params.top_k, sm.params.seed)
+model = fit_noise(frames, index, load_model(Path(sm.input.flows)), alpha, beta, masks, count=sm.params.noise_images,
+                  clips=sm.params.noise_clips, top_k=sm.params.top_k, seed=sm.params.seed)
 with atomic_file(sm.output.noise) as tmp:
     noise.save(tmp, model)
 plot_noise(model, sm.output.figure, f"{sm.params.corpus_name}: camera noise from {sm.params.noise_images} frames "
                                     "(original - synthetic), before and after the mouth replacement")
-log.info("noise std (mean over the region): raw %.4f, final %.4f", model.raw_std.mean(), model.std.mean())
+log.info("noise std (mean over the region): raw %.4f, final %.4f; temporal model: scale %.3f, rho %.3f",
+         model.raw_std.mean(), model.std.mean(), model.scale, model.rho)

@@ -1,17 +1,16 @@
 """Rules render_utterance and render_novel: a corpus utterance's alignment, or a new input
-(TextGrid, or audio + transcript), rendered onto the background sequence."""
+(TextGrid, or audio + transcript), rendered onto the background sequence by the chosen
+articulation method."""
 
-import json
 from pathlib import Path
 
 import cv2
 import numpy as np
 
 from speechmorph import media
-from speechmorph.mmm.stage import load_model
-from speechmorph.render import noise
 from speechmorph.render.novel import phones_of, ping_pong
-from speechmorph.render.stage import audio_of, render
+from speechmorph.render.stage import MouthModel, audio_of, render
+from speechmorph.trajectory import articulator
 from speechmorph.trajectory.data import read_frame_phones
 from speechmorph.workflow_tools.logs import log_to
 
@@ -29,9 +28,8 @@ background_dir = Path(sm.input.background[0])
 frames = media.read_frames(background_dir / "frames.mkv")
 homs = np.load(Path(sm.input.background_motion[0]) / "homographies.npy")
 order = ping_pong(len(frames), len(phones))
-region_dir = Path(sm.input.region)
-result = render(phones, Path(sm.input.models), load_model(Path(sm.input.flows)), noise.load(sm.input.noise),
-                dict(np.load(region_dir / "masks.npz")), json.loads((region_dir / "region.json").read_text()),
-                frames[order], homs[order], sm.params.fps, Path(sm.output.video), sm.params.top_k, sm.params.seed,
-                audio)
+mouth = MouthModel.load(Path(sm.input.region), Path(sm.input.flows), Path(sm.input.noise), sm.params.method)
+result = render(phones, articulator.load(sm.input.articulator), mouth, frames[order], homs[order],
+                Path(sm.output.video), fps=sm.params.fps, top_k=sm.params.top_k, seed=sm.params.seed, audio=audio,
+                session=background_dir.name)
 log.info("%s: %d frames onto %s in %.2f s", what, result["frames"], background_dir.name, result["seconds"])

@@ -7,6 +7,14 @@ standard deviation (H, W, 3). Inside the mouth the
 difference is mostly synthesis error, not noise, so there the values are replaced by
 those of the cheeks (the region outside the grown mouth mask, averaged per channel),
 blended through the feathered mouth mask. Noise is added as mean + std * N(0, 1).
+
+That is the thesis-exact model: independent from frame to frame, and as strong as the
+MMM's reconstruction error, which is stronger than the camera's. The default (``temporal``)
+keeps the mean and the spatial pattern of the std but takes the level and the temporal
+correlation from real video (:func:`camera_statistics`, :func:`fit_temporal`): the noise is
+an AR(1) process per pixel, n_t = ρ n_{t-1} + sqrt(1 - ρ²) ε_t (ε independent N(0, 1)),
+added as mean + scale * std * n_t, so that on the cheeks the synthetic clip's fine spatial
+noise and frame-to-frame change match the real video's.
 """
 
 from __future__ import annotations
@@ -27,11 +35,28 @@ class NoiseModel:
     std: np.ndarray
     raw_mean: np.ndarray
     raw_std: np.ndarray
+    scale: float = 1.0
+    rho: float = 0.0
 
     def add(self, image: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-        """``image`` (H, W, 3) float in [0, 1] with noise added, clipped to [0, 1]."""
+        """``image`` (H, W, 3) float in [0, 1] with independent noise added, clipped to [0, 1]."""
         noise = self.mean + self.std * rng.standard_normal(image.shape).astype(np.float32)
         return np.clip(image + noise, 0, 1).astype(np.float32)
+
+    def add_sequence(self, images, rng: np.random.Generator) -> np.ndarray:
+        """Frames (T, H, W, 3) float in [0, 1] with the AR(1) noise of ``scale`` and ``rho`` added
+        (with scale 1 and rho 0 the same draws and values as :meth:`add` frame by frame)."""
+        out, state = [], None
+        for image in images:
+            eps = rng.standard_normal(image.shape).astype(np.float32)
+            state = eps if state is None else np.float32(self.rho) * state + np.float32(
+                np.sqrt(1 - self.rho ** 2)) * eps
+            out.append(np.clip(image + self.mean + np.float32(self.scale) * self.std * state, 0, 1))
+        return np.stack(out).astype(np.float32)
+
+    def temporal(self, scale: float, rho: float) -> "NoiseModel":
+        """This model with another level and temporal correlation."""
+        return NoiseModel(self.mean, self.std, self.raw_mean, self.raw_std, float(scale), float(rho))
 
 
 def grown_mouth(mouth: np.ndarray) -> np.ndarray:
@@ -50,14 +75,45 @@ def cheeks(mouth: np.ndarray) -> np.ndarray:
 
 
 def save(path, model: NoiseModel) -> None:
-    """Write a noise model as .npz (``mean``, ``std``, ``raw_mean``, ``raw_std``)."""
-    np.savez(path, mean=model.mean, std=model.std, raw_mean=model.raw_mean, raw_std=model.raw_std)
+    """Write a noise model as .npz (``mean``, ``std``, ``raw_mean``, ``raw_std``, ``scale``, ``rho``)."""
+    np.savez(path, mean=model.mean, std=model.std, raw_mean=model.raw_mean, raw_std=model.raw_std,
+             scale=model.scale, rho=model.rho)
 
 
 def load(path) -> NoiseModel:
     """Read a noise model written by :func:`save`."""
     z = np.load(path)
-    return NoiseModel(z["mean"], z["std"], z["raw_mean"], z["raw_std"])
+    return NoiseModel(z["mean"], z["std"], z["raw_mean"], z["raw_std"], float(z["scale"]), float(z["rho"]))
+
+
+def fine_noise(frames: np.ndarray, sel: np.ndarray) -> float:
+    """Mean variance (per pixel and channel) on ``sel`` (H, W) of frames (T, H, W, 3) minus their 3x3 box blur."""
+    return float(np.mean([((f - cv2.blur(f, (3, 3)))[sel] ** 2).mean() for f in frames]))
+
+
+def frame_change(clips: list[np.ndarray], sel: np.ndarray) -> float:
+    """Mean squared frame-to-frame difference on ``sel`` over clips (T, H, W, 3)."""
+    return float(np.mean([((c[1:] - c[:-1])[:, sel] ** 2).mean() for c in clips if len(c) > 1]))
+
+
+#: Variance of (n - 3x3 box mean of n) for unit white noise n: 1 - 2/9 + 1/9.
+WHITE_FINE_SHARE = 8 / 9
+
+
+def fit_temporal(model: NoiseModel, real_clips: list[np.ndarray], clean_clips: list[np.ndarray],
+                 mouth: np.ndarray) -> tuple[float, float]:
+    """(scale, rho) of the temporal noise: on the cheeks, real clips (T, H, W, 3) float have fine
+    noise f_real and frame change v_real; the noise-free syntheses ``clean_clips`` of the same
+    frames have f_clean. Added noise of std s = scale * std gives WHITE_FINE_SHARE * s² of fine
+    noise and 2 s² (1 - rho) of frame change, so scale² = (f_real - f_clean) / (8/9 * mean std²)
+    and 1 - rho = v_real / (2 s²); rho is kept in [0, 0.98], scale in [0.05, 1]."""
+    cheek = cheeks(mouth)
+    level = float((model.std[cheek] ** 2).mean())
+    f_real = np.mean([fine_noise(c, cheek) for c in real_clips])
+    f_clean = np.mean([fine_noise(c, cheek) for c in clean_clips])
+    scale = float(np.clip(np.sqrt(max(f_real - f_clean, 0.0) / (WHITE_FINE_SHARE * level)), 0.05, 1.0))
+    rho = 1 - frame_change(real_clips, cheek) / (2 * scale ** 2 * level)
+    return scale, float(np.clip(rho, 0.0, 0.98))
 
 
 def fit(differences: np.ndarray, mouth: np.ndarray, mouth_soft: np.ndarray) -> NoiseModel:

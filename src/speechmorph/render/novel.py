@@ -44,15 +44,26 @@ def phones_of(folder: Path, name: str, fps: float, dictionary_extra: str | None 
             raise ValueError(f"{grid}: no 'phones' tier (tiers: {', '.join(tiers)})")
         phones = tiers["phones"]
     else:
-        words = normalise((folder / f"{name}.txt").read_text())
-        if not words:
-            raise ValueError(f"{folder / f'{name}.txt'}: empty transcript")
-        _, phones = load_aligner(dictionary_extra).align(media.to_mono_16k(wav), words)
-        duration = phones[-1].end
+        return phones_from_audio(wav, (folder / f"{name}.txt").read_text(), fps, dictionary_extra,
+                                 folder / f"{name}.txt"), audio
     n = int(round(duration * fps))
     if n < 1:
-        raise ValueError(f"{grid if grid.is_file() else wav}: shorter than one frame")
+        raise ValueError(f"{grid}: shorter than one frame")
     return frame_phones(phones, n, fps), audio
+
+
+def phones_from_audio(wav: Path, transcript: str, fps: float, dictionary_extra: str | None = None,
+                      transcript_file: Path | None = None, aligner=None) -> list[str]:
+    """Frame phones of audio ``wav`` with its ``transcript``, force-aligned by pocketsphinx as
+    the align stage does (``aligner``: a loaded one to reuse, else one is loaded)."""
+    words = normalise(transcript)
+    if not words:
+        raise ValueError(f"{transcript_file or wav}: empty transcript")
+    _, phones = (aligner or load_aligner(dictionary_extra)).align(media.to_mono_16k(wav), words)
+    n = int(round(phones[-1].end * fps))
+    if n < 1:
+        raise ValueError(f"{wav}: shorter than one frame")
+    return frame_phones(phones, n, fps)
 
 
 def ping_pong(count: int, length: int) -> np.ndarray:

@@ -1,9 +1,10 @@
 """The render stage: the noise model, and utterances rendered from their phones onto a
 background sequence, with held-out re-synthesis measured against the real video.
 
-Rendering one utterance (phones per frame, T frames): α and β trajectories by 7.6 with the
-final trained models (:mod:`speechmorph.trajectory.final`); each frame's mouth by MMM
-synthesis (6.7, top-K β of the positive weights, renormalised); camera noise (8.1);
+Rendering one utterance (phones per frame, T frames): α and β trajectories from an
+articulator (:mod:`speechmorph.trajectory.articulator`: the thesis' phone models and 7.6, or
+the default method); each frame's mouth by MMM synthesis (6.7, top-K β of the positive
+weights, renormalised); camera noise (8.1; independent per frame, or the temporal model);
 composited onto the background frame through its stabilisation homography (8.2); H.264 +
 AAC mp4 with the utterance's audio.
 
@@ -14,7 +15,9 @@ the mouth mask), which rises as the lips part and show the mouth cavity.
 
 from __future__ import annotations
 
+import json
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -22,18 +25,35 @@ import numpy as np
 from .. import media
 from ..mmm.evaluation import psnr, ssim
 from ..mmm.model import MMM
-from ..trajectory.final import load_models
+from ..mmm.stage import load_model
 from . import composite, noise
 from .encode import write_mp4
 
+#: The articulation methods: how phones drive the mouth (see ``articulation`` in params.yaml).
+METHODS = ("thesis", "default")
 
-def trajectories(models_path: Path, phones: list[str]) -> tuple[np.ndarray, np.ndarray]:
-    """α and β (T, N) of 7.6 for a phone stream, with the final trained models."""
-    out = []
-    for kind in ("alpha", "beta"):
-        m, lam, order = load_models(models_path, kind)
-        out.append(m.trajectory(phones, lam, order))
-    return out[0], out[1]
+
+@dataclass
+class MouthModel:
+    """What rendering needs of the MMM stages: the ``mmm``, the region's ``masks`` (cut to the
+    region: ``mouth``, ``mouth_soft``, ...), its ``box`` (region.json) and the ``noise`` model."""
+
+    mmm: MMM
+    masks: dict
+    box: dict
+    noise: noise.NoiseModel
+
+    @classmethod
+    def load(cls, region_dir: Path, flows_dir: Path, noise_path: Path, method: str) -> "MouthModel":
+        """The MMM, masks and box of the MMM stages and the noise model of ``method``: the
+        thesis' independent noise, or the default's temporal one (as fitted)."""
+        if method not in METHODS:
+            raise ValueError(f"articulation method {method!r}: expected one of {METHODS}")
+        region_dir = Path(region_dir)
+        model = noise.load(noise_path)
+        return cls(load_model(Path(flows_dir)), dict(np.load(region_dir / "masks.npz")),
+                   json.loads((region_dir / "region.json").read_text()),
+                   model if method == "default" else model.temporal(1.0, 0.0))
 
 
 def positive_beta(beta: np.ndarray) -> np.ndarray:
@@ -55,12 +75,16 @@ def lip_opening(region: np.ndarray, mouth: np.ndarray) -> float:
     return float(1 - region.mean(2)[sel].mean())
 
 
-def fit_noise(frames: np.ndarray, valid_rows: np.ndarray, model: MMM, alpha: np.ndarray, beta: np.ndarray,
-              masks: dict, count: int, top_k: int, seed: int) -> noise.NoiseModel:
-    """The noise model from ``count`` seeded valid corpus frames: original - reconstruction, the
-    reconstruction first colour-matched to the original as compositing matches it to the
-    background (otherwise the difference holds each session's lighting, not camera noise)."""
+def fit_noise(frames: np.ndarray, index: dict, model: MMM, alpha: np.ndarray, beta: np.ndarray, masks: dict, *,
+              count: int, clips: int, top_k: int, seed: int) -> noise.NoiseModel:
+    """The noise model from ``count`` seeded valid training frames: original - reconstruction,
+    the reconstruction first colour-matched to the original as compositing matches it to the
+    background (otherwise the difference holds each session's lighting, not camera noise);
+    then the temporal model's level and correlation (:func:`.noise.fit_temporal`) from
+    ``clips`` seeded training utterances, real against their reconstructions."""
     rng = np.random.default_rng(seed)
+    usable = index["valid"] & ~index["holdout"]
+    valid_rows = np.flatnonzero(usable)
     rows = np.sort(rng.choice(valid_rows, min(count, len(valid_rows)), replace=False))
     ring = ring_of(masks["mouth"])
     diffs = []
@@ -69,7 +93,17 @@ def fit_noise(frames: np.ndarray, valid_rows: np.ndarray, model: MMM, alpha: np.
         synthetic = model.synthesize(alpha[r], beta[r], top_k)
         gain, offset = composite.colour_transform(synthetic[None], original[None], ring)
         diffs.append(original - np.clip(synthetic * gain + offset, 0, 1))
-    return noise.fit(np.stack(diffs), masks["mouth"], masks["mouth_soft"])
+    fitted = noise.fit(np.stack(diffs), masks["mouth"], masks["mouth_soft"])
+    ids = sorted(set(index["utterance"][usable].tolist()))
+    real, clean = [], []
+    for uid in rng.choice(ids, min(clips, len(ids)), replace=False):
+        clip_rows = np.flatnonzero(index["utterance"] == uid)
+        original = np.asarray(frames[clip_rows], np.float32) / 255
+        synthetic = np.stack([model.synthesize(alpha[r], beta[r], top_k) for r in clip_rows])
+        gain, offset = composite.colour_transform(synthetic, original, ring)
+        real.append(original)
+        clean.append(np.clip(synthetic * gain + offset, 0, 1))
+    return fitted.temporal(*noise.fit_temporal(fitted, real, clean, masks["mouth"]))
 
 
 def ring_of(mouth: np.ndarray) -> np.ndarray:
@@ -77,22 +111,24 @@ def ring_of(mouth: np.ndarray) -> np.ndarray:
     return ~noise.grown_mouth(mouth)
 
 
-def render(phones: list[str], models_path: Path, model: MMM, noise_model: noise.NoiseModel, masks: dict,
-           box: dict, backgrounds: np.ndarray, homographies: np.ndarray, fps: float, out: Path, top_k: int,
-           seed: int, audio: tuple[np.ndarray, int] | None = None) -> dict:
+def render(phones: list[str], articulator, mouth: MouthModel, backgrounds: np.ndarray, homographies: np.ndarray,
+           out: Path, *, fps: float, top_k: int, seed: int, audio: tuple[np.ndarray, int] | None = None,
+           session: str | None = None) -> dict:
     """Render ``phones`` (T,) onto ``backgrounds`` (at least T frames (H, W, 3) uint8) whose
-    homographies (>= T, 3, 3) map reference -> frame; write ``out`` (mp4). Returns the
-    synthetic regions as composited (T, h, w, 3) float32: noise added, colour matched to the
-    background), the frame count and seconds."""
+    homographies (>= T, 3, 3) map reference -> frame; write ``out`` (mp4). ``articulator`` gives
+    α, β (``parameters(phones, session)``; ``session``: the corpus utterance the backgrounds are
+    from). Returns the synthetic regions as composited ((T, h, w, 3) float32: noise added,
+    colour matched to the background), the frame count and seconds."""
     if len(backgrounds) < len(phones):
         raise ValueError(f"{out}: {len(backgrounds)} background frames for {len(phones)} phone frames")
     t0 = time.perf_counter()
-    alpha, beta = trajectories(models_path, phones)
+    alpha, beta = articulator.parameters(phones, session)
     rng = np.random.default_rng(seed)
+    masks, box = mouth.masks, mouth.box
     corner = composite.corner_of(box)
     shape = masks["mouth"].shape
-    mouths = np.stack([noise_model.add(model.synthesize(alpha[t], positive_beta(beta[t]), top_k), rng)
-                       for t in range(len(phones))])
+    mouths = mouth.noise.add_sequence((mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), top_k)
+                                       for t in range(len(phones))), rng)
     own = np.stack([composite.background_region(backgrounds[t], corner, homographies[t], shape)
                     for t in range(len(phones))])
     gain, offset = composite.colour_transform(mouths, own, ring_of(masks["mouth"]))

@@ -44,20 +44,29 @@ def plot_histograms(values: np.ndarray, phones: np.ndarray, chosen: list[str], o
 
 
 def plot_trajectories(ex, out: str | Path, corpus: str) -> None:
-    """Figure 7-2: analysed (line), before training (dots), after training (crosses), for α (top)
-    and β (bottom); ``ex`` is the ``examples.npz`` of the trajectory stage."""
-    fig, axes = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
+    """Figure 7-2: analysed (line), before training (dots), after training (crosses), for α and
+    β of the thesis method (top two panels); below, the default method's first shape coordinate:
+    analysed, synthesised (trained) and as rendered (with the variance compensation). ``ex`` is
+    the ``examples.npz`` of the trajectory stage."""
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
     t = np.arange(len(ex["phones"]))
     for ax, kind in zip(axes, ("alpha", "beta")):
         ax.plot(t, ex[f"{kind}_analysed"], "-", color="tab:blue", label="analysed")
-        ax.plot(t, ex[f"{kind}_untrained"], ".", color="tab:green", label="synthesised, before training")
-        ax.plot(t, ex[f"{kind}_trained"], "x", color="tab:red", markersize=4, label="after training")
+        ax.plot(t, ex[f"{kind}_untrained"], ".", color="tab:green", label="thesis: synthesised, before training")
+        ax.plot(t, ex[f"{kind}_trained"], "x", color="tab:red", markersize=4, label="thesis: after training")
         ax.set_ylabel(f"{kind}_{int(ex[f'{kind}_dim']) + 1}")
+    if "shape_analysed" in ex.files:
+        ax = axes[2]
+        ax.plot(t, ex["shape_analysed"], "-", color="tab:blue", label="analysed")
+        ax.plot(t, ex["shape_trained"], "--", color="tab:orange", label="default: synthesised")
+        ax.plot(t, ex["shape_trained_gv"], "-", color="tab:red", lw=1.2, label="default: rendered (with GV)")
+        ax.set_ylabel("shape u_1 (whitened)")
+        ax.legend(fontsize=7)
     for _, a, b in _runs(ex["phones"]):
-        axes[1].text((a + b - 1) / 2, axes[1].get_ylim()[0], str(ex["phones"][a]), fontsize=6, ha="center",
-                     va="bottom")
+        axes[-1].text((a + b - 1) / 2, axes[-1].get_ylim()[0], str(ex["phones"][a]), fontsize=6, ha="center",
+                      va="bottom")
     axes[0].legend(fontsize=7)
-    axes[1].set_xlabel("frame")
+    axes[-1].set_xlabel("frame")
     fig.suptitle(f"{corpus}: held-out utterance {ex['id']} (lambda {float(ex['lam']):g}, order {int(ex['order'])})",
                  fontsize=9)
     fig.tight_layout()

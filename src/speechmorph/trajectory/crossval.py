@@ -85,25 +85,85 @@ def table(settings: list[dict], baseline: dict) -> list[dict]:
             row[f"{kind}_trained"] = round(rms(s["folds"], kind, "trained_sse"), 6)
             row[f"{kind}_dominance"] = round(rms(baseline["folds"], kind, "sse"), 6)
             row[f"{kind}_constant"] = round(rms(baseline["folds"], kind, "constant_sse"), 6)
+        if "shape" in s:
+            row |= {f"shape_{m}": v for m, v in shape_rms(s["shape"]).items()}
         rows.append(row)
     return sorted(rows, key=lambda r: (r["order"], r["lambda"]))
 
 
 def optimum(rows: list[dict]) -> dict:
-    """The (λ, order) with the lowest trained test error, α and β errors summed in quadrature."""
+    """The (λ, order) with the lowest trained test error, α and β errors summed in quadrature
+    (the thesis method); under ``default``, the lowest trained error in the shape space."""
     best = min(rows, key=lambda r: r["alpha_trained"] ** 2 + r["beta_trained"] ** 2)
-    return {"lambda": best["lambda"], "order": best["order"],
-            "rule": "lowest sqrt(alpha_trained^2 + beta_trained^2) over the cross-validated sweep"}
+    out = {"lambda": best["lambda"], "order": best["order"],
+           "rule": "lowest sqrt(alpha_trained^2 + beta_trained^2) over the cross-validated sweep"}
+    if "shape_trained" in rows[0]:
+        shape = min(rows, key=lambda r: r["shape_trained"])
+        out["default"] = {"lambda": shape["lambda"], "order": shape["order"],
+                          "rule": "lowest shape_trained (the default's whitened units) over the sweep"}
+    return out
+
+
+THESIS_COLUMNS = [(f"{sym} {m}", f"{kind}_{m}") for kind, sym in (("alpha", "α"), ("beta", "β"))
+                  for m in ("untrained", "trained", "dominance", "constant")]
+SHAPE_COLUMNS = [("constant", "shape_constant"), ("plain phones", "shape_phones"),
+                 ("context untrained", "shape_untrained"), ("context trained", "shape_trained"),
+                 ("trained + GV", "shape_trained_gv")]
+
+
+def sweep_markdown(rows: list[dict], best: dict, columns: list[tuple[str, str]]) -> str:
+    """Rows of the sweep as a Markdown table of ``columns`` (header, key), ``best``'s (λ, order) marked."""
+    lines = ["| λ | order | " + " | ".join(h for h, _ in columns) + " |", "|---:|---:|" + "---:|" * len(columns)]
+    for r in rows:
+        mark = " **(optimum)**" if (r["lambda"], r["order"]) == (best["lambda"], best["order"]) else ""
+        lines.append(f"| {r['lambda']:g}{mark} | {r['order']} | " + " | ".join(f"{r[k]:.5f}" for _, k in columns) + " |")
+    return "\n".join(lines) + "\n"
 
 
 def markdown(rows: list[dict], best: dict) -> str:
-    """The sweep table as Markdown, the optimum marked."""
-    head = ("| λ | order | α untrained | α trained | α dominance | α constant | β untrained | β trained | "
-            "β dominance | β constant |\n|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n")
-    lines = []
-    for r in rows:
-        mark = " **(optimum)**" if (r["lambda"], r["order"]) == (best["lambda"], best["order"]) else ""
-        lines.append(f"| {r['lambda']:g}{mark} | {r['order']} | {r['alpha_untrained']:.5f} | {r['alpha_trained']:.5f} | "
-                     f"{r['alpha_dominance']:.5f} | {r['alpha_constant']:.5f} | {r['beta_untrained']:.5f} | "
-                     f"{r['beta_trained']:.5f} | {r['beta_dominance']:.5f} | {r['beta_constant']:.5f} |")
-    return head + "\n".join(lines) + "\n"
+    """The sweep table as Markdown, the optimum marked (and the default method's part when present)."""
+    text = sweep_markdown(rows, best, THESIS_COLUMNS)
+    if "default" in best:
+        text += ("\nDefault method (context-dependent models in the session-normalised shape + appearance space; "
+                 "RMS per frame in its whitened units):\n\n" + sweep_markdown(rows, best["default"], SHAPE_COLUMNS))
+    return text
+
+
+SHAPE_METHODS = ("constant", "phones", "untrained", "trained", "trained_gv")
+
+
+def evaluate_shape_setting(utts: list[Utterance], test_sets: list[set[str]], flows: np.ndarray, cfg: dict,
+                           lam: float, order: int, learning_rate: float, iterations: int) -> dict:
+    """The default method's cross-validation in its own space (:mod:`.joint`, session-normalised,
+    whitened units): per fold the space and the models are fitted on the training part;
+    squared errors of the constant trajectory (the utterance's own mean: z = 0), plain-phone
+    Gaussians (``phones``, trained), the context models untrained and trained, and trained with
+    the global-variance compensation (``trained_gv``)."""
+    from . import articulator
+
+    folds = []
+    for k, test in enumerate(test_sets):
+        train_u, test_u = split(utts, test)
+        art = articulator.fit(train_u, flows, cfg, lam, order, learning_rate, iterations)
+        space = art.space
+        z_of = {u.id: space.normalised(space.coordinates(u.alpha, u.coeffs)) for u in train_u + test_u}
+        plain_pairs = [(u.phones, z_of[u.id]) for u in train_u]
+        plain, _ = training.train(training.fit_sample(plain_pairs), plain_pairs, lam, order, learning_rate,
+                                  iterations)
+        untrained = training.fit_sample([(art.labeller.labels(u.phones), z_of[u.id]) for u in train_u])
+        sse = dict.fromkeys(SHAPE_METHODS, 0.0)
+        for u in test_u:
+            z = z_of[u.id]
+            preds = {"constant": np.zeros_like(z), "phones": plain.trajectory(u.phones, lam, order),
+                     "untrained": untrained.trajectory(art.labeller.labels(u.phones), lam, order),
+                     "trained": art.smooth_trajectory(u.phones), "trained_gv": art.trajectory(u.phones)}
+            for m, y in preds.items():
+                sse[m] += float(((z - y) ** 2).sum())
+        folds.append({"fold": k, "frames": int(sum(len(u.phones) for u in test_u)), "shape": sse, "dims": space.dims})
+    return {"lambda": lam, "order": order, "folds": folds}
+
+
+def shape_rms(result: dict) -> dict:
+    """RMS per frame over all folds of each method of :func:`evaluate_shape_setting`."""
+    frames = sum(f["frames"] for f in result["folds"])
+    return {m: round(float(np.sqrt(sum(f["shape"][m] for f in result["folds"]) / frames)), 6) for m in SHAPE_METHODS}

@@ -18,7 +18,8 @@ from ..mmm.region import read_index
 @dataclass
 class Utterance:
     """``phones`` (T,) str, ``alpha`` and ``beta`` (T, N) float64, ``holdout``: kept out of the MMM;
-    ``valid``: no blank frame (see :mod:`speechmorph.mmm.region`)."""
+    ``valid``: no blank frame (see :mod:`speechmorph.mmm.region`); ``coeffs`` (T, D): the
+    frames' EM-PCA coefficients of the region, when loaded."""
 
     id: str
     phones: list[str]
@@ -26,6 +27,7 @@ class Utterance:
     beta: np.ndarray
     holdout: bool
     valid: bool
+    coeffs: np.ndarray | None = None
 
     def params(self, kind: str) -> np.ndarray:
         return self.alpha if kind == "alpha" else self.beta
@@ -36,11 +38,13 @@ def read_frame_phones(path: Path) -> list[str]:
         return [row["phone"] for row in csv.DictReader(fh, delimiter="\t")]
 
 
-def load(region_dir: Path, analysis_dir: Path, align_dir: Path) -> list[Utterance]:
-    """Every analysed utterance, in the row order of the region frames."""
+def load(region_dir: Path, analysis_dir: Path, align_dir: Path, pca_dir: Path | None = None) -> list[Utterance]:
+    """Every analysed utterance, in the row order of the region frames (with the PCA
+    coefficients of ``pca_dir``'s ``coefficients.npy`` when given)."""
     index = read_index(Path(region_dir) / "index.tsv")
     alpha = np.load(Path(analysis_dir) / "alpha.npy")
     beta = np.load(Path(analysis_dir) / "beta.npy")
+    coeffs = np.load(Path(pca_dir) / "coefficients.npy").astype(np.float64) if pca_dir else None
     out = []
     ids, starts = np.unique(index["utterance"], return_index=True)
     for uid, start in sorted(zip(ids, starts), key=lambda t: t[1]):
@@ -50,7 +54,7 @@ def load(region_dir: Path, analysis_dir: Path, align_dir: Path) -> list[Utteranc
         if len(phones) != len(rows):
             raise ValueError(f"{path}: {len(phones)} frame phones for {len(rows)} analysed frames")
         out.append(Utterance(str(uid), phones, alpha[rows], beta[rows], bool(index["holdout"][rows[0]]),
-                             bool(index["valid"][rows].all())))
+                             bool(index["valid"][rows].all()), None if coeffs is None else coeffs[rows]))
     return out
 
 

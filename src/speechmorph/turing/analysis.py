@@ -72,17 +72,48 @@ def markdown(rows: list[dict]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def clip_features(frames: np.ndarray) -> np.ndarray:
+def clip_features(frames: np.ndarray, mouth: np.ndarray) -> np.ndarray:
     """Clip-level features of (T, h, w, 3) float mouth-region frames: temporal change (mean and
-    std of frame-difference energy), sharpness (mean gradient energy), and fine noise (std of
-    the difference from a 3x3 box blur) — cues a synthetic mouth could give away."""
+    std of frame-difference energy), sharpness (mean gradient energy), fine noise (std of the
+    difference from a 3x3 box blur), and mouth motion: the standard deviation of the lip
+    opening (:func:`speechmorph.render.stage.lip_opening` in the mouth mask ``mouth`` (h, w))
+    and its mean absolute frame-to-frame change (speed) — cues a synthetic mouth could give
+    away, by its noise or by how it moves."""
     import cv2
+
+    from ..render.stage import lip_opening
+
+    opening = np.array([lip_opening(f, mouth) for f in frames])
+    speed = np.abs(np.diff(opening)).mean() if len(opening) > 1 else 0.0
 
     grey = frames.mean(3).astype(np.float32)
     diff = np.abs(np.diff(grey, axis=0)).mean((1, 2)) if len(grey) > 1 else np.zeros(1)
     gx, gy = np.gradient(grey, axis=(1, 2))
     blur = np.stack([cv2.blur(g, (3, 3)) for g in grey])
-    return np.array([diff.mean(), diff.std(), (gx ** 2 + gy ** 2).mean(), (grey - blur).std()])
+    return np.array([diff.mean(), diff.std(), (gx ** 2 + gy ** 2).mean(), (grey - blur).std(), opening.std(), speed])
+
+
+FEATURES = ("frame_change_mean", "frame_change_std", "sharpness", "fine_noise", "opening_std", "opening_speed")
+
+
+def observe(real: dict[str, np.ndarray], synthetic: dict[str, np.ndarray], mouth: np.ndarray, folds: int,
+            seed: int) -> dict:
+    """The objective observer on real and synthetic region clips (uid -> (T, h, w, 3) float):
+    its cross-validated accuracy and the mean of every feature per kind of clip."""
+    uids = sorted(synthetic)
+    features, labels, groups = [], [], []
+    for uid in uids:
+        for clip, label in ((real[uid], 1), (synthetic[uid], 0)):
+            features.append(clip_features(clip, mouth))
+            labels.append(label)
+            groups.append(uid)
+    features, labels = np.array(features), np.array(labels)
+    if len(uids) < 2:
+        return {"clips": len(labels), "accuracy": None, "note": "needs at least 2 utterances"}
+    out = observer_accuracy(features, labels, np.array(groups), folds, seed)
+    out["feature_means"] = {kind: {name: round(float(v), 6) for name, v in zip(FEATURES, features[labels == lab].mean(0))}
+                            for kind, lab in (("real", 1), ("synthetic", 0))}
+    return out
 
 
 def observer_accuracy(features: np.ndarray, labels: np.ndarray, groups: np.ndarray, folds: int, seed: int) -> dict:

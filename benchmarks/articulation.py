@@ -1,0 +1,120 @@
+"""Where the default articulation method loses against the real video: variants measured on the
+held-out re-synthesis, without encoding; prints one line per variant.
+
+    .venv/bin/python benchmarks/articulation.py [--results results/grid_s1] [--utterances 10]
+
+Needs a finished run under ``--results`` (analysis, alignment, PCA, lip-sync landmarks of the
+real clips, the noise model). For each variant, the default articulator is fitted on the
+training utterances at the optimum of the run's sweep, every held-out utterance (the first
+``--utterances``) is synthesised, noise added, colour-matched and composited onto its own
+frames as the render stage does, and measured: mouth-region PSNR and SSIM against the real
+frames, and by dlib landmarks against the real clip the opening correlation, LMD, amplitude
+ratio and best lag (:mod:`speechmorph.lipsync.measures`). Variants: the default; the variance
+compensation at strength 0, 1, 2; the space with a perfect trajectory (``oracle``: the
+utterance's own analysed coordinates, so only the space and the choice of β lose); the
+analysed α, β themselves (the MMM's reconstruction: what no trajectory can beat); the default
+without noise.
+"""
+
+from __future__ import annotations
+
+import os
+
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import cv2  # noqa: E402
+import numpy as np  # noqa: E402
+import yaml  # noqa: E402
+
+from speechmorph import media  # noqa: E402
+from speechmorph.lipsync import measures  # noqa: E402
+from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
+from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
+from speechmorph.mmm.region import read_index  # noqa: E402
+from speechmorph.render import composite  # noqa: E402
+from speechmorph.render.stage import MouthModel, compare, positive_beta, ring_of  # noqa: E402
+from speechmorph.trajectory import articulator, data  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[1]
+VARIANTS = {"default": {}, "variance compensation 0": {"global_variance": 0.0},
+            "variance compensation 1": {"global_variance": 1.0}, "variance compensation 2": {"global_variance": 2.0},
+            "oracle trajectory": {"oracle": True}, "analysed alpha, beta (MMM reconstruction)": {"analysed": True},
+            "default without noise": {"noise": False}}
+
+
+def parameters(art, u, how: dict):
+    if how.get("analysed"):
+        return u.alpha, u.beta
+    if how.get("oracle"):
+        x = art.space.place(art.space.normalised(art.space.coordinates(u.alpha, u.coeffs)), u.id)
+        return art.space.alpha(x), art.beta_for(x)
+    return art.parameters(u.phones, u.id)
+
+
+def measure(r: Path, art, test, how: dict, mouth: MouthModel, real_lm: dict, detector, top_k: int) -> dict:
+    frames = np.load(r / "mmm" / "region" / "frames.npy", mmap_mode="r")
+    index = read_index(r / "mmm" / "region" / "index.tsv")
+    corner = composite.corner_of(mouth.box)
+    out = []
+    for u in test:
+        rows = np.flatnonzero(index["utterance"] == u.id)
+        real = np.asarray(frames[rows], np.float32) / 255
+        alpha, beta = parameters(art, u, how)
+        syn = np.stack([mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), top_k) for t in range(len(rows))])
+        if how.get("noise", True):
+            syn = mouth.noise.add_sequence(syn, np.random.default_rng(0))
+        backgrounds = media.read_frames(r / "corpus" / "utterances" / u.id / "frames.mkv")
+        homs = np.load(r / "stabilize" / "motion" / u.id / "homographies.npy")
+        own = np.stack([composite.background_region(backgrounds[t], corner, homs[t], mouth.masks["mouth"].shape)
+                        for t in range(len(rows))])
+        gain, offset = composite.colour_transform(syn, own, ring_of(mouth.masks["mouth"]))
+        shown = np.clip(syn * gain + offset, 0, 1).astype(np.float32)
+        image = compare(real, shown, mouth.masks["mouth"])
+        lm = detector.clip(composite.composite(backgrounds[t], shown[t], mouth.masks["mouth_soft"], corner, homs[t])
+                           for t in range(len(rows)))
+        canonical = measures.canonical_rigid(real_lm[u.id])
+        lips = measures.compare(measures.normalise(real_lm[u.id], canonical),
+                                measures.normalise(measures.fit_length(lm, len(real_lm[u.id])), canonical))
+        out.append([np.mean(image["psnr_db"]), np.mean(image["ssim"]), lips["opening_r"], lips["lmd"],
+                    lips["amplitude_ratio"], lips["best_lag"]])
+    m = np.array(out)
+    return {"psnr_db": m[:, 0].mean(), "ssim": m[:, 1].mean(), "opening_r": m[:, 2].mean(), "lmd": m[:, 3].mean(),
+            "amplitude_ratio": m[:, 4].mean(), "best_lag_median": float(np.median(m[:, 5]))}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--results", type=Path, default=REPO / "results" / "grid_s1")
+    ap.add_argument("--utterances", type=int, default=10)
+    args = ap.parse_args()
+    cv2.setNumThreads(1)
+    params = yaml.safe_load((REPO / "params.yaml").read_text())
+    r = args.results
+    utts = data.load(r / "mmm" / "region", r / "mmm" / "analysis", r / "align", r / "mmm" / "pca")
+    train, test, _ = data.split_usable(utts)
+    test = sorted(test, key=lambda u: u.id)[: args.utterances]
+    flows = np.load(r / "mmm" / "flows" / "model.npz")["flows"]
+    best = json.loads((r / "trajectory" / "optimum.json").read_text())["default"]
+    mouth = MouthModel.load(r / "mmm" / "region", r / "mmm" / "flows", r / "render" / "noise.npz", "default")
+    real_lm = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz")
+    detector = LandmarkDetector()
+    traj = params["trajectory"]
+    print(f"{len(test)} held-out utterances of {r.name}, default method at lambda {best['lambda']:g}, "
+          f"order {best['order']}")
+    print(f"{'variant':44s} {'PSNR dB':>8s} {'SSIM':>6s} {'open r':>7s} {'LMD':>5s} {'ampl.':>6s} {'lag':>4s}")
+    for name, how in VARIANTS.items():
+        cfg = params["articulation"] | {k: v for k, v in how.items() if k in params["articulation"]}
+        art = articulator.fit(train, flows, cfg, best["lambda"], best["order"], traj["learning_rate"],
+                              traj["iterations"], every=train + test)
+        m = measure(r, art, test, how, mouth, real_lm, detector, params["synthesis"]["top_k_beta"])
+        print(f"{name:44s} {m['psnr_db']:8.2f} {m['ssim']:6.3f} {m['opening_r']:7.3f} {m['lmd']:5.2f} "
+              f"{m['amplitude_ratio']:6.2f} {m['best_lag_median']:+4.0f}", flush=True)
+
+
+if __name__ == "__main__":
+    main()

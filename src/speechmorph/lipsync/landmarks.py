@@ -1,0 +1,62 @@
+"""dlib's 68-point facial landmarks on video frames.
+
+The detector is dlib's HOG frontal-face detector; the shape predictor is the 68-point model
+``shape_predictor_68_face_landmarks.dat`` shipped inside the ``face-recognition-models``
+package (found on disk without importing that package, whose ``__init__`` needs
+``pkg_resources``). Nothing is downloaded.
+
+Points follow the iBUG 300-W convention, 0-based: jaw 0-16, brows 17-26, nose 27-35, eyes
+36-47, outer lips 48-59, inner lips 60-67. Coordinates are pixels, x right, y down.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+
+POINTS = 68
+MODEL_FILE = "shape_predictor_68_face_landmarks.dat"
+
+
+def model_path() -> Path:
+    """Path of the 68-point shape predictor inside the installed ``face-recognition-models``."""
+    spec = importlib.util.find_spec("face_recognition_models")
+    if spec is None or not spec.submodule_search_locations:
+        raise ModuleNotFoundError("lip-sync: the package face-recognition-models (the 68-point landmark model) "
+                                  "is not installed; run `make venv`")
+    path = Path(list(spec.submodule_search_locations)[0]) / "models" / MODEL_FILE
+    if not path.is_file():
+        raise FileNotFoundError(f"lip-sync: {path} is missing from face-recognition-models")
+    return path
+
+
+class LandmarkDetector:
+    """Per frame, the largest detected face's 68 landmarks."""
+
+    def __init__(self):
+        import dlib
+
+        self._detect = dlib.get_frontal_face_detector()
+        self._predict = dlib.shape_predictor(str(model_path()))
+        self._rect = dlib.rectangle
+
+    def frame(self, image: np.ndarray) -> np.ndarray | None:
+        """Landmarks (68, 2) float64 of ``image`` (H, W, 3) uint8 RGB, or None if no face is found
+        (the detector is retried on the image upsampled once)."""
+        image = np.ascontiguousarray(image)
+        faces = self._detect(image, 0) or self._detect(image, 1)
+        if not faces:
+            return None
+        face = max(faces, key=lambda r: r.width() * r.height())
+        shape = self._predict(image, face)
+        return np.array([[shape.part(i).x, shape.part(i).y] for i in range(POINTS)], np.float64)
+
+    def clip(self, frames) -> np.ndarray:
+        """Landmarks (T, 68, 2) of an iterable of frames; NaN where no face was found."""
+        out = []
+        for image in frames:
+            pts = self.frame(image)
+            out.append(np.full((POINTS, 2), np.nan) if pts is None else pts)
+        return np.stack(out) if out else np.zeros((0, POINTS, 2))

@@ -1,0 +1,77 @@
+"""The lip-sync stage: landmarks of clip sets, and the table comparing them with the real clips.
+
+Clip sets (``landmarks/<set>.npz``, one array (T, 68, 2) px per utterance id, NaN where no
+face was found): ``real`` (the corpus frames), ``reencoded`` (the same frames through the
+renders' H.264 encoder and back: the ceiling), ``heldout_<method>`` (re-synthesis on the
+utterance's own frames) and ``from_audio_<method>`` (rendered from audio + transcript onto the
+background sequence).
+"""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .. import media
+from ..render.encode import write_mp4
+from . import evaluation
+from .landmarks import LandmarkDetector
+
+NOTES = {"reencoded": "the real clip through the renders' encoder (ceiling)",
+         "frozen": "the real clip's mean mouth at every frame (floor)",
+         "shuffled": "another utterance's default render (floor)",
+         "thesis": "thesis-exact method", "default": "the new default method"}
+
+
+def landmarks_of_videos(paths: dict[str, Path], detector: LandmarkDetector, progress=None) -> dict[str, np.ndarray]:
+    """Landmarks (T, 68, 2) of every video (uid -> path)."""
+    out = {}
+    for uid, path in sorted(paths.items()):
+        out[uid] = detector.clip(media.iter_frames(path))
+        if progress:
+            progress.step()
+    return out
+
+
+def reencoded_landmarks(paths: dict[str, Path], fps: float, detector: LandmarkDetector,
+                        progress=None) -> dict[str, np.ndarray]:
+    """Landmarks of every video after a round trip through :func:`..render.encode.write_mp4`."""
+    out = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for uid, path in sorted(paths.items()):
+            frames = media.read_frames(path)
+            clip = Path(tmp) / f"{uid}.mp4"
+            write_mp4(clip, iter(frames), fps, frames.shape[1:3])
+            out[uid] = detector.clip(media.iter_frames(clip))
+            if progress:
+                progress.step()
+    return out
+
+
+def save(path: Path, landmarks: dict[str, np.ndarray]) -> None:
+    np.savez_compressed(path, **landmarks)
+
+
+def load(path: Path) -> dict[str, np.ndarray]:
+    z = np.load(path)
+    return {k: z[k] for k in z.files}
+
+
+def table(real: dict, sets: dict[str, dict[str, dict]], max_lag: int) -> tuple[dict, dict]:
+    """Per setting (``heldout``, ``from_audio``) and clip kind, per-utterance rows and summaries.
+
+    ``sets``: setting -> {kind: landmarks}, kinds among ``reencoded``, ``thesis``, ``default``;
+    the ``frozen`` and ``shuffled`` baselines are added per setting from the real clips and
+    the ``default`` kind."""
+    rows, summaries = {}, {}
+    for setting, kinds in sets.items():
+        uids = sorted(kinds["default"])
+        if not uids:                    # e.g. every from-audio alignment failed
+            continue
+        rows[setting] = {kind: evaluation.rows_for(real, lm, max_lag) for kind, lm in kinds.items()}
+        rows[setting]["frozen"] = evaluation.frozen_rows(real, uids, max_lag)
+        rows[setting]["shuffled"] = evaluation.rows_for(real, evaluation.shuffled(kinds["default"]), max_lag)
+        summaries[setting] = {kind: evaluation.summary(r) for kind, r in rows[setting].items()}
+    return rows, summaries

@@ -1,0 +1,83 @@
+# Lip-sync evaluation by facial landmarks (dlib 68 points): the real held-out clips (and the
+# same clips through the renders' encoder: the ceiling), the re-synthesised and the
+# from-audio renders of both articulation methods; the table, metrics and figure.
+
+LIPSYNC_DIR = f"{RESULTS}/lipsync"
+LIPSYNC_CODE = [*SHARED_CODE, "src/speechmorph/lipsync", "src/speechmorph/render/encode.py",
+                "src/speechmorph/report/lipsync_figures.py"]
+LIPSYNC_SETS = {**{f"heldout_{m}": expand(rules.render_heldout.output.video, method=[m], uid=RENDERED) for m in METHODS},
+                **{f"from_audio_{m}": expand(rules.render_from_audio.output.renders, method=[m]) for m in METHODS}}
+
+
+rule lipsync_real_landmarks:
+    input:
+        videos=expand(rules.ingest_utterance.output.utterance, uid=HELDOUT),
+    output:
+        landmarks=f"{LIPSYNC_DIR}/landmarks/real.npz",
+        reencoded=f"{LIPSYNC_DIR}/landmarks/reencoded.npz",
+    params:
+        fps=CORPUS["fps"],
+        code=code_digest("lipsync_landmarks.py"),
+    log:
+        f"{RESULTS}/logs/lipsync/landmarks_real.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/lipsync/landmarks_real.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/lipsync_landmarks.py"
+
+
+rule lipsync_landmarks:
+    input:
+        videos=lambda wc: LIPSYNC_SETS[wc.clips],
+    output:
+        landmarks=f"{LIPSYNC_DIR}/landmarks/{{clips}}.npz",
+    params:
+        fps=CORPUS["fps"],
+        code=code_digest("lipsync_landmarks.py"),
+    wildcard_constraints:
+        clips="|".join(LIPSYNC_SETS),
+    log:
+        f"{RESULTS}/logs/lipsync/landmarks_{{clips}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/lipsync/landmarks_{{clips}}.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/lipsync_landmarks.py"
+
+
+rule evaluate_lipsync:
+    input:
+        real=rules.lipsync_real_landmarks.output.landmarks,
+        reencoded=rules.lipsync_real_landmarks.output.reencoded,
+        **{name: f"{LIPSYNC_DIR}/landmarks/{name}.npz" for name in LIPSYNC_SETS},
+    output:
+        table=f"{RENDER_DIR}/lipsync_table.md",
+        metrics=f"{RESULTS}/metrics/lipsync.json",
+        figure=report(f"{RESULTS}/report/lipsync_openings.png", caption="../report/lipsync.rst", category="Rendering"),
+    params:
+        max_lag=5,
+        corpus_name=CORPUS["name"],
+        code=code_digest("evaluate_lipsync.py"),
+    log:
+        f"{RESULTS}/logs/lipsync/evaluate_lipsync.log",
+    conda:
+        ENV
+    script:
+        "../scripts/evaluate_lipsync.py"
+
+
+rule lipsync:
+    input:
+        rules.evaluate_lipsync.output,
+
+
+dvc_stage(
+    "lipsync",
+    rules=["lipsync_real_landmarks", "lipsync_landmarks", "evaluate_lipsync"],
+    params=["seed", "articulation"],
+    code=LIPSYNC_CODE,
+    after=["render"],
+)
