@@ -88,6 +88,7 @@ articulation:               # how phones drive the mouth (beyond the thesis: REA
                             # Held-out renders and every table measure both; on-request renders use this one.
   shape_dims: 6             # principal components of the mouth's flow field the phone models live in
   appearance_dims: 6        # and the first EM-PCA coefficients of the region (0: shape only)
+  session_normalise: true   # each utterance relative to its own mean (GRID's recording sessions differ)
   states: 3                 # sub-phone states per phone segment of the context-dependent labels
   min_frames: 30            # a context-dependent label needs this many training frames (else it backs off)
   global_variance: 2.0      # strength s: deviations scaled by 1 + s (g - 1), g = analysed / synthesised std

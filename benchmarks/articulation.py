@@ -13,7 +13,9 @@ ratio and best lag (:mod:`speechmorph.lipsync.measures`). Variants: the default;
 compensation at strength 0, 1, 2; the space with a perfect trajectory (``oracle``: the
 utterance's own analysed coordinates, so only the space and the choice of β lose); the
 analysed α, β themselves (the MMM's reconstruction: what no trajectory can beat); the default
-without noise.
+without noise; the default without the session normalisation. On the synthetic corpus (where
+``corpus/truth`` exists) each line also gives the held-out articulation RMS against the truth
+(:mod:`speechmorph.trajectory.articulation`, every held-out utterance).
 """
 
 from __future__ import annotations
@@ -38,13 +40,13 @@ from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
 from speechmorph.mmm.region import read_index  # noqa: E402
 from speechmorph.render import composite  # noqa: E402
 from speechmorph.render.stage import MouthModel, compare, positive_beta, ring_of  # noqa: E402
-from speechmorph.trajectory import articulator, data  # noqa: E402
+from speechmorph.trajectory import articulation, articulator, data  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 VARIANTS = {"default": {}, "variance compensation 0": {"global_variance": 0.0},
             "variance compensation 1": {"global_variance": 1.0}, "variance compensation 2": {"global_variance": 2.0},
             "oracle trajectory": {"oracle": True}, "analysed alpha, beta (MMM reconstruction)": {"analysed": True},
-            "default without noise": {"noise": False}}
+            "default without noise": {"noise": False}, "no session normalisation": {"session_normalise": False}}
 
 
 def parameters(art, u, how: dict):
@@ -96,8 +98,8 @@ def main() -> None:
     params = yaml.safe_load((REPO / "params.yaml").read_text())
     r = args.results
     utts = data.load(r / "mmm" / "region", r / "mmm" / "analysis", r / "align", r / "mmm" / "pca")
-    train, test, _ = data.split_usable(utts)
-    test = sorted(test, key=lambda u: u.id)[: args.utterances]
+    train, heldout, _ = data.split_usable(utts)
+    test = sorted(heldout, key=lambda u: u.id)[: args.utterances]
     flows = np.load(r / "mmm" / "flows" / "model.npz")["flows"]
     best = json.loads((r / "trajectory" / "optimum.json").read_text())["default"]
     mouth = MouthModel.load(r / "mmm" / "region", r / "mmm" / "flows", r / "render" / "noise.npz", "default")
@@ -106,14 +108,22 @@ def main() -> None:
     traj = params["trajectory"]
     print(f"{len(test)} held-out utterances of {r.name}, default method at lambda {best['lambda']:g}, "
           f"order {best['order']}")
-    print(f"{'variant':44s} {'PSNR dB':>8s} {'SSIM':>6s} {'open r':>7s} {'LMD':>5s} {'ampl.':>6s} {'lag':>4s}")
+    truth_dir = r / "corpus" / "truth"
+    truth = ({u.id: np.load(truth_dir / f"{u.id}.npz")["articulation"] for u in train + heldout}
+             if truth_dir.is_dir() else None)
+    print(f"{'variant':44s} {'PSNR dB':>8s} {'SSIM':>6s} {'open r':>7s} {'LMD':>5s} {'ampl.':>6s} {'lag':>4s}"
+          + ("  articulation RMS" if truth else ""))
     for name, how in VARIANTS.items():
         cfg = params["articulation"] | {k: v for k, v in how.items() if k in params["articulation"]}
         art = articulator.fit(train, flows, cfg, best["lambda"], best["order"], traj["learning_rate"],
-                              traj["iterations"], every=train + test)
+                              traj["iterations"], every=train + heldout)
         m = measure(r, art, test, how, mouth, real_lm, detector, params["synthesis"]["top_k_beta"])
-        print(f"{name:44s} {m['psnr_db']:8.2f} {m['ssim']:6.3f} {m['opening_r']:7.3f} {m['lmd']:5.2f} "
-              f"{m['amplitude_ratio']:6.2f} {m['best_lag_median']:+4.0f}", flush=True)
+        line = (f"{name:44s} {m['psnr_db']:8.2f} {m['ssim']:6.3f} {m['opening_r']:7.3f} {m['lmd']:5.2f} "
+                f"{m['amplitude_ratio']:6.2f} {m['best_lag_median']:+4.0f}")
+        if truth:
+            synth = {u.id: {name: dict(zip(("alpha", "beta"), parameters(art, u, how)))} for u in heldout}
+            line += f"  {articulation.heldout_errors(train, heldout, synth, truth)[name]:16.4f}"
+        print(line, flush=True)
 
 
 if __name__ == "__main__":

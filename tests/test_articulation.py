@@ -77,7 +77,7 @@ def test_default_articulator_learns_shape_and_appearance_and_survives_a_round_tr
     rng = np.random.default_rng(2)
     flows = _flows(rng)
     utts = _utterances(rng, flows)
-    cfg = {"shape_dims": 2, "appearance_dims": 1, "states": 2, "min_frames": 5, "global_variance": 1.0,
+    cfg = {"shape_dims": 2, "appearance_dims": 1, "session_normalise": True, "states": 2, "min_frames": 5, "global_variance": 1.0,
            "beta_neighbours": 3, "beta_smooth_frames": 0.0}
     art = articulator.fit(utts, flows, cfg, 10.0, 2, 1e-5, 2)
     z = art.space.normalised(art.space.coordinates(utts[0].alpha, utts[0].coeffs))
@@ -90,6 +90,10 @@ def test_default_articulator_learns_shape_and_appearance_and_survives_a_round_tr
     assert flow_err < 0.3 * np.linalg.norm((utts[0].alpha - utts[0].alpha.mean(0)) @ f, axis=1).mean()
     assert np.allclose(beta.sum(1), 1) and (beta >= 0).all()
     assert beta[7, 2] > 0.9 and beta[1, 0] > 0.9                   # /aa/ frames take the /aa/ appearance
+    plain = articulator.fit(utts, flows, cfg | {"session_normalise": False}, 10.0, 2, 1e-5, 2)
+    z0 = plain.trajectory(utts[0].phones)
+    assert np.allclose(plain.space.place(z0, "u1"), plain.space.place(z0, None))   # no sessions
+    assert abs(plain.space.normalised(plain.space.coordinates(utts[0].alpha, utts[0].coeffs))[:, 2].mean()) > 0.5
     articulator.save(tmp_path / "a.npz", art)
     again = articulator.load(tmp_path / "a.npz")
     a2, b2 = again.parameters(utts[0].phones, "u0")

@@ -219,6 +219,7 @@ properties:
       method: {enum: [thesis, default], default: default, description: "The method of on-request renders and the Turing stimuli; held-out renders and the tables use both."}
       shape_dims: {type: integer, minimum: 1, default: 6, description: "Principal components of the flow field (whitened) that the default's phone models live in."}
       appearance_dims: {type: integer, minimum: 0, default: 6, description: "The region's first EM-PCA coefficients that join the shape in the default's space (at most pca.components)."}
+      session_normalise: {type: boolean, default: true, description: "Model each utterance relative to its own mean (its recording session) and render relative to the background's session; false: relative to the mean of all training utterances."}
       states: {type: integer, minimum: 1, default: 3, description: "Sub-phone states per phone segment in the context-dependent labels."}
       min_frames: {type: integer, minimum: 1, default: 30, description: "Training frames a context-dependent label needs; rarer labels back off to less specific ones."}
       global_variance: {type: number, minimum: 0, default: 2.0, description: "Strength s of the global-variance compensation (Toda & Tokuda 2007): deviations scaled by 1 + s (g - 1), g the ratio of analysed to synthesised standard deviations; 0: none, 1: the plain compensation."}

@@ -109,7 +109,8 @@ def fit(utterances, flows: np.ndarray, cfg: dict, lam: float, order: int, learni
     """The default articulator from training :class:`~.data.Utterance` s and the prototype
     ``flows`` (N, 2, H, W); ``cfg`` is the ``articulation`` params block; ``every``: the
     utterances whose sessions renders may use (default: the training ones)."""
-    space = joint.fit(flows, utterances, every or utterances, cfg["shape_dims"], cfg["appearance_dims"])
+    space = joint.fit(flows, utterances, every or utterances, cfg["shape_dims"], cfg["appearance_dims"],
+                      cfg["session_normalise"])
     labeller = context.ContextLabeller(cfg["states"], cfg["min_frames"]).fit([u.phones for u in utterances])
     xs = [space.coordinates(u.alpha, u.coeffs) for u in utterances]
     pairs = [(labeller.labels(u.phones), space.normalised(x)) for u, x in zip(utterances, xs)]

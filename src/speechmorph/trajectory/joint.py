@@ -37,6 +37,7 @@ class JointSpace:
     scale: np.ndarray
     offsets: dict[str, np.ndarray] = field(default_factory=dict)
     session_of: dict[str, str] = field(default_factory=dict)
+    per_utterance: bool = True
 
     @property
     def dims(self) -> int:
@@ -50,13 +51,14 @@ class JointSpace:
         return np.hstack([u, coeffs[:, :self.appearance_dims] / self.appearance_scale])
 
     def normalised(self, x: np.ndarray) -> np.ndarray:
-        """z (T, d): ``x`` relative to its own mean, in units of ``scale``."""
-        return (x - x.mean(0)) / self.scale
+        """z (T, d): ``x`` relative to its own mean (``per_utterance``; else to the mean of the
+        training utterances), in units of ``scale``."""
+        return (x - (x.mean(0) if self.per_utterance else self.offsets["__mean__"])) / self.scale
 
     def place(self, z: np.ndarray, session: str | None) -> np.ndarray:
         """x (T, d) of session-normalised ``z`` put into the session of utterance ``session``
         (None: the mean of all training utterances)."""
-        session = self.session_of.get(session, session) if session is not None else "__mean__"
+        session = self.session_of.get(session, session) if session is not None and self.per_utterance else "__mean__"
         if session not in self.offsets:
             raise KeyError(f"articulation: utterance {session} has no analysed frames to take its session from")
         return self.offsets[session] + z * self.scale
@@ -71,7 +73,8 @@ class JointSpace:
                 f"{prefix}appearance_scale": self.appearance_scale, f"{prefix}scale": self.scale,
                 f"{prefix}offset_ids": np.array(ids), f"{prefix}offsets": np.stack([self.offsets[i] for i in ids]),
                 f"{prefix}other_ids": np.array(other, dtype=str),
-                f"{prefix}other_sessions": np.array([self.session_of[i] for i in other], dtype=str)}
+                f"{prefix}other_sessions": np.array([self.session_of[i] for i in other], dtype=str),
+                f"{prefix}per_utterance": self.per_utterance}
 
     @classmethod
     def load(cls, arrays, prefix: str) -> "JointSpace":
@@ -80,21 +83,24 @@ class JointSpace:
                               (str(i) for i in arrays[f"{prefix}other_sessions"])))
         return cls(shape_space.ShapeSpace.load(arrays, f"{prefix}shape_"), int(arrays[f"{prefix}appearance_dims"]),
                    np.asarray(arrays[f"{prefix}appearance_scale"]), np.asarray(arrays[f"{prefix}scale"]), offsets,
-                   session_of)
+                   session_of, bool(arrays[f"{prefix}per_utterance"]))
 
 
-def fit(flows: np.ndarray, train, every, shape_dims: int, appearance_dims: int) -> JointSpace:
+def fit(flows: np.ndarray, train, every, shape_dims: int, appearance_dims: int, per_utterance: bool = True) -> JointSpace:
     """The space from the training :class:`~.data.Utterance` s (α, and ``coeffs`` when
     ``appearance_dims``), with the offsets of the training utterances and the session of
-    every other utterance of ``every``."""
+    every other utterance of ``every``; ``per_utterance`` False: no session normalisation
+    (every utterance relative to the mean of all)."""
     shape = shape_space.fit(flows, np.concatenate([u.alpha for u in train]), shape_dims)
     app_scale = (np.concatenate([u.coeffs[:, :appearance_dims] for u in train]).std(0) if appearance_dims
                  else np.zeros(0))
-    joint = JointSpace(shape, appearance_dims, np.maximum(app_scale, 1e-12), np.ones(shape.dims + appearance_dims))
+    joint = JointSpace(shape, appearance_dims, np.maximum(app_scale, 1e-12), np.ones(shape.dims + appearance_dims),
+                       per_utterance=per_utterance)
     xs = [joint.coordinates(u.alpha, u.coeffs) for u in train]
-    joint.scale = np.maximum(np.concatenate([x - x.mean(0) for x in xs]).std(0), 1e-12)
+    mean = np.concatenate(xs).mean(0)
+    joint.scale = np.maximum(np.concatenate([x - (x.mean(0) if per_utterance else mean) for x in xs]).std(0), 1e-12)
     joint.offsets = {u.id: x.mean(0) for u, x in zip(train, xs)}
-    joint.offsets["__mean__"] = np.mean([x.mean(0) for x in xs], 0)
+    joint.offsets["__mean__"] = mean if not per_utterance else np.mean([x.mean(0) for x in xs], 0)
     ids = [u.id for u in train]
     part = slice(shape.dims, None) if appearance_dims else slice(None)   # the session shows in the appearance
     means = (np.stack([joint.offsets[i] for i in ids]) / joint.scale)[:, part]
