@@ -57,6 +57,7 @@ s, shape = result["synth"][example.id], default["shape"][example.id]
 dims = {k: int(np.argmax(example.params(k).var(0))) for k in ("alpha", "beta")}
 with atomic_file(sm.output.examples) as tmp:
     np.savez(tmp, id=example.id, phones=np.array(example.phones), lam=lam, order=order,
+             default_lam=chosen["default"]["lambda"], default_order=chosen["default"]["order"],
              **{f"{k}_dim": dims[k] for k in dims},
              **{f"{k}_{m}": (example.params(k) if m == "analysed" else s[m][k])[:, dims[k]]
                 for k in dims for m in ("analysed", "untrained", "trained", "dominance", "constant")},

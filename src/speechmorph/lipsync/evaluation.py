@@ -5,7 +5,7 @@ each utterance's canonical face is built from its real clip, and every candidate
 utterance is normalised into it (:mod:`.measures`). Besides the candidates (renders), two
 baselines come from the landmarks alone: ``frozen`` (the real clip's mean mouth at every
 frame: no articulation at all) and ``shuffled`` (another utterance's clip of a named
-candidate, paired with this one's real clip, cut or padded to its length).
+candidate, paired with this one's real clip; every pair is compared over the frames both have).
 """
 
 from __future__ import annotations
@@ -18,13 +18,17 @@ SUMMARY_KEYS = ("opening_r", "best_lag", "lmd", "amplitude_ratio")
 
 
 def rows_for(real: dict[str, np.ndarray], candidate: dict[str, np.ndarray], max_lag: int = 5) -> list[dict]:
-    """Per utterance of ``candidate`` the measures of :func:`.measures.compare` against its real clip."""
+    """Per utterance of ``candidate`` the measures of :func:`.measures.compare` against its real clip,
+    over the frames both have (``length_difference``: candidate frames - real frames; a render
+    from audio can be a frame shorter or longer than the video)."""
     rows = []
     for uid in sorted(candidate):
         canonical = measures.canonical_rigid(real[uid])
-        ref = measures.normalise(real[uid], canonical)
-        cand = measures.normalise(measures.fit_length(candidate[uid], len(ref)), canonical)
-        rows.append({"utterance": uid, **measures.compare(ref, cand, max_lag)})
+        n = min(len(real[uid]), len(candidate[uid]))
+        ref = measures.normalise(real[uid][:n], canonical)
+        cand = measures.normalise(candidate[uid][:n], canonical)
+        rows.append({"utterance": uid, **measures.compare(ref, cand, max_lag),
+                     "length_difference": int(len(candidate[uid]) - len(real[uid]))})
     return rows
 
 
@@ -44,9 +48,11 @@ def shuffled(candidate: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
 
 
 def summary(rows: list[dict]) -> dict:
-    """Means over utterances (NaN-safe), the median best lag, and the frame counts."""
+    """Means over utterances (NaN-safe), the median best lag, the frame counts and the largest
+    length difference (frames) between a candidate and its real clip."""
     out = {"utterances": len(rows), "frames": int(sum(r["frames"] for r in rows)),
-           "frames_without_face": int(sum(r["frames_without_face"] for r in rows))}
+           "frames_without_face": int(sum(r["frames_without_face"] for r in rows)),
+           "length_difference_max": int(max((abs(r.get("length_difference", 0)) for r in rows), default=0))}
     for key in ("opening_r", "lmd", "amplitude_ratio"):
         values = np.array([r[key] for r in rows], float)
         out[f"{key}_mean"] = round(float(np.nanmean(values)), 4) if np.isfinite(values).any() else None

@@ -58,7 +58,8 @@ def plot_trajectories(ex, out: str | Path, corpus: str) -> None:
     if "shape_analysed" in ex.files:
         ax = axes[2]
         ax.plot(t, ex["shape_analysed"], "-", color="tab:blue", label="analysed")
-        ax.plot(t, ex["shape_trained"], "--", color="tab:orange", label="default: synthesised")
+        ax.plot(t, ex["shape_trained"], "--", color="tab:orange",
+                label=f"default: synthesised (lambda {float(ex['default_lam']):g}, order {int(ex['default_order'])})")
         ax.plot(t, ex["shape_trained_gv"], "-", color="tab:red", lw=1.2, label="default: rendered (with GV)")
         ax.set_ylabel("shape u_1 (whitened)")
         ax.legend(fontsize=7)
@@ -67,8 +68,8 @@ def plot_trajectories(ex, out: str | Path, corpus: str) -> None:
                       va="bottom")
     axes[0].legend(fontsize=7)
     axes[-1].set_xlabel("frame")
-    fig.suptitle(f"{corpus}: held-out utterance {ex['id']} (lambda {float(ex['lam']):g}, order {int(ex['order'])})",
-                 fontsize=9)
+    fig.suptitle(f"{corpus}: held-out utterance {ex['id']} (thesis: lambda {float(ex['lam']):g}, "
+                 f"order {int(ex['order'])})", fontsize=9)
     fig.tight_layout()
     save_figure(fig, out)
 
