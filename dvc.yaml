@@ -385,6 +385,7 @@ stages:
     - workflow/rules/lipsync.smk
     - workflow/scripts/evaluate_lipsync.py
     - workflow/scripts/lipsync_landmarks.py
+    - workflow/scripts/lipsync_real_landmarks.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
     - src/speechmorph/media.py

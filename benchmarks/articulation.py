@@ -53,8 +53,7 @@ def parameters(art, u, how: dict):
     if how.get("analysed"):
         return u.alpha, u.beta
     if how.get("oracle"):
-        x = art.space.place(art.space.normalised(art.space.coordinates(u.alpha, u.coeffs)), u.id)
-        return art.space.alpha(x), art.beta_for(x)
+        return art.parameters_of(art.space.normalised(art.space.coordinates(u.alpha, u.coeffs)), u.id)
     return art.parameters(u.phones, u.id)
 
 

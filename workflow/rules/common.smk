@@ -8,6 +8,7 @@ from speechmorph import config as params_schema
 from speechmorph.errors import InputError, ParamsError
 from speechmorph.mmm.region import holdout_ids
 from speechmorph.render.novel import input_names
+from speechmorph.trajectory.articulator import METHODS as ARTICULATION_METHODS
 from speechmorph.workflow_tools import corpus_ids
 from speechmorph.workflow_tools.code_digest import digest as script_code_digest
 

@@ -17,7 +17,7 @@ rule lipsync_real_landmarks:
         reencoded=f"{LIPSYNC_DIR}/landmarks/reencoded.npz",
     params:
         fps=CORPUS["fps"],
-        code=code_digest("lipsync_landmarks.py"),
+        code=code_digest("lipsync_real_landmarks.py"),
     log:
         f"{RESULTS}/logs/lipsync/landmarks_real.log",
     benchmark:
@@ -25,7 +25,7 @@ rule lipsync_real_landmarks:
     conda:
         ENV
     script:
-        "../scripts/lipsync_landmarks.py"
+        "../scripts/lipsync_real_landmarks.py"
 
 
 rule lipsync_landmarks:

@@ -10,14 +10,13 @@ RENDER = config["render"]
 RENDER_DIR = f"{RESULTS}/render"
 RENDER_CODE = [*SHARED_CODE, "src/speechmorph/render", "src/speechmorph/mmm", "src/speechmorph/trajectory",
                "src/speechmorph/report/render_figures.py", "src/speechmorph/report/side_by_side.py"]
-METHODS = ["thesis", "default"]
+METHODS = list(ARTICULATION_METHODS)
 METHOD = config["articulation"]["method"]
 ARTICULATORS = {"thesis": rules.train_trajectory_models.output.models,
                 "default": rules.train_trajectory_models.output.articulator}
-RENDERED = sorted(holdout_ids(UTTERANCES, config["mmm"]["holdout_every"]))[: RENDER["heldout_utterances"]]
+HELDOUT = sorted(holdout_ids(UTTERANCES, config["mmm"]["holdout_every"]))
+RENDERED = HELDOUT[: RENDER["heldout_utterances"]]
 SIDE_BY_SIDE = RENDERED[: RENDER["side_by_side"]]
-_HELD = holdout_ids(UTTERANCES, config["mmm"]["holdout_every"])
-HELDOUT = sorted(_HELD)
 if RENDER["background"] is not None and RENDER["background"] not in UTTERANCES:
     raise WorkflowError(f"params: render.background: {RENDER['background']} is not an utterance of the corpus")
 try:

@@ -7,6 +7,7 @@ import numpy as np
 
 from speechmorph.atomic import write_json, write_text
 from speechmorph.mmm import region
+from speechmorph.trajectory.articulator import METHODS
 from speechmorph.turing import analysis
 from speechmorph.turing.simulate import simulate
 from speechmorph.turing.trials import clip_names
@@ -36,7 +37,7 @@ frames = np.load(region_dir / "frames.npy", mmap_mode="r")
 mouth = np.load(region_dir / "masks.npz")["mouth"]
 real = {uid: np.asarray(frames[np.flatnonzero(index["utterance"] == uid)], np.float32) / 255 for uid in uids}
 observers = {}
-for method in ("thesis", "default"):
+for method in METHODS:
     synthetic = {uid: np.load(p)["synthetic_regions"].astype(np.float32) / 255
                  for uid, p in zip(uids, [c for c in sm.input.comparisons if Path(c).parent.name == method])}
     observers[method] = analysis.observe(real, synthetic, mouth, min(5, len(uids)), sm.params.seed)

@@ -3,15 +3,17 @@ and the figure of real against synthetic lip openings."""
 
 from speechmorph.atomic import write_json, write_text
 from speechmorph.lipsync import evaluation, stage
+from speechmorph.trajectory.articulator import METHODS
 from speechmorph.report.lipsync_figures import plot_openings
 from speechmorph.workflow_tools.logs import log_to
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = log_to(sm.log[0])
 real, reencoded = stage.load(sm.input.real), stage.load(sm.input.reencoded)
-sets = {setting: {"reencoded": {u: reencoded[u] for u in stage.load(sm.input[f"{setting}_default"])},
-                  **{m: stage.load(sm.input[f"{setting}_{m}"]) for m in ("thesis", "default")}}
-        for setting in ("heldout", "from_audio")}
+sets = {}
+for setting in ("heldout", "from_audio"):
+    renders = {m: stage.load(sm.input[f"{setting}_{m}"]) for m in METHODS}
+    sets[setting] = {"reencoded": {u: reencoded[u] for u in renders["default"]}, **renders}
 rows, summaries = stage.table(real, sets, sm.params.max_lag)
 order = ["reencoded", "thesis", "default", "frozen", "shuffled"]
 text = ("Lip sync by dlib 68-point landmarks (faces normalised to an inter-ocular distance of 1 by a similarity "

@@ -14,9 +14,6 @@ import numpy as np
 
 from . import measures
 
-SUMMARY_KEYS = ("opening_r", "best_lag", "lmd", "amplitude_ratio")
-
-
 def rows_for(real: dict[str, np.ndarray], candidate: dict[str, np.ndarray], max_lag: int = 5) -> list[dict]:
     """Per utterance of ``candidate`` the measures of :func:`.measures.compare` against its real clip,
     over the frames both have (``length_difference``: candidate frames - real frames; a render

@@ -40,7 +40,6 @@ class LandmarkDetector:
 
         self._detect = dlib.get_frontal_face_detector()
         self._predict = dlib.shape_predictor(str(model_path()))
-        self._rect = dlib.rectangle
 
     def frame(self, image: np.ndarray) -> np.ndarray | None:
         """Landmarks (68, 2) float64 of ``image`` (H, W, 3) uint8 RGB, or None if no face is found

@@ -35,19 +35,21 @@ def landmarks_of_videos(paths: dict[str, Path], detector: LandmarkDetector, prog
     return out
 
 
-def reencoded_landmarks(paths: dict[str, Path], fps: float, detector: LandmarkDetector,
-                        progress=None) -> dict[str, np.ndarray]:
-    """Landmarks of every video after a round trip through :func:`..render.encode.write_mp4`."""
-    out = {}
+def real_and_reencoded_landmarks(paths: dict[str, Path], fps: float, detector: LandmarkDetector,
+                                 progress=None) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
+    """Landmarks of every video (uid -> path), and of the same frames after a round trip through
+    :func:`..render.encode.write_mp4` (each video decoded once)."""
+    real, reencoded = {}, {}
     with tempfile.TemporaryDirectory() as tmp:
         for uid, path in sorted(paths.items()):
             frames = media.read_frames(path)
+            real[uid] = detector.clip(frames)
             clip = Path(tmp) / f"{uid}.mp4"
             write_mp4(clip, iter(frames), fps, frames.shape[1:3])
-            out[uid] = detector.clip(media.iter_frames(clip))
+            reencoded[uid] = detector.clip(media.iter_frames(clip))
             if progress:
                 progress.step()
-    return out
+    return real, reencoded
 
 
 def save(path: Path, landmarks: dict[str, np.ndarray]) -> None:

@@ -11,7 +11,7 @@ blended through the feathered mouth mask. Noise is added as mean + std * N(0, 1)
 That is the thesis-exact model: independent from frame to frame, and as strong as the
 MMM's reconstruction error, which is stronger than the camera's. The default (``temporal``)
 keeps the mean and the spatial pattern of the std but takes the level and the temporal
-correlation from real video (:func:`camera_statistics`, :func:`fit_temporal`): the noise is
+correlation from real video (:func:`fine_noise`, :func:`frame_change`, :func:`fit_temporal`): the noise is
 an AR(1) process per pixel, n_t = ρ n_{t-1} + sqrt(1 - ρ²) ε_t (ε independent N(0, 1)),
 added as mean + scale * std * n_t, so that on the cheeks the synthetic clip's fine spatial
 noise and frame-to-frame change match the real video's.
@@ -39,13 +39,12 @@ class NoiseModel:
     rho: float = 0.0
 
     def add(self, image: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-        """``image`` (H, W, 3) float in [0, 1] with independent noise added, clipped to [0, 1]."""
-        noise = self.mean + self.std * rng.standard_normal(image.shape).astype(np.float32)
-        return np.clip(image + noise, 0, 1).astype(np.float32)
+        """``image`` (H, W, 3) float in [0, 1] with one frame of noise added, clipped to [0, 1]."""
+        return self.add_sequence([image], rng)[0]
 
     def add_sequence(self, images, rng: np.random.Generator) -> np.ndarray:
         """Frames (T, H, W, 3) float in [0, 1] with the AR(1) noise of ``scale`` and ``rho`` added
-        (with scale 1 and rho 0 the same draws and values as :meth:`add` frame by frame)."""
+        (with scale 1 and rho 0: independent per frame, the thesis' noise)."""
         out, state = [], None
         for image in images:
             eps = rng.standard_normal(image.shape).astype(np.float32)

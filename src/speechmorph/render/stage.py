@@ -26,11 +26,9 @@ from .. import media
 from ..mmm.evaluation import psnr, ssim
 from ..mmm.model import MMM
 from ..mmm.stage import load_model
+from ..trajectory.articulator import METHODS
 from . import composite, noise
 from .encode import write_mp4
-
-#: The articulation methods: how phones drive the mouth (see ``articulation`` in params.yaml).
-METHODS = ("thesis", "default")
 
 
 @dataclass
@@ -87,23 +85,20 @@ def fit_noise(frames: np.ndarray, index: dict, model: MMM, alpha: np.ndarray, be
     valid_rows = np.flatnonzero(usable)
     rows = np.sort(rng.choice(valid_rows, min(count, len(valid_rows)), replace=False))
     ring = ring_of(masks["mouth"])
-    diffs = []
-    for r in rows:
-        original = np.asarray(frames[r], np.float32) / 255
-        synthetic = model.synthesize(alpha[r], beta[r], top_k)
-        gain, offset = composite.colour_transform(synthetic[None], original[None], ring)
-        diffs.append(original - np.clip(synthetic * gain + offset, 0, 1))
+
+    def reconstructed(at: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Original frames ``at`` and their reconstructions, colour-matched as one sequence."""
+        original = np.asarray(frames[at], np.float32) / 255
+        synthetic = np.stack([model.synthesize(alpha[r], beta[r], top_k) for r in at])
+        gain, offset = composite.colour_transform(synthetic, original, ring)
+        return original, np.clip(synthetic * gain + offset, 0, 1)
+
+    diffs = [np.subtract(*reconstructed(np.array([r])))[0] for r in rows]
     fitted = noise.fit(np.stack(diffs), masks["mouth"], masks["mouth_soft"])
     ids = sorted(set(index["utterance"][usable].tolist()))
-    real, clean = [], []
-    for uid in rng.choice(ids, min(clips, len(ids)), replace=False):
-        clip_rows = np.flatnonzero(index["utterance"] == uid)
-        original = np.asarray(frames[clip_rows], np.float32) / 255
-        synthetic = np.stack([model.synthesize(alpha[r], beta[r], top_k) for r in clip_rows])
-        gain, offset = composite.colour_transform(synthetic, original, ring)
-        real.append(original)
-        clean.append(np.clip(synthetic * gain + offset, 0, 1))
-    return fitted.temporal(*noise.fit_temporal(fitted, real, clean, masks["mouth"]))
+    pairs = [reconstructed(np.flatnonzero(index["utterance"] == uid))
+             for uid in rng.choice(ids, min(clips, len(ids)), replace=False)]
+    return fitted.temporal(*noise.fit_temporal(fitted, [p[0] for p in pairs], [p[1] for p in pairs], masks["mouth"]))
 
 
 def ring_of(mouth: np.ndarray) -> np.ndarray:

@@ -32,6 +32,8 @@ from scipy.ndimage import gaussian_filter1d
 
 from . import context, joint, training
 
+#: The articulation methods: how phones drive the mouth (``articulation.method`` in params.yaml).
+METHODS = ("thesis", "default")
 
 @dataclass
 class ThesisArticulator:
@@ -85,7 +87,11 @@ class ShapeArticulator:
 
     def parameters(self, phones, session: str | None = None) -> tuple[np.ndarray, np.ndarray]:
         """α and β (T, N) for ``phones`` rendered onto footage of utterance ``session``."""
-        x = self.space.place(self.trajectory(phones), session)
+        return self.parameters_of(self.trajectory(phones), session)
+
+    def parameters_of(self, z: np.ndarray, session: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """α and β (T, N) of a trajectory z (T, d) in the space, put into ``session`` (steps 4-5)."""
+        x = self.space.place(z, session)
         return self.space.alpha(x), self.beta_for(x)
 
 
@@ -122,23 +128,13 @@ def fit(utterances, flows: np.ndarray, cfg: dict, lam: float, order: int, learni
                             cfg["beta_smooth_frames"])
 
 
-def _models_arrays(m: training.PhoneModels, prefix: str) -> dict:
-    return {f"{prefix}labels": np.array(m.phones), f"{prefix}means": m.means, f"{prefix}variances": m.variances,
-            f"{prefix}floor": m.floor, f"{prefix}pooled_mean": m.pooled[0], f"{prefix}pooled_variance": m.pooled[1]}
-
-
-def _models_from(z, prefix: str) -> training.PhoneModels:
-    return training.PhoneModels([str(p) for p in z[f"{prefix}labels"]], z[f"{prefix}means"], z[f"{prefix}variances"],
-                                z[f"{prefix}floor"], (z[f"{prefix}pooled_mean"], z[f"{prefix}pooled_variance"]))
-
-
 def save(path, art: ShapeArticulator) -> None:
     """Write a :class:`ShapeArticulator` as .npz (``method`` = "default")."""
     np.savez(path, method="default", lam=art.lam, order=art.order, gv_gain=art.gv_gain, bank_x=art.bank_x,
              bank_beta=art.bank_beta.astype(np.float32), neighbours=art.neighbours,
              beta_smooth_frames=art.beta_smooth_frames, states=art.labeller.states,
              min_frames=art.labeller.min_frames, kept=np.array(sorted(art.labeller.kept)),
-             **art.space.save("space_"), **_models_arrays(art.models, "models_"))
+             **art.space.save("space_"), **art.models.to_arrays("models_"))
 
 
 def load(path) -> ThesisArticulator | ShapeArticulator:
@@ -151,6 +147,6 @@ def load(path) -> ThesisArticulator | ShapeArticulator:
         (alpha, lam, order), (beta, _, _) = load_models(path, "alpha"), load_models(path, "beta")
         return ThesisArticulator(alpha, beta, lam, order)
     labeller = context.ContextLabeller(int(z["states"]), int(z["min_frames"]), {str(k) for k in z["kept"]})
-    return ShapeArticulator(joint.JointSpace.load(z, "space_"), labeller, _models_from(z, "models_"),
+    return ShapeArticulator(joint.JointSpace.load(z, "space_"), labeller, training.PhoneModels.from_arrays(z, "models_"),
                             float(z["lam"]), int(z["order"]), z["gv_gain"], z["bank_x"],
                             z["bank_beta"].astype(np.float64), int(z["neighbours"]), float(z["beta_smooth_frames"]))

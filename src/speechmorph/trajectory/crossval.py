@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import dominance, training
+from . import articulator, dominance, training
 from .data import Utterance
 
 KINDS = ("alpha", "beta")
@@ -139,8 +139,6 @@ def evaluate_shape_setting(utts: list[Utterance], test_sets: list[set[str]], flo
     squared errors of the constant trajectory (the utterance's own mean: z = 0), plain-phone
     Gaussians (``phones``, trained), the context models untrained and trained, and trained with
     the global-variance compensation (``trained_gv``)."""
-    from . import articulator
-
     folds = []
     for k, test in enumerate(test_sets):
         train_u, test_u = split(utts, test)
@@ -154,9 +152,10 @@ def evaluate_shape_setting(utts: list[Utterance], test_sets: list[set[str]], flo
         sse = dict.fromkeys(SHAPE_METHODS, 0.0)
         for u in test_u:
             z = z_of[u.id]
+            trained = art.smooth_trajectory(u.phones)
             preds = {"constant": np.zeros_like(z), "phones": plain.trajectory(u.phones, lam, order),
                      "untrained": untrained.trajectory(art.labeller.labels(u.phones), lam, order),
-                     "trained": art.smooth_trajectory(u.phones), "trained_gv": art.trajectory(u.phones)}
+                     "trained": trained, "trained_gv": articulator.compensate(trained, art.gv_gain)}
             for m, y in preds.items():
                 sse[m] += float(((z - y) ** 2).sum())
         folds.append({"fold": k, "frames": int(sum(len(u.phones) for u in test_u)), "shape": sse, "dims": space.dims})

@@ -13,7 +13,7 @@ import time
 
 import numpy as np
 
-from . import dominance, training
+from . import articulator, dominance, training
 from .crossval import KINDS, _pairs
 from .data import Utterance
 
@@ -78,19 +78,14 @@ def fit_and_test_default(train: list[Utterance], test: list[Utterance], flows, c
     constant trajectory, the trained models, and the trained models with the variance
     compensation; per test utterance the synthesised α and β rendered onto its own session
     (``synth``) and the trajectories in the space (``shape``)."""
-    from . import articulator
-
     t0 = time.perf_counter()
     art = articulator.fit(train, flows, cfg, lam, order, learning_rate, iterations, every=train + test)
     seconds = round(time.perf_counter() - t0, 2)
     z = {u.id: art.space.normalised(art.space.coordinates(u.alpha, u.coeffs)) for u in test}
-    ys = {"constant": {u.id: np.zeros_like(z[u.id]) for u in test},
-          "trained": {u.id: art.smooth_trajectory(u.phones) for u in test},
-          "trained_gv": {u.id: art.trajectory(u.phones) for u in test}}
+    trained = {u.id: art.smooth_trajectory(u.phones) for u in test}
+    ys = {"constant": {u.id: np.zeros_like(z[u.id]) for u in test}, "trained": trained,
+          "trained_gv": {u.id: articulator.compensate(trained[u.id], art.gv_gain) for u in test}}
     rms = {m: round(_rms((z[u.id], y[u.id]) for u in test), 6) for m, y in ys.items()}
-    synth = {}
-    for u in test:
-        alpha, beta = art.parameters(u.phones, u.id)
-        synth[u.id] = {"alpha": alpha, "beta": beta}
+    synth = {u.id: dict(zip(("alpha", "beta"), art.parameters_of(ys["trained_gv"][u.id], u.id))) for u in test}
     return {"articulator": art, "heldout_rms": rms, "training_seconds": seconds, "synth": synth,
             "shape": {u.id: {"analysed": z[u.id], **{m: ys[m][u.id] for m in ys}} for u in test}}

@@ -43,6 +43,19 @@ class PhoneModels:
     def __post_init__(self):
         self.index = {p: i for i, p in enumerate(self.phones)}
 
+    def to_arrays(self, prefix: str) -> dict:
+        """The models as named arrays (``{prefix}labels``, ``means``, ``variances``, ``floor``,
+        ``pooled_mean``, ``pooled_variance``), for ``np.savez``."""
+        return {f"{prefix}labels": np.array(self.phones), f"{prefix}means": self.means,
+                f"{prefix}variances": self.variances, f"{prefix}floor": self.floor,
+                f"{prefix}pooled_mean": self.pooled[0], f"{prefix}pooled_variance": self.pooled[1]}
+
+    @classmethod
+    def from_arrays(cls, arrays, prefix: str) -> "PhoneModels":
+        """The models written by :meth:`to_arrays`."""
+        return cls([str(p) for p in arrays[f"{prefix}labels"]], arrays[f"{prefix}means"], arrays[f"{prefix}variances"],
+                   arrays[f"{prefix}floor"], (arrays[f"{prefix}pooled_mean"], arrays[f"{prefix}pooled_variance"]))
+
     def copy(self) -> "PhoneModels":
         return PhoneModels(list(self.phones), self.means.copy(), self.variances.copy(), self.floor.copy(),
                            self.pooled)
