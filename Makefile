@@ -12,8 +12,11 @@ export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 
 .PHONY: all test venv lock lint dvc-yaml report clean node_modules browser
 
+# The run is recorded in DVC afterwards (outs cached, dvc.lock current), so that `dvc status`
+# reports nothing changed and `dvc repro` reruns nothing until code, params or data change.
 all: $(STAMP) $(NODE_STAMP)
 	$(BIN)/snakemake all --cores $(CORES) --workflow-profile workflow/profiles/default
+	$(BIN)/dvc commit --force --quiet
 
 test: $(STAMP) $(NODE_STAMP) $(BROWSER_STAMP)
 	$(BIN)/python -m pytest -q

@@ -1,7 +1,7 @@
 # speechmorph: Ezzat (2002), Trainable Videorealistic Speech Animation, as a workflow.
 #   snakemake all --cores all                                      # built-in synthetic corpus
 #   snakemake all --cores all --configfile configs/grid_s1.yaml    # real GRID speaker 1
-# Parameters: params.yaml (validated against workflow/schemas/params.schema.yaml).
+# Parameters: params.yaml (validated against src/speechmorph/params.schema.yaml).
 
 configfile: "params.yaml"
 

@@ -6,21 +6,36 @@ stages:
     deps:
     - Snakefile
     - workflow/rules/common.smk
-    - workflow/schemas/params.schema.yaml
+    - src/speechmorph/params.schema.yaml
     - workflow/rules/corpus.smk
     - workflow/scripts/generate_synthetic_face.py
     - workflow/scripts/generate_synthetic_utterance.py
     - workflow/scripts/ingest_utterance.py
     - workflow/scripts/write_manifest.py
-    - src/speechmorph/atomic.py
-    - src/speechmorph/errors.py
-    - src/speechmorph/media.py
+    - src/speechmorph/__init__.py
     - src/speechmorph/alignment.py
-    - src/speechmorph/workflow_tools/logs.py
-    - src/speechmorph/workflow_tools/code_digest.py
-    - src/speechmorph/corpus
-    - src/speechmorph/workflow_tools/corpus_ids.py
-    - src/speechmorph/synthetic
+    - src/speechmorph/artifacts.py
+    - src/speechmorph/atomic.py
+    - src/speechmorph/corpus/__init__.py
+    - src/speechmorph/corpus/ingest.py
+    - src/speechmorph/corpus/manifest.py
+    - src/speechmorph/corpus/sources.py
+    - src/speechmorph/errors.py
+    - src/speechmorph/logs.py
+    - src/speechmorph/media.py
+    - src/speechmorph/mmm/__init__.py
+    - src/speechmorph/mmm/prototypes.py
+    - src/speechmorph/mmm/region.py
+    - src/speechmorph/synthetic/__init__.py
+    - src/speechmorph/synthetic/articulation.py
+    - src/speechmorph/synthetic/audio.py
+    - src/speechmorph/synthetic/face.py
+    - src/speechmorph/synthetic/generate.py
+    - src/speechmorph/synthetic/ids.py
+    - src/speechmorph/synthetic/motion.py
+    - src/speechmorph/synthetic/phones.py
+    - src/speechmorph/synthetic/script.py
+    - src/speechmorph/synthetic/vocabulary.py
     params:
     - seed
     - corpus
@@ -40,23 +55,35 @@ stages:
     metrics:
     - results/synthetic/metrics/corpus.json:
         cache: false
+        persist: true
   align:
     cmd: .venv/bin/snakemake align --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
     - workflow/rules/common.smk
-    - workflow/schemas/params.schema.yaml
+    - src/speechmorph/params.schema.yaml
     - workflow/rules/align.smk
     - workflow/scripts/align_utterance.py
     - workflow/scripts/check_vocabulary.py
     - workflow/scripts/summarize_alignment.py
-    - src/speechmorph/atomic.py
-    - src/speechmorph/errors.py
-    - src/speechmorph/media.py
+    - src/speechmorph/__init__.py
     - src/speechmorph/alignment.py
-    - src/speechmorph/workflow_tools/logs.py
-    - src/speechmorph/workflow_tools/code_digest.py
-    - src/speechmorph/phonetic
+    - src/speechmorph/artifacts.py
+    - src/speechmorph/atomic.py
+    - src/speechmorph/corpus/__init__.py
+    - src/speechmorph/corpus/manifest.py
+    - src/speechmorph/errors.py
+    - src/speechmorph/logs.py
+    - src/speechmorph/media.py
+    - src/speechmorph/mmm/__init__.py
+    - src/speechmorph/mmm/prototypes.py
+    - src/speechmorph/mmm/region.py
+    - src/speechmorph/phonetic/__init__.py
+    - src/speechmorph/phonetic/aligner.py
+    - src/speechmorph/phonetic/pronunciations.py
+    - src/speechmorph/phonetic/stage.py
+    - src/speechmorph/phonetic/summary.py
+    - src/speechmorph/report/__init__.py
     - src/speechmorph/report/alignment_errors.py
     - results/synthetic/corpus/source
     - results/synthetic/corpus/truth
@@ -78,23 +105,36 @@ stages:
     metrics:
     - results/synthetic/metrics/align.json:
         cache: false
+        persist: true
   masks:
     cmd: .venv/bin/snakemake masks --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
     - workflow/rules/common.smk
-    - workflow/schemas/params.schema.yaml
+    - src/speechmorph/params.schema.yaml
     - workflow/rules/masks.smk
     - workflow/scripts/choose_reference.py
     - workflow/scripts/derive_masks.py
+    - src/speechmorph/__init__.py
+    - src/speechmorph/alignment.py
+    - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
+    - src/speechmorph/flow.py
+    - src/speechmorph/logs.py
+    - src/speechmorph/masks/__init__.py
+    - src/speechmorph/masks/auto.py
+    - src/speechmorph/masks/reference.py
+    - src/speechmorph/masks/stage.py
     - src/speechmorph/media.py
-    - src/speechmorph/alignment.py
-    - src/speechmorph/workflow_tools/logs.py
-    - src/speechmorph/workflow_tools/code_digest.py
-    - src/speechmorph/masks
+    - src/speechmorph/mmm/__init__.py
+    - src/speechmorph/mmm/prototypes.py
+    - src/speechmorph/mmm/region.py
+    - src/speechmorph/report/__init__.py
     - src/speechmorph/report/masks_figure.py
+    - src/speechmorph/stabilize/__init__.py
+    - src/speechmorph/stabilize/homography.py
+    - src/speechmorph/stabilize/warp.py
     - results/synthetic/corpus/source
     - results/synthetic/corpus/truth
     - results/synthetic/corpus/utterances
@@ -118,25 +158,36 @@ stages:
     metrics:
     - results/synthetic/metrics/masks.json:
         cache: false
+        persist: true
   stabilize:
     cmd: .venv/bin/snakemake stabilize --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
     - workflow/rules/common.smk
-    - workflow/schemas/params.schema.yaml
+    - src/speechmorph/params.schema.yaml
     - workflow/rules/stabilize.smk
     - workflow/scripts/choose_crop.py
     - workflow/scripts/estimate_head_motion.py
     - workflow/scripts/stabilize_utterance.py
     - workflow/scripts/summarize_stabilization.py
+    - src/speechmorph/__init__.py
+    - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
+    - src/speechmorph/flow.py
+    - src/speechmorph/logs.py
     - src/speechmorph/media.py
-    - src/speechmorph/alignment.py
-    - src/speechmorph/workflow_tools/logs.py
-    - src/speechmorph/workflow_tools/code_digest.py
-    - src/speechmorph/stabilize
+    - src/speechmorph/mmm/__init__.py
+    - src/speechmorph/mmm/prototypes.py
+    - src/speechmorph/mmm/region.py
+    - src/speechmorph/report/__init__.py
     - src/speechmorph/report/stabilization_figure.py
+    - src/speechmorph/stabilize/__init__.py
+    - src/speechmorph/stabilize/homography.py
+    - src/speechmorph/stabilize/register.py
+    - src/speechmorph/stabilize/stage.py
+    - src/speechmorph/stabilize/track.py
+    - src/speechmorph/stabilize/warp.py
     - results/synthetic/corpus/source
     - results/synthetic/corpus/truth
     - results/synthetic/corpus/utterances
@@ -162,12 +213,13 @@ stages:
     metrics:
     - results/synthetic/metrics/stabilize.json:
         cache: false
+        persist: true
   mmm:
     cmd: .venv/bin/snakemake mmm --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
     - workflow/rules/common.smk
-    - workflow/schemas/params.schema.yaml
+    - src/speechmorph/params.schema.yaml
     - workflow/rules/mmm.smk
     - workflow/scripts/analyze_shard.py
     - workflow/scripts/choose_prototypes.py
@@ -177,15 +229,29 @@ stages:
     - workflow/scripts/fit_pca.py
     - workflow/scripts/merge_analysis.py
     - workflow/scripts/plot_mmm_figures.py
+    - src/speechmorph/__init__.py
+    - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
+    - src/speechmorph/flow.py
+    - src/speechmorph/image_metrics.py
+    - src/speechmorph/logs.py
     - src/speechmorph/media.py
-    - src/speechmorph/alignment.py
-    - src/speechmorph/workflow_tools/logs.py
-    - src/speechmorph/workflow_tools/code_digest.py
-    - src/speechmorph/mmm
-    - src/speechmorph/stabilize/flow.py
+    - src/speechmorph/mmm/__init__.py
+    - src/speechmorph/mmm/concatenate.py
+    - src/speechmorph/mmm/empca.py
+    - src/speechmorph/mmm/evaluation.py
+    - src/speechmorph/mmm/flows.py
+    - src/speechmorph/mmm/graph.py
+    - src/speechmorph/mmm/model.py
+    - src/speechmorph/mmm/prototypes.py
+    - src/speechmorph/mmm/qp.py
+    - src/speechmorph/mmm/region.py
+    - src/speechmorph/mmm/stage.py
+    - src/speechmorph/mmm/warping.py
+    - src/speechmorph/report/__init__.py
     - src/speechmorph/report/mmm_figures.py
+    - src/speechmorph/split.py
     - results/synthetic/stabilize/motion
     - results/synthetic/stabilize/crop.json
     - results/synthetic/stabilize/utterances
@@ -212,8 +278,6 @@ stages:
         persist: true
     - results/synthetic/mmm/flows:
         persist: true
-    - results/synthetic/mmm/analysis_shards:
-        persist: true
     - results/synthetic/mmm/analysis:
         persist: true
     - results/synthetic/mmm/evaluation/reconstruction.csv:
@@ -231,32 +295,49 @@ stages:
     metrics:
     - results/synthetic/metrics/mmm.json:
         cache: false
+        persist: true
   trajectory:
     cmd: .venv/bin/snakemake trajectory --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
     - workflow/rules/common.smk
-    - workflow/schemas/params.schema.yaml
+    - src/speechmorph/params.schema.yaml
     - workflow/rules/trajectory.smk
     - workflow/scripts/plot_trajectory_figures.py
     - workflow/scripts/summarize_sweep.py
     - workflow/scripts/train_trajectory_models.py
     - workflow/scripts/trajectory_baselines.py
     - workflow/scripts/trajectory_sweep_point.py
+    - src/speechmorph/__init__.py
+    - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
+    - src/speechmorph/logs.py
     - src/speechmorph/media.py
-    - src/speechmorph/alignment.py
-    - src/speechmorph/workflow_tools/logs.py
-    - src/speechmorph/workflow_tools/code_digest.py
-    - src/speechmorph/trajectory
+    - src/speechmorph/mmm/__init__.py
+    - src/speechmorph/mmm/prototypes.py
     - src/speechmorph/mmm/region.py
+    - src/speechmorph/report/__init__.py
     - src/speechmorph/report/trajectory_figures.py
+    - src/speechmorph/trajectory/__init__.py
+    - src/speechmorph/trajectory/articulation.py
+    - src/speechmorph/trajectory/articulator.py
+    - src/speechmorph/trajectory/context.py
+    - src/speechmorph/trajectory/crossval.py
+    - src/speechmorph/trajectory/data.py
+    - src/speechmorph/trajectory/diagnostics.py
+    - src/speechmorph/trajectory/dominance.py
+    - src/speechmorph/trajectory/final.py
+    - src/speechmorph/trajectory/joint.py
+    - src/speechmorph/trajectory/report.py
+    - src/speechmorph/trajectory/space.py
+    - src/speechmorph/trajectory/stage.py
+    - src/speechmorph/trajectory/synthesis.py
+    - src/speechmorph/trajectory/training.py
     - results/synthetic/mmm/region
     - results/synthetic/mmm/pca
     - results/synthetic/mmm/prototypes
     - results/synthetic/mmm/flows
-    - results/synthetic/mmm/analysis_shards
     - results/synthetic/mmm/analysis
     - results/synthetic/mmm/evaluation/reconstruction.csv
     - results/synthetic/mmm/evaluation/reconstruction.md
@@ -295,9 +376,11 @@ stages:
     metrics:
     - results/synthetic/metrics/trajectory.json:
         cache: false
+        persist: true
     plots:
     - results/synthetic/metrics/trajectory_sweep.csv:
         cache: false
+        persist: true
         x: lambda
         y: alpha_trained
   render:
@@ -305,29 +388,62 @@ stages:
     deps:
     - Snakefile
     - workflow/rules/common.smk
-    - workflow/schemas/params.schema.yaml
+    - src/speechmorph/params.schema.yaml
     - workflow/rules/render.smk
     - workflow/scripts/choose_background.py
     - workflow/scripts/evaluate_renders.py
     - workflow/scripts/fit_noise.py
     - workflow/scripts/render_from_audio.py
     - workflow/scripts/render_heldout.py
+    - src/speechmorph/__init__.py
+    - src/speechmorph/alignment.py
+    - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
+    - src/speechmorph/flow.py
+    - src/speechmorph/image_metrics.py
+    - src/speechmorph/logs.py
     - src/speechmorph/media.py
-    - src/speechmorph/alignment.py
-    - src/speechmorph/workflow_tools/logs.py
-    - src/speechmorph/workflow_tools/code_digest.py
-    - src/speechmorph/render
-    - src/speechmorph/mmm
-    - src/speechmorph/trajectory
+    - src/speechmorph/mmm/__init__.py
+    - src/speechmorph/mmm/concatenate.py
+    - src/speechmorph/mmm/empca.py
+    - src/speechmorph/mmm/flows.py
+    - src/speechmorph/mmm/graph.py
+    - src/speechmorph/mmm/model.py
+    - src/speechmorph/mmm/prototypes.py
+    - src/speechmorph/mmm/qp.py
+    - src/speechmorph/mmm/region.py
+    - src/speechmorph/mmm/stage.py
+    - src/speechmorph/mmm/warping.py
+    - src/speechmorph/phonetic/__init__.py
+    - src/speechmorph/phonetic/aligner.py
+    - src/speechmorph/phonetic/pronunciations.py
+    - src/speechmorph/phonetic/stage.py
+    - src/speechmorph/render/__init__.py
+    - src/speechmorph/render/composite.py
+    - src/speechmorph/render/encode.py
+    - src/speechmorph/render/evaluation.py
+    - src/speechmorph/render/jobs.py
+    - src/speechmorph/render/noise.py
+    - src/speechmorph/render/novel.py
+    - src/speechmorph/render/stage.py
+    - src/speechmorph/report/__init__.py
     - src/speechmorph/report/render_figures.py
-    - src/speechmorph/report/side_by_side.py
+    - src/speechmorph/trajectory/__init__.py
+    - src/speechmorph/trajectory/articulator.py
+    - src/speechmorph/trajectory/context.py
+    - src/speechmorph/trajectory/crossval.py
+    - src/speechmorph/trajectory/data.py
+    - src/speechmorph/trajectory/dominance.py
+    - src/speechmorph/trajectory/final.py
+    - src/speechmorph/trajectory/joint.py
+    - src/speechmorph/trajectory/space.py
+    - src/speechmorph/trajectory/synthesis.py
+    - src/speechmorph/trajectory/training.py
     - results/synthetic/mmm/region
     - results/synthetic/mmm/pca
     - results/synthetic/mmm/prototypes
     - results/synthetic/mmm/flows
-    - results/synthetic/mmm/analysis_shards
     - results/synthetic/mmm/analysis
     - results/synthetic/mmm/evaluation/reconstruction.csv
     - results/synthetic/mmm/evaluation/reconstruction.md
@@ -376,25 +492,46 @@ stages:
     metrics:
     - results/synthetic/metrics/render.json:
         cache: false
+        persist: true
   lipsync:
     cmd: .venv/bin/snakemake lipsync --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
     - workflow/rules/common.smk
-    - workflow/schemas/params.schema.yaml
+    - src/speechmorph/params.schema.yaml
     - workflow/rules/lipsync.smk
     - workflow/scripts/evaluate_lipsync.py
     - workflow/scripts/lipsync_landmarks.py
     - workflow/scripts/lipsync_real_landmarks.py
+    - src/speechmorph/__init__.py
+    - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
+    - src/speechmorph/lipsync/__init__.py
+    - src/speechmorph/lipsync/evaluation.py
+    - src/speechmorph/lipsync/landmarks.py
+    - src/speechmorph/lipsync/measures.py
+    - src/speechmorph/lipsync/stage.py
+    - src/speechmorph/logs.py
     - src/speechmorph/media.py
-    - src/speechmorph/alignment.py
-    - src/speechmorph/workflow_tools/logs.py
-    - src/speechmorph/workflow_tools/code_digest.py
-    - src/speechmorph/lipsync
+    - src/speechmorph/mmm/__init__.py
+    - src/speechmorph/mmm/prototypes.py
+    - src/speechmorph/mmm/region.py
+    - src/speechmorph/render/__init__.py
     - src/speechmorph/render/encode.py
+    - src/speechmorph/report/__init__.py
     - src/speechmorph/report/lipsync_figures.py
+    - src/speechmorph/trajectory/__init__.py
+    - src/speechmorph/trajectory/articulator.py
+    - src/speechmorph/trajectory/context.py
+    - src/speechmorph/trajectory/crossval.py
+    - src/speechmorph/trajectory/data.py
+    - src/speechmorph/trajectory/dominance.py
+    - src/speechmorph/trajectory/final.py
+    - src/speechmorph/trajectory/joint.py
+    - src/speechmorph/trajectory/space.py
+    - src/speechmorph/trajectory/synthesis.py
+    - src/speechmorph/trajectory/training.py
     - results/synthetic/render/noise.npz
     - results/synthetic/report/figure_8-1_noise.png
     - results/synthetic/render/heldout
@@ -417,26 +554,66 @@ stages:
     metrics:
     - results/synthetic/metrics/lipsync.json:
         cache: false
+        persist: true
   turing:
     cmd: .venv/bin/snakemake turing --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
     - workflow/rules/common.smk
-    - workflow/schemas/params.schema.yaml
+    - src/speechmorph/params.schema.yaml
     - workflow/rules/turing.smk
     - workflow/scripts/analyze_turing.py
     - workflow/scripts/encode_real_clip.py
     - workflow/scripts/export_turing.py
+    - src/speechmorph/__init__.py
+    - src/speechmorph/alignment.py
+    - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
+    - src/speechmorph/flow.py
+    - src/speechmorph/image_metrics.py
+    - src/speechmorph/logs.py
     - src/speechmorph/media.py
-    - src/speechmorph/alignment.py
-    - src/speechmorph/workflow_tools/logs.py
-    - src/speechmorph/workflow_tools/code_digest.py
-    - src/speechmorph/turing
-    - src/speechmorph/render
-    - src/speechmorph/mmm
-    - src/speechmorph/trajectory
+    - src/speechmorph/mmm/__init__.py
+    - src/speechmorph/mmm/concatenate.py
+    - src/speechmorph/mmm/empca.py
+    - src/speechmorph/mmm/flows.py
+    - src/speechmorph/mmm/graph.py
+    - src/speechmorph/mmm/model.py
+    - src/speechmorph/mmm/prototypes.py
+    - src/speechmorph/mmm/qp.py
+    - src/speechmorph/mmm/region.py
+    - src/speechmorph/mmm/stage.py
+    - src/speechmorph/mmm/warping.py
+    - src/speechmorph/phonetic/__init__.py
+    - src/speechmorph/phonetic/aligner.py
+    - src/speechmorph/phonetic/pronunciations.py
+    - src/speechmorph/phonetic/stage.py
+    - src/speechmorph/render/__init__.py
+    - src/speechmorph/render/composite.py
+    - src/speechmorph/render/encode.py
+    - src/speechmorph/render/evaluation.py
+    - src/speechmorph/render/jobs.py
+    - src/speechmorph/render/noise.py
+    - src/speechmorph/render/novel.py
+    - src/speechmorph/render/stage.py
+    - src/speechmorph/trajectory/__init__.py
+    - src/speechmorph/trajectory/articulator.py
+    - src/speechmorph/trajectory/context.py
+    - src/speechmorph/trajectory/crossval.py
+    - src/speechmorph/trajectory/data.py
+    - src/speechmorph/trajectory/dominance.py
+    - src/speechmorph/trajectory/final.py
+    - src/speechmorph/trajectory/joint.py
+    - src/speechmorph/trajectory/space.py
+    - src/speechmorph/trajectory/synthesis.py
+    - src/speechmorph/trajectory/training.py
+    - src/speechmorph/turing/__init__.py
+    - src/speechmorph/turing/analysis.py
+    - src/speechmorph/turing/export.py
+    - src/speechmorph/turing/simulate.py
+    - src/speechmorph/turing/stage.py
+    - src/speechmorph/turing/trials.py
     - package.json
     - package-lock.json
     - results/synthetic/render/noise.npz
@@ -463,23 +640,30 @@ stages:
     metrics:
     - results/synthetic/metrics/turing.json:
         cache: false
+        persist: true
   report:
     cmd: .venv/bin/snakemake report --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
     - workflow/rules/common.smk
-    - workflow/schemas/params.schema.yaml
+    - src/speechmorph/params.schema.yaml
     - workflow/rules/report.smk
     - workflow/scripts/plot_contact_sheet.py
     - workflow/scripts/timing_table.py
+    - src/speechmorph/__init__.py
+    - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
-    - src/speechmorph/errors.py
-    - src/speechmorph/media.py
-    - src/speechmorph/alignment.py
-    - src/speechmorph/workflow_tools/logs.py
-    - src/speechmorph/workflow_tools/code_digest.py
-    - src/speechmorph/report
+    - src/speechmorph/corpus/__init__.py
     - src/speechmorph/corpus/manifest.py
+    - src/speechmorph/errors.py
+    - src/speechmorph/logs.py
+    - src/speechmorph/media.py
+    - src/speechmorph/mmm/__init__.py
+    - src/speechmorph/mmm/prototypes.py
+    - src/speechmorph/mmm/region.py
+    - src/speechmorph/report/__init__.py
+    - src/speechmorph/report/contact_sheet.py
+    - src/speechmorph/report/timing.py
     - results/synthetic/corpus/source
     - results/synthetic/corpus/truth
     - results/synthetic/corpus/utterances
@@ -496,7 +680,6 @@ stages:
     - results/synthetic/mmm/pca
     - results/synthetic/mmm/prototypes
     - results/synthetic/mmm/flows
-    - results/synthetic/mmm/analysis_shards
     - results/synthetic/mmm/analysis
     - results/synthetic/mmm/evaluation/reconstruction.csv
     - results/synthetic/mmm/evaluation/reconstruction.md

@@ -1,6 +1,6 @@
 # speechmorph parameters: every tunable value of the pipeline, with the thesis'
 # defaults (section and equation numbers refer to Ezzat 2002). Validated against
-# workflow/schemas/params.schema.yaml before any job runs; the schema documents
+# src/speechmorph/params.schema.yaml before any job runs; the schema documents
 # every key. Overlays in configs/ change a few keys (e.g. configs/grid_s1.yaml).
 
 seed: 20020606              # seeds every random choice of the pipeline

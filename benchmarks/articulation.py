@@ -37,7 +37,8 @@ from speechmorph import media  # noqa: E402
 from speechmorph.lipsync import measures  # noqa: E402
 from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
 from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
-from speechmorph.mmm.region import read_index  # noqa: E402
+from speechmorph.artifacts import (Alignment, Analysis, Flows, IngestedUtterance, Motion, Pca, Region,  # noqa: E402
+                                   SyntheticTruth)
 from speechmorph.render import composite  # noqa: E402
 from speechmorph.render.stage import MouthModel, compare, positive_beta, ring_of  # noqa: E402
 from speechmorph.trajectory import articulation, articulator, data  # noqa: E402
@@ -58,8 +59,7 @@ def parameters(art, u, how: dict):
 
 
 def measure(r: Path, art, test, how: dict, mouth: MouthModel, real_lm: dict, detector, top_k: int) -> dict:
-    frames = np.load(r / "mmm" / "region" / "frames.npy", mmap_mode="r")
-    index = read_index(r / "mmm" / "region" / "index.tsv")
+    frames, index = Region.of(r).frames(), Region.of(r).index()
     corner = composite.corner_of(mouth.box)
     out = []
     for u in test:
@@ -69,14 +69,16 @@ def measure(r: Path, art, test, how: dict, mouth: MouthModel, real_lm: dict, det
         syn = np.stack([mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), top_k) for t in range(len(rows))])
         if how.get("noise", True):
             syn = mouth.noise.add_sequence(syn, np.random.default_rng(0))
-        backgrounds = media.read_frames(r / "corpus" / "utterances" / u.id / "frames.mkv")
-        homs = np.load(r / "stabilize" / "motion" / u.id / "homographies.npy")
-        own = np.stack([composite.background_region(backgrounds[t], corner, homs[t], mouth.masks["mouth"].shape)
+        backgrounds = media.read_frames(IngestedUtterance.of(r, uid=u.id).frames)
+        homs = np.load(Motion.of(r, uid=u.id).homographies)
+        own = np.stack([composite.background_region(backgrounds[t], corner=corner, h=homs[t],
+                                                    shape=mouth.masks["mouth"].shape)
                         for t in range(len(rows))])
         gain, offset = composite.colour_transform(syn, own, ring_of(mouth.masks["mouth"]))
         shown = np.clip(syn * gain + offset, 0, 1).astype(np.float32)
         image = compare(real, shown, mouth.masks["mouth"])
-        lm = detector.clip(composite.composite(backgrounds[t], shown[t], mouth.masks["mouth_soft"], corner, homs[t])
+        lm = detector.clip(composite.composite(backgrounds[t], shown[t], mouth.masks["mouth_soft"], corner=corner,
+                                               h=homs[t])
                            for t in range(len(rows)))
         canonical = measures.canonical_rigid(real_lm[u.id])
         lips = measures.compare(measures.normalise(real_lm[u.id], canonical),
@@ -96,26 +98,27 @@ def main() -> None:
     cv2.setNumThreads(1)
     params = yaml.safe_load((REPO / "params.yaml").read_text())
     r = args.results
-    utts = data.load(r / "mmm" / "region", r / "mmm" / "analysis", r / "align", r / "mmm" / "pca")
+    utts = data.load(Region.of(r), Analysis.of(r), Alignment.every(r), pca_dir=Pca.of(r))
     train, heldout, _ = data.split_usable(utts)
     test = sorted(heldout, key=lambda u: u.id)[: args.utterances]
-    flows = np.load(r / "mmm" / "flows" / "model.npz")["flows"]
+    flows = Flows.of(r).arrays()["flows"]
     best = json.loads((r / "trajectory" / "optimum.json").read_text())["default"]
-    mouth = MouthModel.load(r / "mmm" / "region", r / "mmm" / "flows", r / "render" / "noise.npz", "default")
+    mouth = MouthModel.load(Region.of(r).path, Flows.of(r).path, r / "render" / "noise.npz", "default")
     real_lm = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz")
     detector = LandmarkDetector()
     traj = params["trajectory"]
     print(f"{len(test)} held-out utterances of {r.name}, default method at lambda {best['lambda']:g}, "
           f"order {best['order']}")
-    truth_dir = r / "corpus" / "truth"
-    truth = ({u.id: np.load(truth_dir / f"{u.id}.npz")["articulation"] for u in train + heldout}
-             if truth_dir.is_dir() else None)
+    known = SyntheticTruth.of(r)
+    truth = ({u.id: known.of_utterance(u.id)["articulation"] for u in train + heldout}
+             if known.path.is_dir() else None)
     print(f"{'variant':44s} {'PSNR dB':>8s} {'SSIM':>6s} {'open r':>7s} {'LMD':>5s} {'ampl.':>6s} {'lag':>4s}"
           + ("  articulation RMS" if truth else ""))
     for name, how in VARIANTS.items():
         cfg = params["articulation"] | {k: v for k, v in how.items() if k in params["articulation"]}
-        art = articulator.fit(train, flows, cfg, best["lambda"], best["order"], traj["learning_rate"],
-                              traj["iterations"], every=train + heldout)
+        art = articulator.fit(train, flows, cfg=cfg, lam=best["lambda"], order=best["order"],
+                              learning_rate=traj["learning_rate"],
+                              iterations=traj["iterations"], every=train + heldout)
         m = measure(r, art, test, how, mouth, real_lm, detector, params["synthesis"]["top_k_beta"])
         line = (f"{name:44s} {m['psnr_db']:8.2f} {m['ssim']:6.3f} {m['opening_r']:7.3f} {m['lmd']:5.2f} "
                 f"{m['amplitude_ratio']:6.2f} {m['best_lag_median']:+4.0f}")

@@ -29,6 +29,7 @@ from pathlib import Path  # noqa: E402
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
+from speechmorph.artifacts import Analysis, Flows, Region  # noqa: E402
 from speechmorph.mmm.stage import load_model  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
@@ -48,12 +49,10 @@ def main() -> None:
     ap.add_argument("--top-k", type=int, default=10)
     args = ap.parse_args()
     cv2.setNumThreads(1)
-    mmm_dir = args.results / "mmm"
-    model = load_model(mmm_dir / "flows")
-    frames = np.load(mmm_dir / "region" / "frames.npy", mmap_mode="r")
-    corr = np.load(mmm_dir / "flows" / "correspondences.npy", mmap_mode="r")
-    alpha = np.load(mmm_dir / "analysis" / "alpha.npy")
-    beta = np.load(mmm_dir / "analysis" / "beta.npy")
+    r = args.results
+    model = load_model(Flows.of(r).path)
+    frames, corr = Region.of(r).frames(), Flows.of(r).correspondences()
+    alpha, beta = Analysis.of(r).alpha(), Analysis.of(r).beta()
     rows = np.linspace(0, len(frames) - 1, min(args.frames, len(frames))).round().astype(int)
     images = [np.asarray(frames[r], np.float32) / 255 for r in rows]
     flows = [np.array(corr[r]) for r in rows]                            # read into memory before timing
@@ -71,11 +70,11 @@ def main() -> None:
     print(f"synthesis, top-{args.top_k} beta: {synth:.1f} frames/s on one core ({base / synth:.1f}x the baseline time)")
     print(f"analysis (alpha, {model.count} warps, beta QP): {analysis:.1f} frames/s on one core "
           f"({base / analysis:.1f}x the baseline time)")
-    bench = args.results / "benchmarks" / "mmm" / "compute_flows.tsv"
+    bench = args.results / "benchmarks" / "compute_flows" / "job.tsv"
     if bench.exists():
         with open(bench) as fh:
             row = next(csv.DictReader(fh, delimiter="\t"))
-        graph = json.loads((mmm_dir / "flows" / "graph.json").read_text())
+        graph = json.loads(Flows.of(r).graph_path.read_text())
         print(f"flows stage: {graph['frames']} frames, wall {float(row['s']):.1f} s, peak RSS {float(row['max_rss']):.0f} MB "
               f"(graph {graph['seconds']['graph']} s, {graph['flows_per_second']} flows/s)")
 

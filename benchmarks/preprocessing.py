@@ -20,10 +20,11 @@ import numpy as np
 
 from speechmorph import media
 from speechmorph.alignment import read_grid_align, words_of
+from speechmorph.artifacts import CorpusMasks
 from speechmorph.masks import auto
 from speechmorph.phonetic.aligner import ForcedAligner
 from speechmorph.stabilize import warp
-from speechmorph.stabilize.flow import FlowEstimator, to_grey
+from speechmorph.flow import FlowEstimator, to_grey
 from speechmorph.stabilize.stage import head_box
 from speechmorph.stabilize.track import HeadTracker
 
@@ -57,7 +58,7 @@ def main() -> None:
             pass
     decode_fps = n / (time.perf_counter() - t0)
     reference = frames[0][0]
-    masks_npz = REPO / "results" / "grid_s1" / "masks" / "masks.npz"
+    masks_npz = CorpusMasks.of(REPO / "results" / "grid_s1").path
     if masks_npz.exists():
         m = np.load(masks_npz)
         region, reference = m["head"] & ~m["mouth"] & ~m["eyes"], m["reference"]

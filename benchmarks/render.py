@@ -28,7 +28,7 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 from speechmorph import media  # noqa: E402
-from speechmorph.mmm.region import read_index  # noqa: E402
+from speechmorph.artifacts import Alignment, Flows, IngestedUtterance, Motion, Region  # noqa: E402
 from speechmorph.render.encode import write_mp4  # noqa: E402
 from speechmorph.render.stage import MouthModel, audio_of, render  # noqa: E402
 from speechmorph.trajectory import articulator  # noqa: E402
@@ -45,25 +45,24 @@ def main() -> None:
     cv2.setNumThreads(1)
     top_k = yaml.safe_load((REPO / "params.yaml").read_text())["synthesis"]["top_k_beta"]
     r = args.results
-    region_dir = r / "mmm" / "region"
-    index = read_index(region_dir / "index.tsv")
+    index = Region.of(r).index()
     uids = sorted(set(index["utterance"][index["holdout"]].tolist()))[: args.utterances]
     work = []
     for uid in uids:
-        ingest = r / "corpus" / "utterances" / uid
-        work.append((uid, read_frame_phones(r / "align" / "utterances" / uid / "frame_phones.tsv"),
-                     media.read_frames(ingest / "frames.mkv"), np.load(r / "stabilize" / "motion" / uid /
-                                                                       "homographies.npy"), audio_of(ingest)))
+        ingest = IngestedUtterance.of(r, uid=uid)
+        work.append((uid, read_frame_phones(Alignment.of(r, uid=uid).frame_phones), media.read_frames(ingest.frames),
+                     np.load(Motion.of(r, uid=uid).homographies), audio_of(ingest.path)))
     frames = sum(len(w[1]) for w in work)
     methods = {"thesis": r / "trajectory" / "models.npz", "default": r / "trajectory" / "articulator.npz"}
     rates = {}
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
         for w in work:
-            write_mp4(Path(tmp) / f"{w[0]}_real.mp4", iter(w[2]), 25, w[2].shape[1:3], *w[4])
+            write_mp4(Path(tmp) / f"{w[0]}_real.mp4", iter(w[2]), fps=25, size=w[2].shape[1:3], audio=w[4][0],
+                      audio_rate=w[4][1])
         base = frames / (time.perf_counter() - t0)
         for method, path in methods.items():
-            mouth = MouthModel.load(region_dir, r / "mmm" / "flows", r / "render" / "noise.npz", method)
+            mouth = MouthModel.load(Region.of(r).path, Flows.of(r).path, r / "render" / "noise.npz", method)
             art = articulator.load(path)
             _render(work[0], art, mouth, Path(tmp) / "warm.mp4", top_k)                          # compile
             t0 = time.perf_counter()
@@ -81,7 +80,7 @@ def main() -> None:
 def _render(work, art, mouth, out, top_k):
     """Render one (uid, phones, frames, homographies, audio) onto its own frames."""
     uid, phones, frames, homs, audio = work
-    render(phones, art, mouth, frames, homs, out, fps=25, top_k=top_k, seed=0, audio=audio, session=uid)
+    render(phones, art, mouth, frames, homs, out=out, fps=25, top_k=top_k, seed=0, audio=audio, session=uid)
 
 
 if __name__ == "__main__":

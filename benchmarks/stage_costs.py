@@ -19,7 +19,7 @@ REPO = Path(__file__).resolve().parents[1]
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--results", type=Path, default=REPO / "results" / "grid_s1")
-    print(markdown(rule_costs(ap.parse_args().results)), end="")
+    print(markdown(rule_costs(sorted((ap.parse_args().results / "benchmarks").rglob("*.tsv")))), end="")
 
 
 if __name__ == "__main__":

@@ -25,6 +25,7 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
+from speechmorph.artifacts import Alignment, Analysis, Region  # noqa: E402
 from speechmorph.trajectory import data, synthesis, training  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
@@ -50,18 +51,19 @@ def main() -> None:
     args = ap.parse_args()
     params = yaml.safe_load((REPO / "params.yaml").read_text())["trajectory"]
     lam, order = 1000.0, 4
-    utts = data.load(args.results / "mmm" / "region", args.results / "mmm" / "analysis", args.results / "align")
+    r = args.results
+    utts = data.load(Region.of(r), Analysis.of(r), Alignment.every(r))
     train, _, _ = data.split_usable(utts)
     n = train[0].alpha.shape[1]
     models = {k: training.fit_sample([(u.phones, u.params(k)) for u in train]) for k in ("alpha", "beta")}
     utt = min(train, key=lambda u: abs(len(u.phones) - 75))
     phones = (utt.phones * 2)[:75]
     for m in models.values():                                    # compile the kernel first
-        synthesis.synthesize(phones, m.means, m.variances, m.index, lam, order)
+        synthesis.synthesize(phones, m.means, m.variances, m.index, lam=lam, order=order)
     t0 = time.perf_counter()
     for _ in range(args.repeats):
         for m in models.values():
-            banded = synthesis.synthesize(phones, m.means, m.variances, m.index, lam, order)
+            banded = synthesis.synthesize(phones, m.means, m.variances, m.index, lam=lam, order=order)
     banded_ms = (time.perf_counter() - t0) / args.repeats * 1000
     t0 = time.perf_counter()
     for _ in range(args.repeats):
@@ -75,7 +77,8 @@ def main() -> None:
     t0 = time.perf_counter()
     for k in ("alpha", "beta"):
         pairs = [(u.phones, u.params(k)) for u in train]
-        training.train(training.fit_sample(pairs), pairs, lam, order, params["learning_rate"], params["iterations"])
+        training.train(training.fit_sample(pairs), pairs, lam=lam, order=order, learning_rate=params["learning_rate"],
+                       iterations=params["iterations"])
     frames = sum(len(u.phones) for u in train)
     print(f"training on {len(train)} utterances ({frames} frames), {params['iterations']} iterations, alpha and beta: "
           f"{time.perf_counter() - t0:.1f} s")

@@ -46,7 +46,7 @@ def make_clip(path: Path, n_frames: int = 10, fps: float = 25, size=(48, 64), au
     if audio:
         t = np.arange(int(round((n_frames / fps if audio_s is None else audio_s) * 16000))) / 16000
         sound = (0.3 * np.sin(2 * np.pi * 440 * t))[None].astype(np.float32)
-    media.write_video(path, frames, fps, size, audio=sound, audio_rate=16000 if audio else None)
+    media.write_video(path, frames, fps=fps, size=size, audio=sound, audio_rate=16000 if audio else None)
     return frames
 
 
@@ -68,7 +68,8 @@ def synthetic_corpus(tmp_path_factory):
     ids = [f"syn{i:04d}" for i in range(8)]
     out = {"face": face, "ids": ids, "frames": [], "truth": [], "speaking": [], "root": root}
     for uid in ids:
-        generate.generate_utterance(uid, cfg, 25.0, 11, face, root / "src", root / "truth")
+        generate.generate_utterance(uid, cfg=cfg, fps=25.0, seed=11, face=face, source_dir=root / "src",
+                                    truth_dir=root / "truth")
         tiers, _ = read_textgrid(root / "src" / f"{uid}.TextGrid")
         n = len(np.load(root / "truth" / f"{uid}.npz")["blink"])
         out["frames"].append(root / "src" / f"{uid}.mkv")

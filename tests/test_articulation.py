@@ -54,7 +54,7 @@ def test_variance_compensation_restores_the_targets_spread():
     z = [np.sin(np.linspace(0, 6, 40))[:, None] * 2.0]
     models = training.fit_sample([(["a"] * 20 + ["b"] * 20, z[0])])
     pairs = [(["a"] * 20 + ["b"] * 20, z[0])]
-    gain = articulator.gv_gain(models, pairs, 100.0, 2)
+    gain = articulator.gv_gain(models, pairs, lam=100.0, order=2)
     y = articulator.compensate(models.trajectory(pairs[0][0], 100.0, 2), gain)
     assert gain[0] > 1 and y.var(0)[0] == pytest.approx(z[0].var(0)[0], rel=1e-9)
 
@@ -77,9 +77,10 @@ def test_default_articulator_learns_shape_and_appearance_and_survives_a_round_tr
     rng = np.random.default_rng(2)
     flows = _flows(rng)
     utts = _utterances(rng, flows)
-    cfg = {"shape_dims": 2, "appearance_dims": 1, "session_normalise": True, "states": 2, "min_frames": 5, "global_variance": 1.0,
+    cfg = {"shape_dims": 2, "appearance_dims": 1, "session_normalise": True, "states": 2, "min_frames": 5,
+           "global_variance": 1.0,
            "beta_neighbours": 3, "beta_smooth_frames": 0.0}
-    art = articulator.fit(utts, flows, cfg, 10.0, 2, 1e-5, 2)
+    art = articulator.fit(utts, flows, cfg=cfg, lam=10.0, order=2, learning_rate=1e-5, iterations=2)
     z = art.space.normalised(art.space.coordinates(utts[0].alpha, utts[0].coeffs))
     assert np.abs(z.mean(0)).max() < 1e-9                           # the session's mean removed
     x = art.space.place(art.trajectory(utts[0].phones), "u1")
@@ -90,7 +91,8 @@ def test_default_articulator_learns_shape_and_appearance_and_survives_a_round_tr
     assert flow_err < 0.3 * np.linalg.norm((utts[0].alpha - utts[0].alpha.mean(0)) @ f, axis=1).mean()
     assert np.allclose(beta.sum(1), 1) and (beta >= 0).all()
     assert beta[7, 2] > 0.9 and beta[1, 0] > 0.9                   # /aa/ frames take the /aa/ appearance
-    plain = articulator.fit(utts, flows, cfg | {"session_normalise": False}, 10.0, 2, 1e-5, 2)
+    plain = articulator.fit(utts, flows, cfg=cfg | {"session_normalise": False}, lam=10.0, order=2, learning_rate=1e-5,
+                            iterations=2)
     z0 = plain.trajectory(utts[0].phones)
     assert np.allclose(plain.space.place(z0, "u1"), plain.space.place(z0, None))   # no sessions
     assert abs(plain.space.normalised(plain.space.coordinates(utts[0].alpha, utts[0].coeffs))[:, 2].mean()) > 0.5

@@ -24,7 +24,7 @@ KEYS = {"single": "r", "fast": "s", "double": "1"}
 def _clip(path, shade):
     frames = [np.full((48, 64, 3), shade + k, np.uint8) for k in range(12)]
     audio = (0.05 * np.sin(np.arange(7680) / 4.0))[None].astype(np.float32)
-    write_mp4(path, iter(frames), 25, (48, 64), audio, 16000)
+    write_mp4(path, iter(frames), fps=25, size=(48, 64), audio=audio, audio_rate=16000)
 
 
 @pytest.fixture
@@ -79,6 +79,7 @@ def test_experiment_runs_in_chromium_and_its_answers_are_analysed(experiment):
     key = analysis.read_key(out / "answer_key.csv")
     for paradigm, t in table.items():
         own = [r for r in rows if r["paradigm"] == paradigm]
-        expected = 100 * np.mean([analysis.score_trial(paradigm, r["stimuli"].split("|"), KEYS[paradigm], key)
+        expected = 100 * np.mean([analysis.score_trial(paradigm, stimuli=r["stimuli"].split("|"),
+                                                       response=KEYS[paradigm], key=key)
                                   for r in own])
         assert t["percent_correct"] == pytest.approx(expected)

@@ -29,7 +29,7 @@ def listing(grid_subset, tmp_path):
 def test_fetch_from_a_folder(grid_subset, listing, tmp_path, as_url):
     source = grid_subset.as_uri() if as_url else str(grid_subset)
     dest = tmp_path / "dest"
-    assert fetch.fetch(source, [], listing, dest) == 6
+    assert fetch.fetch(source, archives=[], checksums=listing, dest=dest) == 6
     for u in GRID_IDS:
         assert (dest / "video" / f"{u}.mpg").read_bytes() == (grid_subset / "video" / f"{u}.mpg").read_bytes()
     assert (dest / "SHA256SUMS").read_text() == listing.read_text()
@@ -47,7 +47,7 @@ def test_fetch_from_archives_by_url(grid_subset, listing, tmp_path):
         for u in GRID_IDS:
             tf.add(grid_subset / "align" / f"{u}.align", f"alignments/s1/{u}.align")
     dest = tmp_path / "dest"
-    fetch.fetch(arch.as_uri(), ["s1.zip", "alignments.tar.gz"], listing, dest)
+    fetch.fetch(arch.as_uri(), archives=["s1.zip", "alignments.tar.gz"], checksums=listing, dest=dest)
     assert sorted(p.name for p in (dest / "video").iterdir()) == sorted(f"{u}.mpg" for u in GRID_IDS)
     assert (dest / "align" / "bbaf3s.align").read_text() == (grid_subset / "align" / "bbaf3s.align").read_text()
 
@@ -56,7 +56,7 @@ def test_a_checksum_mismatch_leaves_nothing(grid_subset, listing, tmp_path):
     (grid_subset / "align" / "bbal6n.align").write_text("0 1 sil\n")
     dest = tmp_path / "dest"
     with pytest.raises(InputError, match=r"\(align/bbal6n.align\): checksum mismatch"):
-        fetch.fetch(str(grid_subset), [], listing, dest)
+        fetch.fetch(str(grid_subset), archives=[], checksums=listing, dest=dest)
     assert not dest.exists()
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".dest")] == []
 
@@ -64,18 +64,18 @@ def test_a_checksum_mismatch_leaves_nothing(grid_subset, listing, tmp_path):
 def test_a_missing_file_is_named(grid_subset, listing, tmp_path):
     (grid_subset / "video" / "bgaa6n.mpg").unlink()
     with pytest.raises(InputError, match="listed in the checksums but missing from the source"):
-        fetch.fetch(str(grid_subset), [], listing, tmp_path / "dest")
+        fetch.fetch(str(grid_subset), archives=[], checksums=listing, dest=tmp_path / "dest")
 
 
 def test_archive_lacking_files(grid_subset, listing, tmp_path):
     with zipfile.ZipFile(tmp_path / "s1.zip", "w") as zf:
         zf.write(grid_subset / "video" / "bbaf3s.mpg", "s1/bbaf3s.mpg")
     with pytest.raises(InputError, match="5 listed files are in none of the archives s1.zip"):
-        fetch.fetch(str(tmp_path), ["s1.zip"], listing, tmp_path / "dest")
+        fetch.fetch(str(tmp_path), archives=["s1.zip"], checksums=listing, dest=tmp_path / "dest")
 
 
 def test_corrupt_archive(listing, tmp_path):
     (tmp_path / "s1.zip").write_bytes(b"PK\x03\x04 broken")
     with pytest.raises(InputError) as err:
-        fetch.fetch(str(tmp_path), ["s1.zip"], listing, tmp_path / "dest")
+        fetch.fetch(str(tmp_path), archives=["s1.zip"], checksums=listing, dest=tmp_path / "dest")
     assert err.value.path == str(tmp_path / "s1.zip")

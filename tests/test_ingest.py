@@ -98,11 +98,12 @@ def test_skip_mode_writes_a_skipped_record_and_the_report_lists_it(grid_subset, 
     video.write_bytes(video.read_bytes()[:20000])
     records = []
     for src in sources.scan("grid", grid_subset):
-        records.append(ingest.ingest_or_skip(src, 25, tmp_path / "u" / src.uid, "skip"))
+        records.append(ingest.ingest_or_skip(src, fps=25, out_dir=tmp_path / "u" / src.uid, on_error="skip"))
     assert [r["status"] for r in records] == ["ok", "skipped", "ok"]
     assert sorted(p.name for p in (tmp_path / "u" / "bbal6n").iterdir()) == ["record.json"]
     m = tmp_path / "m"
-    summary = manifest.write_outputs("t", records, "skip", m / "manifest.tsv", m / "v.json", m / "v.md", m / "metrics.json")
+    summary = manifest.write_outputs("t", records=records, on_error="skip", manifest=m / "manifest.tsv",
+                                     report_json=m / "v.json", report_md=m / "v.md", metrics=m / "metrics.json")
     assert (summary["ok"], summary["skipped"]) == (2, 1)
     rows = manifest.read_manifest(m / "manifest.tsv")
     assert [r["id"] for r in rows] == ["bbaf3s", "bgaa6n"] and rows[0]["frames"] == 75
@@ -114,7 +115,7 @@ def test_skip_mode_writes_a_skipped_record_and_the_report_lists_it(grid_subset, 
 def test_fail_mode_raises(grid_subset, tmp_path):
     (grid_subset / "video" / "bbal6n.mpg").write_bytes(b"junk" * 10)
     with pytest.raises(InputError):
-        ingest.ingest_or_skip(_source("grid", grid_subset, "bbal6n"), 25, tmp_path / "o", "fail")
+        ingest.ingest_or_skip(_source("grid", grid_subset, "bbal6n"), fps=25, out_dir=tmp_path / "o", on_error="fail")
 
 
 def test_frame_size_must_agree(tmp_path):

@@ -19,8 +19,8 @@ def jaw_sweep():
     params = np.c_[jaw, 0.3 * np.sin(np.linspace(0, 3 * np.pi, t)), np.zeros(t)]
     shift = np.tile(np.eye(3), (t, 1, 1))
     shift[:, 0, 2] = np.linspace(-3, 3, t)                        # the head drifts sideways
-    frames = [f for f, _ in generate.render_frames(face, params, np.zeros(t), shift, 0.008,
-                                                    np.random.default_rng(0))]
+    frames = [f for f, _ in generate.render_frames(face, params, np.zeros(t), shift, noise_sigma=0.008,
+                                                    rng=np.random.default_rng(0))]
     return jaw, LandmarkDetector().clip(frames)
 
 

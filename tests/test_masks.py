@@ -4,6 +4,7 @@ import cv2
 import numpy as np
 import pytest
 
+from speechmorph.artifacts import SyntheticTruth
 from speechmorph.masks import auto, reference, stage
 from speechmorph.media import iter_frames
 
@@ -17,7 +18,8 @@ def derived(synthetic_corpus):
     phones_files = []
     for uid, speaking in zip(c["ids"], c["speaking"]):
         path = c["root"] / f"{uid}.phones.tsv"
-        path.write_text("frame\ttime_s\tphone\n" + "".join(f"{i}\t0\t{'aa' if s else 'sil'}\n" for i, s in enumerate(speaking)))
+        path.write_text("frame\ttime_s\tphone\n" + "".join(f"{i}\t0\t{'aa' if s else 'sil'}\n" for i,
+                                                           s in enumerate(speaking)))
         phones_files.append(path)
     masks = stage.derive(ref, list(zip(c["frames"], phones_files)), 8)
     return masks, silent[0]
@@ -25,7 +27,8 @@ def derived(synthetic_corpus):
 
 def test_masks_match_the_ground_truth(synthetic_corpus, derived):
     masks, frame = derived
-    iou = stage.truth_iou(masks, synthetic_corpus["root"] / "truth", synthetic_corpus["ids"][0], frame)
+    iou = stage.truth_iou(masks, SyntheticTruth(synthetic_corpus["root"] / "truth"),
+                          {"id": synthetic_corpus["ids"][0], "frame": frame})
     # measured on the default synthetic corpus: head 0.96, background 0.98, eyes 0.82, mouth 0.72
     assert iou["head"] > 0.9 and iou["background"] > 0.95
     assert iou["eyes"] > 0.6 and iou["mouth"] > 0.5
@@ -64,7 +67,8 @@ def test_reference_is_the_most_typical_silence_frame(tmp_path):
     typical = frames[2].copy()
     # make frames 0, 2, 4 near-copies of one another and frame 5 an outlier; all are 'silence'
     from speechmorph import media
-    stack = np.stack([typical, frames[1], typical, frames[3], np.clip(typical.astype(int) + 3, 0, 255).astype(np.uint8), frames[5]])
-    media.write_video(tmp_path / "b.mkv", stack, 25, stack.shape[1:3])
+    stack = np.stack([typical, frames[1], typical, frames[3], np.clip(typical.astype(int) + 3, 0,
+                                                                      255).astype(np.uint8), frames[5]])
+    media.write_video(tmp_path / "b.mkv", stack, fps=25, size=stack.shape[1:3])
     uid, index, frame = reference.choose_reference([("b", tmp_path / "b.mkv", [0, 2, 4, 5])], per_utterance=4)
     assert uid == "b" and index in (0, 2) and np.array_equal(frame, typical)

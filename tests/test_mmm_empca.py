@@ -27,8 +27,8 @@ def test_em_pca_spans_the_exact_principal_subspace():
 
 def test_em_pca_does_not_depend_on_the_chunk_size():
     data = _low_rank_images(seed=1)
-    a = empca.fit(empca.chunks_of(data, 50), 4, 10, seed=3)
-    b = empca.fit(empca.chunks_of(data, 400), 4, 10, seed=3)
+    a = empca.fit(empca.chunks_of(data, 50), components=4, iterations=10, seed=3)
+    b = empca.fit(empca.chunks_of(data, 400), components=4, iterations=10, seed=3)
     assert empca.principal_angles_deg(a.components, b.components).max() < 0.01
 
 
@@ -37,11 +37,11 @@ def test_one_iteration_is_not_converged_on_hard_data():
     a random start is visibly off on data with close eigenvalues."""
     rng = np.random.default_rng(2)
     data = np.clip(120 + rng.normal(0, 10, (300, 200)) * np.linspace(1.2, 1, 200), 0, 255).astype(np.uint8)
-    one = empca.fit(empca.chunks_of(data, 100), 5, 1, seed=0)
+    one = empca.fit(empca.chunks_of(data, 100), components=5, iterations=1, seed=0)
     exact = empca.exact(data.astype(np.float32) / 255, 5)
     assert empca.principal_angles_deg(one.components, exact.components).max() > 5
 
 
 def test_too_many_components_is_an_error():
     with pytest.raises(ValueError, match="20 components asked for 10 images"):
-        empca.fit(empca.chunks_of(np.zeros((10, 30), np.uint8), 5), 20, 2, seed=0)
+        empca.fit(empca.chunks_of(np.zeros((10, 30), np.uint8), 5), components=20, iterations=2, seed=0)

@@ -4,7 +4,7 @@ import cv2
 import numpy as np
 
 from speechmorph.mmm import flows, graph
-from speechmorph.stabilize.flow import FlowEstimator
+from speechmorph.flow import FlowEstimator
 
 
 def _texture(h=64, w=80, seed=0):
@@ -20,9 +20,9 @@ def test_chain_of_small_steps_concatenates_to_the_whole_shift():
     tree = graph.shortest_path_tree(pts, k=1, root=0)
     assert list(tree.parent[1:]) == list(range(len(frames) - 1))
     out = np.zeros((len(frames), 2, 64, 80), np.float32)
-    flows.correspondences(frames, tree, FlowEstimator("dis"), out)
+    flows.correspondences(frames, tree, FlowEstimator("dis"), out=out)
     inner = np.s_[16:-16, 24:-24]
     for k in range(len(frames)):
         assert abs(np.median(out[k, 0][inner]) - 2 * k) < 0.2 and abs(np.median(out[k, 1][inner])) < 0.2
-    direct = flows.direct(frames, 0, np.array([0, len(frames) - 1]), FlowEstimator("dis"))
+    direct = flows.direct(frames, root=0, rows=np.array([0, len(frames) - 1]), est=FlowEstimator("dis"))
     assert np.abs(direct[0]).max() == 0

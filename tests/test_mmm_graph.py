@@ -18,10 +18,10 @@ def test_kmeans_finds_separated_clusters_and_prototypes_are_real_frames():
     rng = np.random.default_rng(1)
     centres = rng.uniform(-20, 20, (5, 3))
     pts = np.concatenate([c + rng.normal(0, 0.3, (40, 3)) for c in centres])
-    found, labels = prototypes.kmeans(pts, 5, seed=0)
+    found, labels = prototypes.kmeans(pts, k=5, seed=0)
     assert np.sort(np.linalg.norm(found[:, None] - centres[None], axis=2).min(0)).max() < 0.3
     assert len(np.unique(labels)) == 5
-    chosen = prototypes.choose(pts, np.ones(len(pts), bool), 5, reference_row=83, seed=0)
+    chosen = prototypes.choose(pts, np.ones(len(pts), bool), count=5, reference_row=83, seed=0)
     assert len(set(chosen["rows"].tolist())) == 5
     assert chosen["rows"][0] // 40 == 83 // 40           # I_1 is in the reference frame's cluster
     assert (chosen["labels"][83] == 0)
@@ -31,7 +31,7 @@ def test_only_candidate_frames_become_prototypes():
     rng = np.random.default_rng(2)
     pts = rng.standard_normal((100, 2))
     cand = np.arange(100) % 3 != 0
-    rows = prototypes.choose(pts, cand, 6, reference_row=1, seed=0)["rows"]
+    rows = prototypes.choose(pts, cand, count=6, reference_row=1, seed=0)["rows"]
     assert cand[rows].all()
 
 

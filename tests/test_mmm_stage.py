@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from speechmorph.mmm import evaluation, region, stage
+from speechmorph.split import holdout_ids
 
 
 def test_region_box_grows_around_the_mask_in_cropped_coordinates():
@@ -18,8 +19,8 @@ def test_region_box_grows_around_the_mask_in_cropped_coordinates():
 
 
 def test_holdout_takes_every_nth_sorted_utterance():
-    assert region.holdout_ids(["c", "a", "b", "e", "d", "f"], 3) == {"c", "f"}
-    assert region.holdout_ids(["a", "b"], 0) == set()
+    assert holdout_ids(["c", "a", "b", "e", "d", "f"], 3) == {"c", "f"}
+    assert holdout_ids(["a", "b"], 0) == set()
 
 
 def test_shards_cover_every_frame_once_and_a_gap_is_an_error(tmp_path):

@@ -122,7 +122,7 @@ def test_the_compiled_prototype_loop_equals_one_warp_at_a_time(fill):
     images = np.stack([_smooth_image(seed=s) for s in range(3)])
     flows = np.stack([_smooth_flow(seed=s + 20, amp=2.0) for s in range(3)])
     synth = _smooth_flow(seed=30, amp=1.5)
-    warped, holes = warping.warp_prototypes(images, flows, synth, fill)
+    warped, holes = warping.warp_prototypes(images, flows, synth, fill=fill)
     for i in range(3):
-        one, hole = warping.warp_prototype(images[i], synth, flows[i], fill)
+        one, hole = warping.warp_prototype(images[i], synth, flows[i], fill=fill)
         assert np.allclose(warped[i], one, atol=1e-5) and (holes[i] == hole).all()

@@ -25,16 +25,16 @@ def test_compositing_own_region_back_leaves_the_frame_unchanged_and_pastes_a_new
     box = {"x": 20, "y": 25, "width": 30, "height": 20, "margin_px": 2}
     corner = composite.corner_of(box)
     h = np.array([[1, 0, 1.0], [0, 1, -2.0], [0, 0, 1]])                 # the head moved by (1, -2)
-    own = composite.background_region(frame, corner, h, (20, 30))
+    own = composite.background_region(frame, corner=corner, h=h, shape=(20, 30))
     region_ref = frame[corner[1] - 2: corner[1] - 2 + 20, corner[0] + 1: corner[0] + 31].astype(np.float32) / 255
     assert np.abs(own - region_ref).max() < 1e-5
     mouth = np.zeros((20, 30), np.float32)
     mouth[6:14, 8:22] = 1
-    same = composite.composite(frame, region_ref, mouth, corner, h)
+    same = composite.composite(frame, region_ref, mouth, corner=corner, h=h)
     assert np.abs(same.astype(int) - frame.astype(int)).max() <= 1
     dark = region_ref.copy()
     dark[6:14, 8:22] = 0.0
-    out = composite.composite(frame, dark, mouth, corner, h)
+    out = composite.composite(frame, dark, mouth, corner=corner, h=h)
     y, x = corner[1] - 2 + 10, corner[0] + 1 + 15                         # the mouth centre in the frame
     assert out[y, x].max() < 10 and np.array_equal(out[:10], frame[:10])
 
@@ -52,7 +52,7 @@ def test_mp4_decodes_back_with_the_frame_count_and_audio_length(tmp_path):
     frames = [np.full((48, 64, 3), 10 * k, np.uint8) for k in range(20)]
     rate = 16000
     audio = (0.1 * np.sin(np.arange(int(0.8 * rate)) / 5.0))[None].astype(np.float32)   # 0.8 s = 20 frames
-    n = encode.write_mp4(tmp_path / "clip.mp4", iter(frames), 25, (48, 64), audio, rate)
+    n = encode.write_mp4(tmp_path / "clip.mp4", iter(frames), fps=25, size=(48, 64), audio=audio, audio_rate=rate)
     assert n == 20
     with av.open(str(tmp_path / "clip.mp4")) as c:
         video = [f for f in c.decode(video=0)]

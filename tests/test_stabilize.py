@@ -8,7 +8,7 @@ import pytest
 
 from speechmorph.media import iter_frames, read_frames
 from speechmorph.stabilize import homography, stage, warp
-from speechmorph.stabilize.flow import FlowEstimator
+from speechmorph.flow import FlowEstimator
 
 STAB = {"flow_backend": "dis", "metric_every": 5, "refine_iterations": 1, "max_jump_share": 0.05}
 H_TRUE = np.array([[1.01, -0.02, 3.0], [0.015, 0.995, -2.0], [2e-5, -1e-5, 1.0]])
@@ -83,13 +83,14 @@ def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path):
     ingest.mkdir()
     (ingest / "record.json").write_text(json.dumps({"id": c["ids"][3], "status": "ok", "fps": 25.0}))
     (ingest / "frames.mkv").symlink_to(c["frames"][3])
-    record = stage.estimate_motion(ingest, masks, STAB, tmp_path / "motion")
+    record = stage.estimate_motion(ingest, masks, cfg=STAB, out_dir=tmp_path / "motion")
     est = np.load(tmp_path / "motion" / "homographies.npy")
     true = np.load(c["truth"][3])["homographies"] @ np.linalg.inv(ref_pose)
     err = np.array([homography.corner_error(a, b, (h, w)).mean() for a, b in zip(est, true)])
     assert err.mean() < 0.25 and err.max() < 1.0          # measured on the default corpus: mean 0.17, max 0.58
     assert record["max_head_shift_px"] > 0.5                # there was motion to recover
-    out = stage.stabilize_utterance(ingest, tmp_path / "motion", masks, 4, "dis", 5, tmp_path / "stable")
+    out = stage.stabilize_utterance(ingest, tmp_path / "motion", masks, out_dir=tmp_path / "stable", margin=4,
+                                    backend="dis", every=5)
     stable = read_frames(tmp_path / "stable" / "frames.mkv")
     assert stable.shape[1:3] == (h - 8, w - 8) and len(stable) == record["frames"]
     assert np.median(out["residual_after_px"]) < 0.25 * np.median(record["residual_before_px"])
@@ -106,7 +107,7 @@ def test_crop_margin_from_the_measured_motion():
 
 
 def test_brightness_is_matched_inside_the_region():
-    from speechmorph.stabilize.flow import match_brightness
+    from speechmorph.flow import match_brightness
 
     rng = np.random.default_rng(3)
     ref = rng.integers(50, 200, (40, 40)).astype(np.uint8)

@@ -14,7 +14,8 @@ CFG = {"height": 120, "width": 100, "audio_rate": 16000, "noise_sigma": 0.01, "h
 
 def _generate(tmp_path, name, seed, uid="syn0003"):
     face = generate.make_face(CFG, seed)
-    generate.generate_utterance(uid, CFG, 25.0, seed, face, tmp_path / name / "src", tmp_path / name / "truth")
+    generate.generate_utterance(uid, cfg=CFG, fps=25.0, seed=seed, face=face, source_dir=tmp_path / name / "src",
+                                truth_dir=tmp_path / name / "truth")
     return tmp_path / name
 
 
@@ -87,7 +88,7 @@ def test_articulator_reaches_stiff_targets_and_undershoots_short_slack_ones():
 def test_head_motion_is_small_and_smooth():
     rng = np.random.default_rng(0)
     t = np.arange(75) / 25
-    homs = motion.head_homographies(rng, t, (100, 115), 1.5)
+    homs = motion.head_homographies(rng, t, (100, 115), translation_px=1.5)
     corners = np.array([[0, 0, 1], [200, 0, 1], [0, 240, 1], [200, 240, 1.0]]).T
     moved = np.einsum("tij,jk->tik", homs, corners)
     moved = moved[:, :2] / moved[:, 2:]
@@ -115,7 +116,7 @@ def test_audio_is_timed_to_the_phones():
 
     rng = np.random.default_rng(0)
     words, phones = script.time_phones("moon", rng)
-    sound = audio.synthesize(phones, phones[-1].end, 16000, rng)
+    sound = audio.synthesize(phones, duration=phones[-1].end, rate=16000, rng=rng)
     assert len(sound) == round(phones[-1].end * 16000) and np.abs(sound).max() <= 0.5 + 1e-6
 
     def rms(seg, pad=0.04):

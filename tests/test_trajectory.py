@@ -33,7 +33,7 @@ def _dense_solve(phones, m, lam, order):
 @pytest.mark.parametrize("order", [1, 2, 3, 4])
 def test_banded_solve_equals_the_dense_equation_7_6(order):
     m = _models()
-    y = synthesis.synthesize(_stream(), m.means, m.variances, m.index, 7.0, order)
+    y = synthesis.synthesize(_stream(), m.means, m.variances, m.index, lam=7.0, order=order)
     assert np.allclose(y, _dense_solve(_stream(), m, 7.0, order), atol=1e-10)
 
 
@@ -47,10 +47,10 @@ def test_smoothing_grows_monotonically_with_lambda():
     m = _models()
     rough = []
     for lam in (0.01, 1, 100, 10_000):
-        y = synthesis.synthesize(_stream(), m.means, m.variances, m.index, lam, 2)
+        y = synthesis.synthesize(_stream(), m.means, m.variances, m.index, lam=lam, order=2)
         rough.append(float((np.diff(y, 2, axis=0) ** 2).sum()))
     assert all(a > b for a, b in zip(rough, rough[1:]))
-    near = synthesis.synthesize(_stream(), m.means, m.variances, m.index, 1e-9, 2)
+    near = synthesis.synthesize(_stream(), m.means, m.variances, m.index, lam=1e-9, order=2)
     idx = [m.index[p] for p in _stream()]
     assert np.allclose(near, m.means[idx], atol=1e-4)      # λ -> 0: the targets themselves
 
@@ -62,19 +62,19 @@ def test_a_small_variance_phone_pulls_the_trajectory_to_its_mean():
     at_b = slice(5, 7)
     m.variances[:] = 1.0
     m.variances[m.index["b"]] = 0.01
-    tight = synthesis.synthesize(stream, m.means, m.variances, m.index, 1.0, 2)[at_b, 0]
+    tight = synthesis.synthesize(stream, m.means, m.variances, m.index, lam=1.0, order=2)[at_b, 0]
     m.variances[m.index["b"]] = 10.0
-    loose = synthesis.synthesize(stream, m.means, m.variances, m.index, 1.0, 2)[at_b, 0]
+    loose = synthesis.synthesize(stream, m.means, m.variances, m.index, lam=1.0, order=2)[at_b, 0]
     assert np.abs(tight - 5).max() < np.abs(loose - 5).min()
 
 
 def test_edges_one_frame_phone_short_utterance_unknown_phone():
     m = _models()
-    assert synthesis.synthesize(["t"], m.means, m.variances, m.index, 10.0, 4).shape == (1, 3)
-    y = synthesis.synthesize(["sil", "b", "sil"], m.means, m.variances, m.index, 10.0, 4)
+    assert synthesis.synthesize(["t"], m.means, m.variances, m.index, lam=10.0, order=4).shape == (1, 3)
+    y = synthesis.synthesize(["sil", "b", "sil"], m.means, m.variances, m.index, lam=10.0, order=4)
     assert np.isfinite(y).all()
     with pytest.raises(KeyError, match="no model for phone"):
-        synthesis.synthesize(["sil", "zh"], m.means, m.variances, m.index, 10.0, 2)
+        synthesis.synthesize(["sil", "zh"], m.means, m.variances, m.index, lam=10.0, order=2)
 
 
 @pytest.mark.parametrize("order", [1, 4])
@@ -82,15 +82,15 @@ def test_gradients_match_finite_differences(order):
     m = _models(seed=1)
     rng = np.random.default_rng(2)
     z = rng.normal(0, 1, (len(_stream()), 3))
-    err, d_mu, d_var = training.error_and_gradients(m, _stream(), z, 3.0, order)
+    err, d_mu, d_var = training.error_and_gradients(m, _stream(), z, lam=3.0, order=order)
     eps = 1e-6
     for p, k in [(0, 0), (1, 2), (3, 1)]:
         for name, grad in (("means", d_mu), ("variances", d_var)):
             plus, minus = m.copy(), m.copy()
             getattr(plus, name)[p, k] += eps
             getattr(minus, name)[p, k] -= eps
-            numeric = (training.error_and_gradients(plus, _stream(), z, 3.0, order)[0]
-                       - training.error_and_gradients(minus, _stream(), z, 3.0, order)[0]) / (2 * eps)
+            numeric = (training.error_and_gradients(plus, _stream(), z, lam=3.0, order=order)[0]
+                       - training.error_and_gradients(minus, _stream(), z, lam=3.0, order=order)[0]) / (2 * eps)
             assert grad[p, k] == pytest.approx(numeric, rel=1e-5, abs=1e-8)
 
 
@@ -98,7 +98,7 @@ def test_training_lowers_the_training_error_and_keeps_variances_positive():
     rng = np.random.default_rng(3)
     utts = [(_stream(), rng.normal(0, 1, (len(_stream()), 3))) for _ in range(4)]
     start = training.fit_sample(utts)
-    trained, history = training.train(start, utts, 10.0, 2, learning_rate=1e-3, iterations=10)
+    trained, history = training.train(start, utts, lam=10.0, order=2, learning_rate=1e-3, iterations=10)
     assert history[-1] < history[0]
     assert (trained.variances >= trained.floor).all()
     assert not np.allclose(trained.means, start.means)
@@ -110,7 +110,7 @@ def test_dominance_model_recovers_targets_of_a_blend():
     names = {"a": 0, "b": 1, "sil": 2}
     targets = np.array([[2.0], [-1.0], [0.0]])
     streams = [["sil"] * 4 + ["a"] * 5 + ["b"] * 4 + ["sil"] * 3, ["sil"] * 3 + ["b"] * 6 + ["a"] * 3 + ["sil"] * 4]
-    utts = [(s, dominance.mixing(s, names, 0.4, 2.0) @ targets) for s in streams]
+    utts = [(s, dominance.mixing(s, names, rate=0.4, power=2.0) @ targets) for s in streams]
     model = dominance.fit(utts)
     assert (model.rate, model.power) == (0.4, 2.0)
     assert np.allclose(model.targets[[model.names[p] for p in ("a", "b", "sil")]], targets, atol=0.05)

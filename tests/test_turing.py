@@ -13,9 +13,9 @@ UIDS = [f"u{i:02d}" for i in range(16)]
 def test_single_trial_lists_are_balanced_and_reproducible_from_the_seed():
     names = trials.clip_names(UIDS, 5)
     assert len(set(names.values())) == 32
-    a = trials.subject_trials(UIDS, "single", 3, names, 5)
-    assert a == trials.subject_trials(UIDS, "single", 3, names, 5)
-    assert a != trials.subject_trials(UIDS, "single", 4, names, 5)
+    a = trials.subject_trials(UIDS, paradigm="single", subject=3, names=names, seed=5)
+    assert a == trials.subject_trials(UIDS, paradigm="single", subject=3, names=names, seed=5)
+    assert a != trials.subject_trials(UIDS, paradigm="single", subject=4, names=names, seed=5)
     assert sorted(t["utterance"] for t in a) == UIDS                 # every utterance once
     assert sum(t["truth"] == "real" for t in a) == 8                 # half real, half synthetic
     key = {n: k for (u, k), n in names.items()}
@@ -25,15 +25,16 @@ def test_single_trial_lists_are_balanced_and_reproducible_from_the_seed():
 def test_double_trials_pair_the_real_and_synthetic_clip_of_one_utterance():
     names = trials.clip_names(UIDS, 5)
     key = {n: (u, k) for (u, k), n in names.items()}
-    d = trials.subject_trials(UIDS, "double", 0, names, 5)
+    d = trials.subject_trials(UIDS, paradigm="double", subject=0, names=names, seed=5)
     for t in d:
         (u1, k1), (u2, k2) = key[t["stimuli"][0]], key[t["stimuli"][1]]
         assert u1 == u2 == t["utterance"] and {k1, k2} == {"real", "synthetic"}
         assert (k1 == "real") == (t["truth"] == 1)
-    firsts = [t["truth"] for s in range(40) for t in trials.subject_trials(UIDS, "double", s, names, 5)]
+    firsts = [t["truth"] for s in range(40) for t in trials.subject_trials(UIDS, paradigm="double", subject=s,
+                                                                           names=names, seed=5)]
     assert 0.4 < np.mean(np.array(firsts) == 1) < 0.6
     with pytest.raises(ValueError, match="unknown paradigm"):
-        trials.subject_trials(UIDS, "triple", 0, names, 5)
+        trials.subject_trials(UIDS, paradigm="triple", subject=0, names=names, seed=5)
 
 
 def test_table_10_1_statistics_match_a_hand_computed_example(tmp_path):
@@ -68,8 +69,8 @@ def test_objective_observer_separates_clearly_different_clips_and_not_identical_
             feats.append(analysis.clip_features(clip, np.ones((16, 16), bool)))
             labels.append(label)
             groups.append(f"u{i}")
-    sep = analysis.observer_accuracy(np.array(feats), np.array(labels), np.array(groups), 5, 0)
+    sep = analysis.observer_accuracy(np.array(feats), np.array(labels), np.array(groups), folds=5, seed=0)
     assert sep["accuracy"] >= 0.9
     same = analysis.observer_accuracy(np.array([f for f, l in zip(feats, labels) if l == 1] * 2),
-                                      np.array([1] * 10 + [0] * 10), np.array(groups[::2] * 2), 5, 0)
+                                      np.array([1] * 10 + [0] * 10), np.array(groups[::2] * 2), folds=5, seed=0)
     assert same["accuracy"] <= 0.6

@@ -26,7 +26,7 @@ def repo(tmp_path) -> Path:
     """A scratch copy of the workflow (the package itself is imported from the installed tree)."""
     dst = tmp_path / "repo"
     dst.mkdir()
-    for name in ("Snakefile", "params.yaml", "requirements.lock"):
+    for name in ("Snakefile", "params.yaml", "requirements.lock", "package.json", "package-lock.json"):
         shutil.copy(REPO / name, dst / name)
     for name in ("workflow", "configs"):
         shutil.copytree(REPO / name, dst / name, ignore=shutil.ignore_patterns("__pycache__"))
@@ -46,23 +46,57 @@ def run(repo: Path, *args: str, overlay: dict | None = None, check: bool = True)
     return proc
 
 
-def _render_inputs(folder: Path, grid_root: Path) -> None:
-    """A phone alignment to render, and a real GRID clip's audio with its transcript to align."""
+def _render_inputs(folder: Path) -> None:
+    """A phone alignment to render, and a spoken sentence (the synthetic corpus' voice) with its
+    transcript to align: nothing from outside the repository."""
+    import numpy as np
+
     from speechmorph import media
     from speechmorph.alignment import Segment, write_textgrid
+    from speechmorph.synthetic import audio, script
 
     folder.mkdir()
     phones = [Segment(0.0, 0.2, "sil"), Segment(0.2, 0.3, "b"), Segment(0.3, 0.6, "aa"), Segment(0.6, 0.8, "sil")]
     write_textgrid(folder / "ba.TextGrid", {"words": [Segment(0.0, 0.8, "ba")], "phones": phones}, 0.8)
-    media.write_wav(folder / "grid.wav", media.to_mono_16k(grid_root / "video" / "bbaf3s.mpg"), 16000)
-    (folder / "grid.txt").write_text("bin blue at f three soon\n")
+    rng = np.random.default_rng(7)
+    text = script.choose_text(rng, {"one_syllable": 0, "two_syllable": 0, "sentence": 1})
+    _, spoken = script.time_phones(text, rng)
+    media.write_wav(folder / "spoken.wav", audio.synthesize(spoken, duration=spoken[-1].end + 0.2, rate=16000,
+                                                            rng=rng)[None], 16000)
+    (folder / "spoken.txt").write_text(text + "\n")
 
 
-def test_synthetic_corpus_end_to_end(repo, tmp_path, grid_root):
+def _merged(base: dict, overlay: dict) -> dict:
+    return {**base, **{k: _merged(base[k], v) if isinstance(v, dict) and isinstance(base.get(k), dict) else v
+                       for k, v in overlay.items()}}
+
+
+def _dvc(repo: Path, *args: str) -> str:
+    proc = subprocess.run([str(Path(sys.executable).parent / "dvc"), *args], cwd=repo, capture_output=True,
+                          text=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return proc.stdout
+
+
+def test_synthetic_corpus_end_to_end(repo, tmp_path):
+    """The whole pipeline as `make all` runs it (snakemake all, then dvc commit), with the ci
+    corpus as the default in params.yaml; then DVC agrees with the run, and a code change shows
+    in exactly the stages whose scripts import it."""
     overlay = yaml.safe_load((repo / "configs" / "ci.yaml").read_text())
-    _render_inputs(tmp_path / "inputs", grid_root)
+    _render_inputs(tmp_path / "inputs")
     overlay["render"] = {"inputs": str(tmp_path / "inputs")}
-    run(repo, "all", overlay=overlay)
+    params = _merged(yaml.safe_load((repo / "params.yaml").read_text()), overlay)
+    (repo / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    shutil.copytree(REPO / "src", repo / "src", ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
+    (repo / "dvc.yaml").write_text(dvc_yaml.render_workflow(repo / "Snakefile"))
+    _dvc(repo, "init", "--no-scm", "-q")
+    run(repo, "all")
+    _dvc(repo, "commit", "--force", "-q")
+    assert json.loads(_dvc(repo, "status", "--json")) == {}
+    assert "Running stage" not in _dvc(repo, "repro")
+    with open(repo / "src" / "speechmorph" / "stabilize" / "homography.py", "a") as fh:
+        fh.write("# a comment\n")
+    assert set(json.loads(_dvc(repo, "status", "--json"))) == {"masks", "stabilize"}
     out = repo / "results" / "ci"
     rows = read_manifest(out / "corpus" / "manifest.tsv")
     assert [r["id"] for r in rows] == ["syn0000", "syn0001", "syn0002"]
@@ -114,7 +148,8 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path, grid_root):
     traj_table = (out / "trajectory" / "articulation_table.md").read_text()
     assert "global-variance compensation" in traj_table and traj["spaces"]["default"]["phone_r2"] > 0
     assert len(media.read_frames(out / "render" / "novel" / "ba.mp4")) == 20                    # 0.8 s at 25 fps
-    assert abs(len(media.read_frames(out / "render" / "novel" / "grid.mp4")) - 75) <= 2         # a 3 s clip
+    spoken, rate = media.read_wav(tmp_path / "inputs" / "spoken.wav")
+    assert abs(len(media.read_frames(out / "render" / "novel" / "spoken.mp4")) - spoken.shape[1] / rate * 25) <= 5
     turing = json.loads((out / "metrics" / "turing.json").read_text())
     assert [r["paradigm"] for r in turing["table_10_1"]] == ["single", "fast", "double"]
     exp = out / "turing" / "export"
@@ -126,7 +161,7 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path, grid_root):
                 "figure_7-2_trajectories.png", "figure_8-1_noise.png", "figure_8-2_compositing.png",
                 "render_heldout_frames.png", "lipsync_openings.png"):
         assert (out / "report" / fig).stat().st_size > 10_000
-    again = run(repo, "all", "--dry-run", overlay=overlay)
+    again = run(repo, "all", "--dry-run")
     assert "Nothing to be done" in again.stdout + again.stderr
 
 

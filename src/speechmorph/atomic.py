@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import csv
 import json
 import os
 import shutil
@@ -69,3 +70,17 @@ def write_text(path: str | Path, text: str) -> None:
     """Write ``text`` atomically."""
     with atomic_file(path) as tmp:
         tmp.write_text(text)
+
+
+def read_json(path: str | Path):
+    """The JSON document at ``path``."""
+    return json.loads(Path(path).read_text())
+
+
+def write_csv(path: str | Path, rows: list[dict]) -> None:
+    """``rows`` (dicts with the same keys, in order) as a CSV file with a header, atomically."""
+    with atomic_file(path) as tmp:
+        with open(tmp, "w", newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
+            w.writeheader()
+            w.writerows(rows)

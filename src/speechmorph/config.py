@@ -10,8 +10,8 @@ import yaml
 
 from .errors import ParamsError
 
-REPO = Path(__file__).resolve().parents[2]
-SCHEMA = REPO / "workflow" / "schemas" / "params.schema.yaml"
+#: The JSON schema of params.yaml, shipped with the package (package data).
+SCHEMA = Path(__file__).resolve().with_name("params.schema.yaml")
 
 
 def _with_defaults(validator_class):

@@ -86,7 +86,8 @@ def decode_clip(path: str | Path) -> Clip:
             for frame in container.decode(video=0):
                 frames.append(frame.to_ndarray(format="rgb24"))
         except av.FFmpegError as err:
-            raise InputError(path, f"video decoding failed after {len(frames)} frames (truncated or corrupt): {err}") from err
+            raise InputError(path,
+                             f"video decoding failed after {len(frames)} frames (truncated or corrupt): {err}") from err
     if not frames:
         raise InputError(path, "video stream has no frames")
     audio, audio_rate = _decode_audio(path)
@@ -118,9 +119,10 @@ def to_mono_16k(path: str | Path) -> np.ndarray:
     return audio.mean(axis=0)
 
 
-def write_video(path: str | Path, frames: Iterable[np.ndarray], fps: float, size: tuple[int, int],
+def write_video(path: str | Path, frames: Iterable[np.ndarray], *, fps: float, size: tuple[int, int],
                 audio: np.ndarray | None = None, audio_rate: int | None = None) -> None:
-    """Write uint8 RGB frames losslessly (FFV1 in Matroska), with optional PCM audio, atomically.
+    """Write uint8 RGB frames losslessly (FFV1 in Matroska), with optional PCM audio, atomically;
+    the same frames always give the same bytes.
 
     Parameters
     ----------
@@ -130,7 +132,8 @@ def write_video(path: str | Path, frames: Iterable[np.ndarray], fps: float, size
     audio : (C, N) float32 in [-1, 1], optional; stored as 16-bit PCM
     """
     height, width = size
-    with atomic_file(path) as tmp, av.open(str(tmp), "w", format="matroska") as out:
+    # bitexact: no random segment id or library version in the file, so equal frames give equal bytes
+    with atomic_file(path) as tmp, av.open(str(tmp), "w", format="matroska", options={"fflags": "+bitexact"}) as out:
         vs = out.add_stream(CACHE_CODEC, rate=Fraction(fps).limit_denominator(1001))
         vs.width, vs.height, vs.pix_fmt = width, height, CACHE_PIX_FMT
         astream = None

@@ -1,7 +1,6 @@
 # Align stage (thesis 5.1): forced phone alignment of every utterance with pocketsphinx,
 # a per-frame phone stream, and the aligner's accuracy against the corpus' own alignment.
 
-ALIGN_CODE = [*SHARED_CODE, "src/speechmorph/phonetic", "src/speechmorph/report/alignment_errors.py"]
 EXTRA_PRONUNCIATIONS = config["align"]["dictionary_extra"]
 
 
@@ -27,7 +26,7 @@ rule align_utterance:
         utterance=rules.ingest_utterance.output.utterance,
         vocabulary=rules.check_vocabulary.output.vocabulary,
     output:
-        aligned=directory(f"{RESULTS}/align/utterances/{{uid}}"),
+        aligned=directory(Alignment.pattern(RESULTS)),
     params:
         extra=EXTRA_PRONUNCIATIONS,
         on_error=CORPUS["on_error"],
@@ -35,7 +34,7 @@ rule align_utterance:
     log:
         f"{RESULTS}/logs/align/utterances/{{uid}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/align/{{uid}}.tsv"
+        benchmark_of("align_utterance", "uid")
     conda:
         ENV
     script:
@@ -74,6 +73,5 @@ dvc_stage(
     "align",
     rules=["check_vocabulary", "align_utterance", "summarize_alignment"],
     params=["align", "corpus.on_error"],
-    code=ALIGN_CODE,
     after=["corpus"],
 )

@@ -4,9 +4,12 @@ from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
 
+import speechmorph
 from speechmorph import config as params_schema
+from speechmorph.artifacts import (Alignment, Analysis, CorpusMasks, Flows, IngestedUtterance, Motion, Pca, Prototypes, Region,
+                                   StabilisedUtterance, SyntheticTruth)
 from speechmorph.errors import InputError, ParamsError
-from speechmorph.mmm.region import holdout_ids
+from speechmorph.split import holdout_ids
 from speechmorph.render.novel import input_names
 from speechmorph.trajectory.articulator import METHODS as ARTICULATION_METHODS
 from speechmorph.workflow_tools import corpus_ids
@@ -21,8 +24,9 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMB
     os.environ.setdefault(_var, "1")
 
 REPO = Path(workflow.basedir)
-#: Where the imported speechmorph package lives (its code is what the rules run).
-PACKAGE_REPO = params_schema.REPO
+#: Where the imported speechmorph package's source lives (its code is what the rules run).
+PACKAGE_SRC = Path(speechmorph.__file__).resolve().parents[1]
+#: The one software environment of every rule (with --software-deployment-method conda).
 ENV = "../envs/speechmorph.yaml"
 
 try:
@@ -49,13 +53,7 @@ def code_digest(script):
     Rules carry it as a param, so that Snakemake's params trigger reruns their jobs
     when that code changes, whatever the files' modification times.
     """
-    return script_code_digest(REPO / "workflow" / "scripts" / script, PACKAGE_REPO / "src")
-
-
-#: Package code every stage runs (the DVC stages depend on it).
-SHARED_CODE = ["src/speechmorph/atomic.py", "src/speechmorph/errors.py", "src/speechmorph/media.py",
-               "src/speechmorph/alignment.py", "src/speechmorph/workflow_tools/logs.py",
-               "src/speechmorph/workflow_tools/code_digest.py"]
+    return script_code_digest(REPO / "workflow" / "scripts" / script, PACKAGE_SRC)
 
 
 def is_synthetic():
@@ -77,9 +75,28 @@ def ingest_inputs(wildcards):
     return {k: str(Path(CORPUS["path"]) / v) for k, v in candidates.items() if (root / v).is_file()}
 
 
+#: The synthetic corpus' face and reference masks (its ground truth of figure 5-1).
+TRUTH_FACE = str(SyntheticTruth(SyntheticTruth.pattern(RESULTS)).face_path)
+
+
+def truth_files(wildcards=None):
+    """The synthetic corpus' ground truth (the face and every utterance's), for rules that measure
+    against it; none for a real corpus."""
+    if not is_synthetic():
+        return []
+    return [TRUTH_FACE, *expand(SyntheticTruth.utterance_pattern(RESULTS), uid=UTTERANCES)]
+
+
+def benchmark_of(rule, *wildcards):
+    """The one benchmark path scheme: ``benchmarks/<rule>/<wildcard values joined by _>.tsv``
+    (``job.tsv`` for a rule without wildcards)."""
+    name = "_".join(f"{{{w}}}" for w in wildcards) or "job"
+    return f"{RESULTS}/benchmarks/{rule}/{name}.tsv"
+
+
 def utterance_dirs(wildcards=None):
     """The ingest folders of every utterance of the run."""
-    return expand(f"{RESULTS}/corpus/utterances/{{uid}}", uid=UTTERANCES)
+    return expand(IngestedUtterance.pattern(RESULTS), uid=UTTERANCES)
 
 
 # DVC stages: one per pipeline stage, each running that stage's Snakemake target.
@@ -87,13 +104,14 @@ def utterance_dirs(wildcards=None):
 DVC_STAGES = {}
 
 
-def dvc_stage(name, *, rules, params, code, after=()):
+def dvc_stage(name, *, rules, params, after=(), extra=()):
     """Declare pipeline stage ``name`` for dvc.yaml.
 
-    rules: the rules whose outputs the stage owns; params: params.yaml keys it reads;
-    code: package folders/files it runs; after: stages whose outputs it reads.
+    rules: the rules whose outputs the stage owns; params: params.yaml keys it reads; after:
+    stages whose outputs it reads; extra: files it depends on besides its rules, their scripts
+    and the package code these import (which dvc.yaml lists by itself).
     """
-    DVC_STAGES[name] = {"rules": list(rules), "params": list(params), "code": list(code), "after": list(after)}
+    DVC_STAGES[name] = {"rules": list(rules), "params": list(params), "after": list(after), "extra": list(extra)}
 
 
 def background_uid() -> str:

@@ -1,14 +1,13 @@
 # Corpus stage (thesis ch. 4): generate or fetch the corpus, ingest every utterance
 # into the frame cache, write the manifest and the validation report.
 
-INGEST_CODE = [*SHARED_CODE, "src/speechmorph/corpus", "src/speechmorph/workflow_tools/corpus_ids.py"]
 
 
 if is_synthetic():
 
     rule generate_synthetic_face:
         output:
-            face=f"{RESULTS}/corpus/truth/face.npz",
+            face=TRUTH_FACE,
         params:
             synthetic=CORPUS["synthetic"],
             seed=config["seed"],
@@ -21,13 +20,11 @@ if is_synthetic():
             "../scripts/generate_synthetic_face.py"
 
     rule generate_synthetic_utterance:
-        input:
-            face=rules.generate_synthetic_face.output.face,
         output:
             video=f"{RESULTS}/corpus/source/{{uid}}.mkv",
             transcript=f"{RESULTS}/corpus/source/{{uid}}.txt",
             textgrid=f"{RESULTS}/corpus/source/{{uid}}.TextGrid",
-            truth=f"{RESULTS}/corpus/truth/{{uid}}.npz",
+            truth=SyntheticTruth.utterance_pattern(RESULTS),
         params:
             synthetic=CORPUS["synthetic"],
             fps=CORPUS["fps"],
@@ -36,7 +33,7 @@ if is_synthetic():
         log:
             f"{RESULTS}/logs/corpus/generate/{{uid}}.log",
         benchmark:
-            f"{RESULTS}/benchmarks/corpus/generate/{{uid}}.tsv"
+            benchmark_of("generate_synthetic_utterance", "uid")
         conda:
             ENV
         script:
@@ -64,7 +61,7 @@ rule ingest_utterance:
     input:
         unpack(ingest_inputs),
     output:
-        utterance=directory(f"{RESULTS}/corpus/utterances/{{uid}}"),
+        utterance=directory(IngestedUtterance.pattern(RESULTS)),
     params:
         corpus=CORPUS,
         source_root=(f"{RESULTS}/corpus/source" if is_synthetic() else CORPUS["path"]),
@@ -72,7 +69,7 @@ rule ingest_utterance:
     log:
         f"{RESULTS}/logs/corpus/ingest/{{uid}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/corpus/ingest/{{uid}}.tsv"
+        benchmark_of("ingest_utterance", "uid")
     conda:
         ENV
     script:
@@ -105,6 +102,7 @@ rule write_manifest:
 rule corpus:
     input:
         rules.write_manifest.output,
+        truth_files(),
     default_target: False
 
 
@@ -113,5 +111,4 @@ dvc_stage(
     rules=["generate_synthetic_face", "generate_synthetic_utterance", "fetch_corpus",
            "ingest_utterance", "write_manifest"],
     params=["seed", "corpus"],
-    code=[*INGEST_CODE, "src/speechmorph/synthetic"],
 )

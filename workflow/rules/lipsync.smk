@@ -3,8 +3,6 @@
 # from-audio renders of both articulation methods; the table, metrics and figure.
 
 LIPSYNC_DIR = f"{RESULTS}/lipsync"
-LIPSYNC_CODE = [*SHARED_CODE, "src/speechmorph/lipsync", "src/speechmorph/render/encode.py",
-                "src/speechmorph/report/lipsync_figures.py"]
 LIPSYNC_SETS = {**{f"heldout_{m}": expand(rules.render_heldout.output.video, method=[m], uid=RENDERED) for m in METHODS},
                 **{f"from_audio_{m}": expand(rules.render_from_audio.output.renders, method=[m]) for m in METHODS}}
 
@@ -18,10 +16,13 @@ rule lipsync_real_landmarks:
     params:
         fps=CORPUS["fps"],
         code=code_digest("lipsync_real_landmarks.py"),
+    threads: 1
+    resources:
+        mem_mb=1000,
     log:
         f"{RESULTS}/logs/lipsync/landmarks_real.log",
     benchmark:
-        f"{RESULTS}/benchmarks/lipsync/landmarks_real.tsv"
+        benchmark_of("lipsync_real_landmarks")
     conda:
         ENV
     script:
@@ -38,10 +39,13 @@ rule lipsync_landmarks:
         code=code_digest("lipsync_landmarks.py"),
     wildcard_constraints:
         clips="|".join(LIPSYNC_SETS),
+    threads: 1
+    resources:
+        mem_mb=1000,
     log:
         f"{RESULTS}/logs/lipsync/landmarks_{{clips}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/lipsync/landmarks_{{clips}}.tsv"
+        benchmark_of("lipsync_landmarks", "clips")
     conda:
         ENV
     script:
@@ -78,6 +82,5 @@ dvc_stage(
     "lipsync",
     rules=["lipsync_real_landmarks", "lipsync_landmarks", "evaluate_lipsync"],
     params=["seed", "articulation"],
-    code=LIPSYNC_CODE,
     after=["render"],
 )

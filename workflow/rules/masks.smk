@@ -1,7 +1,6 @@
 # Masks stage (thesis figure 5-1): the reference frame, and head, mouth, eye and
 # background masks on it, derived automatically (or read from image files).
 
-MASKS_CODE = [*SHARED_CODE, "src/speechmorph/masks", "src/speechmorph/report/masks_figure.py"]
 MASK_FILES = list(config["masks"]["files"].values()) if config["masks"]["source"] == "files" else []
 
 
@@ -27,8 +26,9 @@ rule derive_masks:
         utterances=utterance_dirs,
         aligned=expand(rules.align_utterance.output.aligned, uid=UTTERANCES),
         files=MASK_FILES,
+        truth=truth_files(),
     output:
-        masks=f"{RESULTS}/masks/masks.npz",
+        masks=CorpusMasks.pattern(RESULTS),
         metrics=f"{RESULTS}/metrics/masks.json",
         figure=report(
             f"{RESULTS}/report/figure_5-1_masks.png",
@@ -37,13 +37,15 @@ rule derive_masks:
         ),
     params:
         masks=config["masks"],
-        truth_dir=(f"{RESULTS}/corpus/truth" if is_synthetic() else None),
         corpus_name=CORPUS["name"],
         code=code_digest("derive_masks.py"),
+    threads: 1
+    resources:
+        mem_mb=800,
     log:
         f"{RESULTS}/logs/masks/derive_masks.log",
     benchmark:
-        f"{RESULTS}/benchmarks/masks/derive_masks.tsv"
+        benchmark_of("derive_masks")
     conda:
         ENV
     script:
@@ -59,6 +61,5 @@ dvc_stage(
     "masks",
     rules=["choose_reference", "derive_masks"],
     params=["masks"],
-    code=MASKS_CODE,
     after=["corpus", "align"],
 )

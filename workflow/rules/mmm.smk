@@ -2,8 +2,6 @@
 # frame, EM-PCA, k-means prototypes, the corpus graph with Dijkstra-concatenated flows,
 # analysis (alpha, beta) of every frame, evaluation and the figures 6-1, 6-3, 6-4.
 
-MMM_CODE = [*SHARED_CODE, "src/speechmorph/mmm", "src/speechmorph/stabilize/flow.py",
-            "src/speechmorph/report/mmm_figures.py"]
 MMM_DIR = f"{RESULTS}/mmm"
 SHARDS = list(range(config["analysis"]["shards"]))
 
@@ -14,15 +12,18 @@ rule extract_region:
         masks=rules.derive_masks.output.masks,
         crop=rules.choose_crop.output.crop,
     output:
-        region=directory(f"{MMM_DIR}/region"),
+        region=directory(Region.pattern(RESULTS)),
     params:
         mmm=config["mmm"],
         ids=UTTERANCES,
         code=code_digest("extract_region.py"),
+    threads: 1
+    resources:
+        mem_mb=1000,
     log:
         f"{RESULTS}/logs/mmm/extract_region.log",
     benchmark:
-        f"{RESULTS}/benchmarks/mmm/extract_region.tsv"
+        benchmark_of("extract_region")
     conda:
         ENV
     script:
@@ -33,15 +34,18 @@ rule fit_pca:
     input:
         region=rules.extract_region.output.region,
     output:
-        pca=directory(f"{MMM_DIR}/pca"),
+        pca=directory(Pca.pattern(RESULTS)),
     params:
         pca=config["pca"],
         seed=config["seed"],
         code=code_digest("fit_pca.py"),
+    threads: 1
+    resources:
+        mem_mb=1200,
     log:
         f"{RESULTS}/logs/mmm/fit_pca.log",
     benchmark:
-        f"{RESULTS}/benchmarks/mmm/fit_pca.tsv"
+        benchmark_of("fit_pca")
     conda:
         ENV
     script:
@@ -54,7 +58,7 @@ rule choose_prototypes:
         pca=rules.fit_pca.output.pca,
         reference=rules.choose_reference.output.reference,
     output:
-        prototypes=directory(f"{MMM_DIR}/prototypes"),
+        prototypes=directory(Prototypes.pattern(RESULTS)),
     params:
         prototype_count=config["prototypes"]["count"],
         seed=config["seed"],
@@ -62,7 +66,7 @@ rule choose_prototypes:
     log:
         f"{RESULTS}/logs/mmm/choose_prototypes.log",
     benchmark:
-        f"{RESULTS}/benchmarks/mmm/choose_prototypes.tsv"
+        benchmark_of("choose_prototypes")
     conda:
         ENV
     script:
@@ -75,14 +79,17 @@ rule compute_flows:
         pca=rules.fit_pca.output.pca,
         prototypes=rules.choose_prototypes.output.prototypes,
     output:
-        flows=directory(f"{MMM_DIR}/flows"),
+        flows=directory(Flows.pattern(RESULTS)),
     params:
         flows=config["flows"],
         code=code_digest("compute_flows.py"),
+    threads: 1
+    resources:
+        mem_mb=2500,
     log:
         f"{RESULTS}/logs/mmm/compute_flows.log",
     benchmark:
-        f"{RESULTS}/benchmarks/mmm/compute_flows.tsv"
+        benchmark_of("compute_flows")
     conda:
         ENV
     script:
@@ -94,17 +101,20 @@ rule analyze_shard:
         region=rules.extract_region.output.region,
         flows=rules.compute_flows.output.flows,
     output:
-        shard=f"{MMM_DIR}/analysis_shards/{{shard}}.npz",
+        shard=temp(f"{MMM_DIR}/analysis_shards/{{shard}}.npz"),
     params:
         shards=config["analysis"]["shards"],
         solver=config["analysis"]["beta_solver"],
         code=code_digest("analyze_shard.py"),
     wildcard_constraints:
         shard=r"\d+",
+    threads: 1
+    resources:
+        mem_mb=1000,
     log:
         f"{RESULTS}/logs/mmm/analyze_shard_{{shard}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/mmm/analyze_shard_{{shard}}.tsv"
+        benchmark_of("analyze_shard", "shard")
     conda:
         ENV
     script:
@@ -116,7 +126,7 @@ rule merge_analysis:
         shards=expand(rules.analyze_shard.output.shard, shard=SHARDS),
         region=rules.extract_region.output.region,
     output:
-        analysis=directory(f"{MMM_DIR}/analysis"),
+        analysis=directory(Analysis.pattern(RESULTS)),
     params:
         code=code_digest("merge_analysis.py"),
     log:
@@ -135,6 +145,7 @@ rule evaluate_mmm:
         flows=rules.compute_flows.output.flows,
         analysis=rules.merge_analysis.output.analysis,
         reference=rules.choose_reference.output.reference,
+        truth=truth_files(),
     output:
         metrics=f"{RESULTS}/metrics/mmm.json",
         table=f"{MMM_DIR}/evaluation/reconstruction.csv",
@@ -144,12 +155,14 @@ rule evaluate_mmm:
         analysis=config["analysis"],
         flow_backend=config["flows"]["flow_backend"],
         top_k=config["synthesis"]["top_k_beta"],
-        truth_dir=(f"{RESULTS}/corpus/truth" if is_synthetic() else None),
         code=code_digest("evaluate_mmm.py"),
+    threads: 1
+    resources:
+        mem_mb=1200,
     log:
         f"{RESULTS}/logs/mmm/evaluate_mmm.log",
     benchmark:
-        f"{RESULTS}/benchmarks/mmm/evaluate_mmm.tsv"
+        benchmark_of("evaluate_mmm")
     conda:
         ENV
     script:
@@ -191,6 +204,5 @@ dvc_stage(
     rules=["extract_region", "fit_pca", "choose_prototypes", "compute_flows", "analyze_shard", "merge_analysis",
            "evaluate_mmm", "plot_mmm_figures"],
     params=["seed", "mmm", "pca", "prototypes", "flows", "analysis", "synthesis"],
-    code=MMM_CODE,
     after=["stabilize", "masks"],
 )

@@ -8,8 +8,6 @@
 
 RENDER = config["render"]
 RENDER_DIR = f"{RESULTS}/render"
-RENDER_CODE = [*SHARED_CODE, "src/speechmorph/render", "src/speechmorph/mmm", "src/speechmorph/trajectory",
-               "src/speechmorph/report/render_figures.py", "src/speechmorph/report/side_by_side.py"]
 METHODS = list(ARTICULATION_METHODS)
 METHOD = config["articulation"]["method"]
 ARTICULATORS = {"thesis": rules.train_trajectory_models.output.models,
@@ -41,6 +39,9 @@ rule fit_noise:
         seed=config["seed"],
         corpus_name=CORPUS["name"],
         code=code_digest("fit_noise.py"),
+    threads: 1
+    resources:
+        mem_mb=1000,
     log:
         f"{RESULTS}/logs/render/fit_noise.log",
     conda:
@@ -67,10 +68,13 @@ rule render_heldout:
         code=code_digest("render_heldout.py"),
     wildcard_constraints:
         method="|".join(METHODS),
+    threads: 1
+    resources:
+        mem_mb=800,
     log:
         f"{RESULTS}/logs/render/heldout/{{method}}/{{uid}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/render/heldout/{{method}}/{{uid}}.tsv"
+        benchmark_of("render_heldout", "method", "uid")
     conda:
         ENV
     script:
@@ -138,13 +142,13 @@ rule render_utterance:
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
         fps=CORPUS["fps"],
-        code=code_digest("render_new.py"),
+        code=code_digest("render_utterance.py"),
     log:
         f"{RESULTS}/logs/render/utterances/{{uid}}.log",
     conda:
         ENV
     script:
-        "../scripts/render_new.py"
+        "../scripts/render_utterance.py"
 
 
 rule render_novel:
@@ -159,15 +163,14 @@ rule render_novel:
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
         fps=CORPUS["fps"],
-        inputs=RENDER["inputs"],
         dictionary_extra=config["align"]["dictionary_extra"],
-        code=code_digest("render_new.py"),
+        code=code_digest("render_novel.py"),
     log:
         f"{RESULTS}/logs/render/novel/{{name}}.log",
     conda:
         ENV
     script:
-        "../scripts/render_new.py"
+        "../scripts/render_novel.py"
 
 
 rule render_from_audio:
@@ -185,10 +188,13 @@ rule render_from_audio:
         code=code_digest("render_from_audio.py"),
     wildcard_constraints:
         method="|".join(METHODS),
+    threads: 1
+    resources:
+        mem_mb=1000,
     log:
         f"{RESULTS}/logs/render/from_audio_{{method}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/render/from_audio_{{method}}.tsv"
+        benchmark_of("render_from_audio", "method")
     conda:
         ENV
     script:
@@ -226,6 +232,5 @@ dvc_stage(
     # the side-by-side videos are made by the stage's command but live in report/, another stage's folder
     rules=["fit_noise", "render_heldout", "evaluate_renders", "choose_background", "render_from_audio"],
     params=["seed", "render", "synthesis"],
-    code=RENDER_CODE,
     after=["mmm", "trajectory", "stabilize"],
 )

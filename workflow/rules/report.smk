@@ -1,12 +1,12 @@
 # Report figures of the corpus stage (the contact sheet); later stages add theirs.
 
-REPORT_CODE = [*SHARED_CODE, "src/speechmorph/report", "src/speechmorph/corpus/manifest.py"]
 
 
 rule plot_contact_sheet:
     input:
         manifest=rules.write_manifest.output.manifest,
         utterances=utterance_dirs,
+        truth=truth_files(),
     output:
         figure=report(
             f"{RESULTS}/report/corpus_contact_sheet.png",
@@ -15,7 +15,6 @@ rule plot_contact_sheet:
         ),
     params:
         sheet=config["report"]["contact_sheet"],
-        truth_dir=(f"{RESULTS}/corpus/truth" if is_synthetic() else None),
         corpus_name=CORPUS["name"],
         code=code_digest("plot_contact_sheet.py"),
     log:
@@ -26,6 +25,21 @@ rule plot_contact_sheet:
         "../scripts/plot_contact_sheet.py"
 
 
+# Every benchmark file of the run: the rules with a ``benchmark:``, for their jobs' wildcard values.
+BENCHMARK_FILES = [benchmark_of(r) for r in ("derive_masks", "extract_region", "fit_pca", "choose_prototypes",
+                                             "compute_flows", "evaluate_mmm", "train_trajectory_models",
+                                             "lipsync_real_landmarks")]
+BENCHMARK_FILES += [f for r in ("ingest_utterance", "align_utterance", "estimate_head_motion", "stabilize_utterance")
+                    + (("generate_synthetic_utterance",) if is_synthetic() else ())
+                    for f in expand(benchmark_of(r, "uid"), uid=UTTERANCES)]
+BENCHMARK_FILES += expand(benchmark_of("analyze_shard", "shard"), shard=SHARDS)
+BENCHMARK_FILES += expand(benchmark_of("trajectory_sweep_point", "lam", "order"), lam=SWEEP_LAMBDAS,
+                          order=TRAJ["sweep"]["orders"])
+BENCHMARK_FILES += expand(benchmark_of("render_heldout", "method", "uid"), method=METHODS, uid=RENDERED)
+BENCHMARK_FILES += expand(benchmark_of("render_from_audio", "method"), method=METHODS)
+BENCHMARK_FILES += expand(benchmark_of("lipsync_landmarks", "clips"), clips=list(LIPSYNC_SETS))
+
+
 rule timing_table:
     input:
         stabilize=f"{RESULTS}/metrics/stabilize.json",
@@ -33,6 +47,8 @@ rule timing_table:
         render=f"{RESULTS}/metrics/render.json",
         trajectory=f"{RESULTS}/metrics/trajectory.json",
         turing=f"{RESULTS}/metrics/turing.json",
+        manifest=rules.write_manifest.output.manifest,
+        benchmarks=BENCHMARK_FILES,
     output:
         table=report(f"{RESULTS}/report/table_timing.md", caption="../report/table_timing.rst", category="Timing"),
     params:
@@ -56,6 +72,5 @@ dvc_stage(
     "report",
     rules=["plot_contact_sheet", "timing_table"],
     params=["report"],
-    code=REPORT_CODE,
     after=["corpus", "stabilize", "mmm", "trajectory", "render", "turing"],
 )

@@ -2,7 +2,6 @@
 # part of the head, a robust least-squares perspective warp per frame, warp and crop,
 # reference eyes pasted through the feathered eye mask.
 
-STABILIZE_CODE = [*SHARED_CODE, "src/speechmorph/stabilize", "src/speechmorph/report/stabilization_figure.py"]
 STAB = config["stabilize"]
 
 
@@ -11,14 +10,17 @@ rule estimate_head_motion:
         utterance=rules.ingest_utterance.output.utterance,
         masks=rules.derive_masks.output.masks,
     output:
-        motion=directory(f"{RESULTS}/stabilize/motion/{{uid}}"),
+        motion=directory(Motion.pattern(RESULTS)),
     params:
         stabilize=STAB,
         code=code_digest("estimate_head_motion.py"),
+    threads: 1
+    resources:
+        mem_mb=600,
     log:
         f"{RESULTS}/logs/stabilize/motion/{{uid}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/stabilize/motion/{{uid}}.tsv"
+        benchmark_of("estimate_head_motion", "uid")
     conda:
         ENV
     script:
@@ -49,14 +51,17 @@ rule stabilize_utterance:
         masks=rules.derive_masks.output.masks,
         crop=rules.choose_crop.output.crop,
     output:
-        stable=directory(f"{RESULTS}/stabilize/utterances/{{uid}}"),
+        stable=directory(StabilisedUtterance.pattern(RESULTS)),
     params:
         stabilize=STAB,
         code=code_digest("stabilize_utterance.py"),
+    threads: 1
+    resources:
+        mem_mb=600,
     log:
         f"{RESULTS}/logs/stabilize/utterances/{{uid}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/stabilize/utterances/{{uid}}.tsv"
+        benchmark_of("stabilize_utterance", "uid")
     conda:
         ENV
     script:
@@ -70,6 +75,7 @@ rule summarize_stabilization:
         utterances=utterance_dirs,
         crop=rules.choose_crop.output.crop,
         reference=rules.choose_reference.output.reference,
+        truth=truth_files(),
     output:
         metrics=f"{RESULTS}/metrics/stabilize.json",
         figure=report(
@@ -79,7 +85,6 @@ rule summarize_stabilization:
         ),
     params:
         stabilize=STAB,
-        truth_dir=(f"{RESULTS}/corpus/truth" if is_synthetic() else None),
         corpus_name=CORPUS["name"],
         code=code_digest("summarize_stabilization.py"),
     log:
@@ -99,6 +104,5 @@ dvc_stage(
     "stabilize",
     rules=["estimate_head_motion", "choose_crop", "stabilize_utterance", "summarize_stabilization"],
     params=["stabilize"],
-    code=STABILIZE_CODE,
     after=["corpus", "masks"],
 )

@@ -5,13 +5,12 @@
 
 TRAJ = config["trajectory"]
 TRAJ_DIR = f"{RESULTS}/trajectory"
-TRAJECTORY_CODE = [*SHARED_CODE, "src/speechmorph/trajectory", "src/speechmorph/mmm/region.py",
-                   "src/speechmorph/report/trajectory_figures.py"]
 SWEEP_POINT = f"{TRAJ_DIR}/sweep/lambda_{{lam}}_order_{{order}}.json"
-SWEEP_POINTS = expand(SWEEP_POINT, lam=[f"{v:g}" for v in TRAJ["sweep"]["lambdas"]], order=TRAJ["sweep"]["orders"])
+SWEEP_LAMBDAS = [f"{v:g}" for v in TRAJ["sweep"]["lambdas"]]
+SWEEP_POINTS = expand(SWEEP_POINT, lam=SWEEP_LAMBDAS, order=TRAJ["sweep"]["orders"])
 
 TRAJ_INPUTS = dict(region=rules.extract_region.output.region, analysis=rules.merge_analysis.output.analysis,
-                   aligned=rules.summarize_alignment.output.metrics)
+                   aligned=expand(rules.align_utterance.output.aligned, uid=UTTERANCES))
 
 
 rule trajectory_sweep_point:
@@ -25,15 +24,17 @@ rule trajectory_sweep_point:
         trajectory=TRAJ,
         articulation=config["articulation"],
         seed=config["seed"],
-        align_dir=f"{RESULTS}/align",
         code=code_digest("trajectory_sweep_point.py"),
     wildcard_constraints:
         lam=r"[0-9.e+-]+",
         order=r"\d+",
+    threads: 1
+    resources:
+        mem_mb=800,
     log:
         f"{RESULTS}/logs/trajectory/sweep_{{lam}}_{{order}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/trajectory/sweep_{{lam}}_{{order}}.tsv"
+        benchmark_of("trajectory_sweep_point", "lam", "order")
     conda:
         ENV
     script:
@@ -48,7 +49,6 @@ rule trajectory_baselines:
     params:
         trajectory=TRAJ,
         seed=config["seed"],
-        align_dir=f"{RESULTS}/align",
         code=code_digest("trajectory_baselines.py"),
     log:
         f"{RESULTS}/logs/trajectory/baselines.log",
@@ -83,6 +83,7 @@ rule train_trajectory_models:
         pca=rules.fit_pca.output.pca,
         optimum=rules.summarize_sweep.output.optimum,
         table=rules.summarize_sweep.output.table,
+        truth=truth_files(),
     output:
         models=f"{TRAJ_DIR}/models.npz",
         articulator=f"{TRAJ_DIR}/articulator.npz",
@@ -92,13 +93,14 @@ rule train_trajectory_models:
     params:
         trajectory=TRAJ,
         articulation=config["articulation"],
-        align_dir=f"{RESULTS}/align",
-        truth_dir=(f"{RESULTS}/corpus/truth" if is_synthetic() else None),
         code=code_digest("train_trajectory_models.py"),
+    threads: 1
+    resources:
+        mem_mb=1000,
     log:
         f"{RESULTS}/logs/trajectory/train_trajectory_models.log",
     benchmark:
-        f"{RESULTS}/benchmarks/trajectory/train_trajectory_models.tsv"
+        benchmark_of("train_trajectory_models")
     conda:
         ENV
     script:
@@ -116,7 +118,6 @@ rule plot_trajectory_figures:
                             category="Trajectory"),
     params:
         corpus_name=CORPUS["name"],
-        align_dir=f"{RESULTS}/align",
         code=code_digest("plot_trajectory_figures.py"),
     log:
         f"{RESULTS}/logs/report/plot_trajectory_figures.log",
@@ -138,6 +139,5 @@ dvc_stage(
     rules=["trajectory_sweep_point", "trajectory_baselines", "summarize_sweep", "train_trajectory_models",
            "plot_trajectory_figures"],
     params=["seed", "trajectory", "articulation"],
-    code=TRAJECTORY_CODE,
     after=["mmm", "align"],
 )

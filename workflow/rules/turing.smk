@@ -5,9 +5,11 @@
 
 TURING = config["turing"]
 TURING_DIR = f"{RESULTS}/turing"
-TURING_CODE = [*SHARED_CODE, "src/speechmorph/turing", "src/speechmorph/render", "src/speechmorph/mmm",
-               "src/speechmorph/trajectory", "package.json", "package-lock.json"]
 TURING_UIDS = sorted(holdout_ids(UTTERANCES, config["mmm"]["holdout_every"]))[: TURING["utterances"]]
+#: A real experiment's response CSVs (turing.responses), analysed instead of the simulated run.
+TURING_RESPONSES = sorted(str(p) for p in Path(TURING["responses"]).glob("*.csv")) if TURING["responses"] else []
+if TURING["responses"] and not TURING_RESPONSES:
+    raise WorkflowError(f"params: turing.responses: no CSV files in {TURING['responses']}")
 
 
 rule encode_real_clip:
@@ -50,6 +52,7 @@ rule analyze_turing:
         export=rules.export_turing.output.export,
         comparisons=expand(rules.render_heldout.output.comparison, method=METHODS, uid=TURING_UIDS),
         region=rules.extract_region.output.region,
+        responses=TURING_RESPONSES,
     output:
         metrics=f"{RESULTS}/metrics/turing.json",
         table=report(f"{RESULTS}/report/table_10-1.md", caption="../report/table_10-1.rst", category="Turing tests"),
@@ -60,6 +63,9 @@ rule analyze_turing:
         method=METHOD,
         seed=config["seed"],
         code=code_digest("analyze_turing.py"),
+    threads: 1
+    resources:
+        mem_mb=1000,
     log:
         f"{RESULTS}/logs/turing/analyze_turing.log",
     conda:
@@ -78,6 +84,6 @@ dvc_stage(
     "turing",
     rules=["encode_real_clip", "export_turing", "analyze_turing"],
     params=["seed", "turing"],
-    code=TURING_CODE,
     after=["render"],
+    extra=["package.json", "package-lock.json"],
 )

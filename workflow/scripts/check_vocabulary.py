@@ -3,10 +3,10 @@
 from speechmorph.atomic import write_json
 from speechmorph.corpus.manifest import read_manifest
 from speechmorph.phonetic.stage import check_vocabulary, load_aligner
-from speechmorph.workflow_tools.logs import log_to
+from speechmorph.logs import start_job
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log = log_to(sm.log[0])
+log = start_job(sm)
 summary = check_vocabulary(read_manifest(sm.input.manifest), load_aligner(sm.params.extra), sm.input.manifest)
 write_json(sm.output.vocabulary, summary)
 log.info("%d utterances, %d distinct words, all pronounceable", summary["utterances"], summary["distinct_words"])

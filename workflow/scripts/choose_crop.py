@@ -1,18 +1,14 @@
 """Rule choose_crop: the crop margin, from the largest measured head motion of the corpus."""
 
-import json
-from pathlib import Path
-
 import numpy as np
 
+from speechmorph.artifacts import Motion
 from speechmorph.atomic import write_json
+from speechmorph.logs import start_job
 from speechmorph.stabilize.stage import choose_crop
-from speechmorph.workflow_tools.logs import log_to
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log = log_to(sm.log[0])
-records = [json.loads((Path(d) / "record.json").read_text()) for d in sm.input.motion]
-frame_size = np.load(sm.input.masks)["head"].shape
-crop = choose_crop(records, sm.params.margin, frame_size)
+log = start_job(sm)
+crop = choose_crop([Motion(d).record for d in sm.input.motion], sm.params.margin, np.load(sm.input.masks)["head"].shape)
 write_json(sm.output.crop, crop)
 log.info("crop: %s", crop)

@@ -3,13 +3,13 @@
 from pathlib import Path
 
 from speechmorph.turing.export import export
-from speechmorph.workflow_tools.logs import log_to
+from speechmorph.logs import start_job
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log = log_to(sm.log[0])
+log = start_job(sm)
 clips = {}
 for uid, real, synthetic in zip(sm.params.uids, sm.input.real, sm.input.synthetic):
     clips[(uid, "real")], clips[(uid, "synthetic")] = Path(real), Path(synthetic)
-info = export(clips, Path(sm.input.node_modules).parent, sm.params.turing["subjects"], sm.params.seed,
-              Path(sm.output.export))
+info = export(clips, Path(sm.input.node_modules).parent, subjects=sm.params.turing["subjects"], seed=sm.params.seed,
+              out_dir=Path(sm.output.export))
 log.info("Turing export: %s", info)

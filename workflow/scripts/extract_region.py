@@ -1,19 +1,15 @@
 """Rule extract_region: every stabilised frame cut to the MMM region (mouth box by default)."""
 
-import json
-from pathlib import Path
-
 import numpy as np
 
-from speechmorph.mmm.region import holdout_ids
+from speechmorph.atomic import read_json
+from speechmorph.logs import start_job
 from speechmorph.mmm.stage import extract_region
-from speechmorph.workflow_tools.logs import log_to
+from speechmorph.split import holdout_ids
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log = log_to(sm.log[0])
-masks = dict(np.load(sm.input.masks))
-margin = json.loads(Path(sm.input.crop).read_text())["margin_px"]
-cfg = sm.params.mmm
-held = holdout_ids(list(sm.params.ids), cfg["holdout_every"])
-box = extract_region([Path(d) for d in sm.input.stable], masks, margin, cfg, held, Path(sm.output.region))
+log = start_job(sm)
+held = holdout_ids(list(sm.params.ids), sm.params.mmm["holdout_every"])
+box = extract_region(sm.input.stable, dict(np.load(sm.input.masks)), sm.output.region,
+                     margin=read_json(sm.input.crop)["margin_px"], cfg=sm.params.mmm, holdout=held)
 log.info("region %s; %d utterances held out", box, len(held))

@@ -1,9 +1,9 @@
 """Rule fetch_corpus: fetch the corpus into corpus.path and verify its checksums."""
 
 from speechmorph.corpus.fetch import fetch
-from speechmorph.workflow_tools.logs import log_to
+from speechmorph.logs import start_job
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log_to(sm.log[0])
+start_job(sm)
 f = sm.params.fetch
-fetch(f["source"], f["archives"], f["checksums"], sm.params.dest)
+fetch(f["source"], archives=f["archives"], checksums=f["checksums"], dest=sm.params.dest)

@@ -1,11 +1,9 @@
 """Rule fit_pca: EM-PCA of the training frames' region images, every frame projected."""
 
-from pathlib import Path
-
+from speechmorph.logs import start_job
 from speechmorph.mmm.stage import fit_pca
-from speechmorph.workflow_tools.logs import log_to
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log = log_to(sm.log[0])
-validation = fit_pca(Path(sm.input.region), sm.params.pca, sm.params.seed, Path(sm.output.pca))
+log = start_job(sm)
+validation = fit_pca(sm.input.region, sm.output.pca, cfg=sm.params.pca, seed=sm.params.seed)
 log.info("EM-PCA validation: %s", validation)

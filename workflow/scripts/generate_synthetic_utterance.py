@@ -2,11 +2,12 @@
 
 from pathlib import Path
 
+from speechmorph.logs import start_job
 from speechmorph.synthetic import generate
-from speechmorph.workflow_tools.logs import log_to
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log_to(sm.log[0])
+start_job(sm)
 face = generate.make_face(sm.params.synthetic, sm.params.seed)
-generate.generate_utterance(sm.wildcards.uid, sm.params.synthetic, sm.params.fps, sm.params.seed, face,
-                            Path(sm.output.video).parent, Path(sm.output.truth).parent)
+generate.generate_utterance(sm.wildcards.uid, cfg=sm.params.synthetic, fps=sm.params.fps, seed=sm.params.seed,
+                            face=face,
+                            source_dir=Path(sm.output.video).parent, truth_dir=Path(sm.output.truth).parent)

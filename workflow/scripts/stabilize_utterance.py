@@ -1,20 +1,15 @@
 """Rule stabilize_utterance: warp, eye paste and crop of one utterance's frames."""
 
-import json
-from pathlib import Path
-
-import cv2
 import numpy as np
 
+from speechmorph.atomic import read_json
+from speechmorph.logs import start_job
 from speechmorph.stabilize.stage import stabilize_utterance
-from speechmorph.workflow_tools.logs import log_to
 
-cv2.setNumThreads(1)  # one job, one core: the figures in the metrics are per core
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log = log_to(sm.log[0])
-masks = dict(np.load(sm.input.masks))
+log = start_job(sm)
 cfg = sm.params.stabilize
-margin = json.loads(Path(sm.input.crop).read_text())["margin_px"]
-record = stabilize_utterance(Path(sm.input.utterance), Path(sm.input.motion), masks, margin, cfg["flow_backend"],
-                             cfg["metric_every"], Path(sm.output.stable))
+record = stabilize_utterance(sm.input.utterance, sm.input.motion, dict(np.load(sm.input.masks)),
+                             out_dir=sm.output.stable, margin=read_json(sm.input.crop)["margin_px"],
+                             backend=cfg["flow_backend"], every=cfg["metric_every"])
 log.info("%s: %s", sm.wildcards.uid, record.get("reason") or f"{record['frames']} frames in {record['seconds']} s")

@@ -3,11 +3,11 @@
 from speechmorph.atomic import write_json
 from speechmorph.phonetic.summary import summarize
 from speechmorph.report.alignment_errors import plot_boundary_errors
-from speechmorph.workflow_tools.logs import log_to
+from speechmorph.logs import start_job
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log = log_to(sm.log[0])
+log = start_job(sm)
 metrics, errors = summarize(sm.input.aligned, sm.input.utterances, sm.params.fps)
 write_json(sm.output.metrics, metrics)
-plot_boundary_errors(errors, sm.output.histogram, sm.params.corpus_name, sm.params.fps)
+plot_boundary_errors(errors, out=sm.output.histogram, corpus_name=sm.params.corpus_name, fps=sm.params.fps)
 log.info("alignment: %s", metrics)

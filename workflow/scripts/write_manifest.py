@@ -1,14 +1,12 @@
 """Rule write_manifest: the corpus manifest, validation report and metrics."""
 
-from pathlib import Path
-
 from speechmorph.corpus import manifest
-from speechmorph.workflow_tools.logs import log_to
+from speechmorph.logs import start_job
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log = log_to(sm.log[0])
-records = manifest.read_records([Path(d) / "record.json" for d in sm.input.utterances])
+log = start_job(sm)
 out = sm.output
-summary = manifest.write_outputs(sm.params.corpus["name"], records, sm.params.corpus["on_error"],
-                                 out.manifest, out.validation, out.validation_md, out.metrics)
+summary = manifest.write_outputs(sm.params.corpus["name"], records=manifest.read_records(sm.input.utterances),
+                                 on_error=sm.params.corpus["on_error"], manifest=out.manifest,
+                                 report_json=out.validation, report_md=out.validation_md, metrics=out.metrics)
 log.info("manifest: %d ok, %d skipped, %d frames", summary["ok"], summary["skipped"], summary["frames"])

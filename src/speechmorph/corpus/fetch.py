@@ -27,7 +27,7 @@ from pathlib import Path
 
 from ..atomic import atomic_dir
 from ..errors import InputError
-from ..workflow_tools.logs import Progress
+from ..logs import Progress
 
 log = logging.getLogger(__name__)
 CHUNK = 1 << 20
@@ -113,7 +113,7 @@ def _unpack(archive: Path, wanted: dict[str, str], out: Path) -> set[str]:
     return found
 
 
-def fetch(source: str, archives: list[str], checksums: str | Path, dest: str | Path) -> int:
+def fetch(source: str, *, archives: list[str], checksums: str | Path, dest: str | Path) -> int:
     """Fetch every file of the ``checksums`` listing from ``source`` into ``dest``; return how many.
 
     Raises

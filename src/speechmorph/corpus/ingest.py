@@ -20,7 +20,8 @@ from pathlib import Path
 
 from .. import media
 from ..alignment import Segment, read_grid_align, read_textgrid, words_of, write_textgrid
-from ..atomic import atomic_dir, write_json
+from ..artifacts import IngestedUtterance
+from ..atomic import atomic_dir
 from ..errors import InputError
 from .sources import SourceUtterance
 
@@ -108,16 +109,17 @@ def ingest(src: SourceUtterance, fps: float, out_dir: str | Path) -> dict:
         "has_alignment": tiers is not None,
     }
     with atomic_dir(out_dir) as tmp:
-        media.write_video(tmp / "frames.mkv", clip.frames, clip.fps, (height, width))
-        media.write_wav(tmp / "audio_16k.wav", audio_16k, 16000)
-        media.write_wav(tmp / "audio_orig.wav", clip.audio, clip.audio_rate)
+        out = IngestedUtterance(tmp)
+        media.write_video(out.frames, clip.frames, fps=clip.fps, size=(height, width))
+        media.write_wav(out.audio_16k, audio_16k, 16000)
+        media.write_wav(out.audio_orig, clip.audio, clip.audio_rate)
         if tiers is not None:
-            write_textgrid(tmp / "alignment.TextGrid", tiers, max(clip.duration, max(s[-1].end for s in tiers.values())))
-        write_json(tmp / "record.json", record)
+            write_textgrid(out.alignment, tiers, max(clip.duration, max(s[-1].end for s in tiers.values())))
+        out.write_record(record)
     return record
 
 
-def ingest_or_skip(src: SourceUtterance, fps: float, out_dir: str | Path, on_error: str) -> dict:
+def ingest_or_skip(src: SourceUtterance, *, fps: float, out_dir: str | Path, on_error: str) -> dict:
     """:func:`ingest`, but with ``on_error == "skip"`` a bad utterance gets a skipped record instead of an error."""
     try:
         return ingest(src, fps, out_dir)
@@ -127,5 +129,17 @@ def ingest_or_skip(src: SourceUtterance, fps: float, out_dir: str | Path, on_err
         log.warning("skipping %s: %s", src.uid, err)
         record = {"id": src.uid, "status": "skipped", "path": err.path, "reason": err.reason}
         with atomic_dir(out_dir) as tmp:
-            write_json(tmp / "record.json", record)
+            IngestedUtterance(tmp).write_record(record)
         return record
+
+
+def ingest_from_folder(uid: str, *, kind: str, root: str | Path, fps: float, out_dir: str | Path,
+                       on_error: str) -> dict:
+    """Find utterance ``uid`` among the sources of the corpus folder ``root`` (``kind``: ``grid``,
+    ``folder``, or ``synthetic``: a folder of generated sources) and :func:`ingest_or_skip` it."""
+    from .sources import scan
+
+    by_id = {u.uid: u for u in scan("folder" if kind == "synthetic" else kind, root)}
+    if uid not in by_id:
+        raise InputError(root, f"no utterance {uid!r} in the corpus folder")
+    return ingest_or_skip(by_id[uid], fps=fps, out_dir=out_dir, on_error=on_error)

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 from collections import Counter
 from pathlib import Path
 
+from ..artifacts import IngestedUtterance
 from ..atomic import write_json, write_text
 from ..errors import InputError
 
@@ -15,9 +15,9 @@ MANIFEST_COLUMNS = ("id", "frames", "fps", "duration_s", "height", "width",
                     "audio_rate", "audio_channels", "transcript")
 
 
-def read_records(paths: list[str | Path]) -> list[dict]:
-    """Load ingest ``record.json`` files, in the given order."""
-    return [json.loads(Path(p).read_text()) for p in paths]
+def read_records(ingest_dirs: list[str | Path]) -> list[dict]:
+    """The records of the ingested utterance folders, in the given order."""
+    return [IngestedUtterance(d).record for d in ingest_dirs]
 
 
 def check_frame_sizes(records: list[dict], on_error: str) -> list[dict]:
@@ -99,7 +99,7 @@ def report_markdown(corpus_name: str, records: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def write_outputs(corpus_name: str, records: list[dict], on_error: str, manifest: str | Path,
+def write_outputs(corpus_name: str, *, records: list[dict], on_error: str, manifest: str | Path,
                   report_json: str | Path, report_md: str | Path, metrics: str | Path) -> dict:
     """Check frame sizes and write the manifest, the validation report (JSON, Markdown) and the metrics."""
     records = check_frame_sizes(records, on_error)

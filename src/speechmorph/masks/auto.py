@@ -103,7 +103,7 @@ class MotionEnergy:
     """
 
     def __init__(self, reference: np.ndarray, head: np.ndarray, step: int = 2):
-        from ..stabilize.flow import FlowEstimator, to_grey
+        from ..flow import FlowEstimator, to_grey
 
         self._grey = to_grey
         self.ref = to_grey(reference)

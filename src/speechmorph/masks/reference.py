@@ -60,3 +60,15 @@ def choose_reference(candidates: list[tuple[str, Path, list[int]]], per_utteranc
     uid, index, path = keys[best]
     frame = next(f for i, f in enumerate(iter_frames(path)) if i == index)
     return uid, index, frame
+
+
+def choose_corpus_reference(ingest_dirs: list[Path], align_dirs: list[Path]) -> dict:
+    """The corpus' reference frame (``reference.json``: ``id``, ``frame``, ``rule``, ``candidates``)
+    from the ingested and aligned utterances (pairwise, in the same order; skipped ones left out)."""
+    from ..artifacts import Alignment, IngestedUtterance
+
+    candidates = [(ingest.name, ingest.frames, silence_frames(aligned.frame_phones))
+                  for ingest, aligned in zip(map(IngestedUtterance, ingest_dirs), map(Alignment, align_dirs))
+                  if aligned.ok]
+    uid, frame, _ = choose_reference(candidates)
+    return {"id": uid, "frame": frame, "rule": "silence frame closest to the median silence frame"}

@@ -15,10 +15,11 @@ import cv2
 import numpy as np
 
 from ..alignment import SILENCE
+from ..artifacts import Alignment, IngestedUtterance, SyntheticTruth
 from ..atomic import atomic_file
 from ..errors import InputError
 from ..media import iter_frames
-from ..workflow_tools.logs import Progress
+from ..logs import Progress
 from . import auto
 
 log = logging.getLogger(__name__)
@@ -55,17 +56,18 @@ def derive(reference: np.ndarray, utterances: list[tuple[Path, Path]], max_utter
     return {"head": head, "mouth": mouth, "eyes": eyes, "background": background}
 
 
-def save(path: str | Path, masks: dict[str, np.ndarray], reference: np.ndarray, feather_px: float) -> None:
+def save(path: str | Path, masks: dict[str, np.ndarray], reference: np.ndarray, *, feather_px: float) -> None:
     arrays = {k: v for k, v in masks.items()}
     arrays.update({f"{k}_soft": auto.feather(v, feather_px) for k, v in masks.items()})
     with atomic_file(path) as tmp:
         np.savez_compressed(tmp, reference=reference, **arrays)
 
 
-def truth_iou(masks: dict[str, np.ndarray], truth_dir: Path, uid: str, frame: int) -> dict[str, float]:
-    """IoU of each mask with the synthetic ground truth moved to the reference frame's head pose."""
-    face = np.load(truth_dir / "face.npz")
-    pose = np.load(truth_dir / f"{uid}.npz")["homographies"][frame]
+def truth_iou(masks: dict[str, np.ndarray], truth: SyntheticTruth, reference: dict) -> dict[str, float]:
+    """IoU of each mask with the synthetic ground truth moved to the head pose of the reference
+    frame (``reference.json``: ``id``, ``frame``)."""
+    face = truth.face()
+    pose = truth.of_utterance(reference["id"])["homographies"][reference["frame"]]
     h, w = masks["head"].shape
 
     def moved(m):
@@ -78,3 +80,23 @@ def truth_iou(masks: dict[str, np.ndarray], truth_dir: Path, uid: str, frame: in
 
 def read_reference(path: str | Path) -> dict:
     return json.loads(Path(path).read_text())
+
+
+def masks_of_corpus(reference: dict, ingest_dirs: list[Path], align_dirs: list[Path], *, cfg: dict,
+                    truth: SyntheticTruth | None, out: Path) -> dict:
+    """Masks on the reference frame (``reference.json``) of the corpus, written to ``out`` (see
+    :func:`save`); returns the metrics (areas; IoU with the truth of the synthetic corpus).
+    ``cfg``: the ``masks`` params block; the folders pairwise, in the same order."""
+    ingests = {d.name: d for d in map(IngestedUtterance, ingest_dirs)}
+    aligned = {d.name: d for d in map(Alignment, align_dirs)}
+    frame = next(f for i, f in enumerate(iter_frames(ingests[reference["id"]].frames)) if i == reference["frame"])
+    usable = [(d.frames, aligned[uid].frame_phones) for uid, d in ingests.items() if aligned[uid].ok]
+    if cfg["source"] == "files":
+        masks = {k: load_image_mask(cfg["files"][k], frame.shape[:2]) for k in NAMES}
+    else:
+        masks = derive(frame, usable, cfg["utterances"])
+    save(out, masks, frame, feather_px=cfg["feather_px"])
+    metrics = {"source": cfg["source"], "area_px": {k: int(v.sum()) for k, v in masks.items()}}
+    if truth is not None:
+        metrics["iou_with_truth"] = truth_iou(masks, truth, reference)
+    return metrics

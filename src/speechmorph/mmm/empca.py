@@ -59,7 +59,7 @@ def _mean(chunks: Chunks) -> tuple[np.ndarray, int]:
     return total / n, n
 
 
-def fit(chunks: Chunks, components: int, iterations: int, seed: int) -> PCA:
+def fit(chunks: Chunks, *, components: int, iterations: int, seed: int) -> PCA:
     """EM-PCA with D = ``components`` from a random (seeded) start; see the module text."""
     mean, n = _mean(chunks)
     d = mean.size

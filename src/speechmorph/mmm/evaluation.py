@@ -16,13 +16,16 @@ region, PSNR (dB, images in [0, 1]) and SSIM (scikit-image, colour), for
 from __future__ import annotations
 
 import time
+from pathlib import Path
 from dataclasses import dataclass
 from typing import Callable
 
 import cv2
 import numpy as np
-from skimage.metrics import structural_similarity
 
+from ..artifacts import Analysis, Flows, Pca, Prototypes, Region, SyntheticTruth
+from ..atomic import atomic_file, read_json, write_csv, write_json, write_text
+from ..image_metrics import psnr, ssim
 from . import qp
 from .model import MMM
 
@@ -44,17 +47,6 @@ class Truth:
     mouth: np.ndarray
 
 
-def psnr(a: np.ndarray, b: np.ndarray) -> float:
-    """PSNR (dB) of two float images in [0, 1]."""
-    mse = float(np.mean((np.clip(a, 0, 1) - np.clip(b, 0, 1)) ** 2))
-    return float("inf") if mse == 0 else 10 * np.log10(1 / mse)
-
-
-def ssim(a: np.ndarray, b: np.ndarray) -> float:
-    """SSIM of two (H, W, 3) float images in [0, 1]."""
-    return float(structural_similarity(np.clip(a, 0, 1), np.clip(b, 0, 1), channel_axis=-1, data_range=1.0))
-
-
 def blend_no_flow(model: MMM, image: np.ndarray) -> np.ndarray:
     """Σ β_i I_i with β from the QP on the unwarped prototypes."""
     beta = model.beta(image, model.images)
@@ -62,7 +54,7 @@ def blend_no_flow(model: MMM, image: np.ndarray) -> np.ndarray:
 
 
 def reconstruct(model: MMM, direct_model: MMM, image: np.ndarray, alpha: np.ndarray, beta: np.ndarray,
-                direct_flow: np.ndarray, nearest: int, top_k: int) -> dict:
+                direct_flow: np.ndarray, *, nearest: int, top_k: int) -> dict:
     """Every method's reconstruction of ``image`` (H, W, 3) float32; α, β from the analysis stage."""
     a_d, b_d = direct_model.analyze(image, direct_flow)
     return {"mmm": model.synthesize(alpha, beta, top_k),
@@ -163,7 +155,7 @@ def endpoint_error(flow: np.ndarray, truth: np.ndarray, mask: np.ndarray) -> flo
 
 def evaluate(frames: np.ndarray, index: dict, whitened: np.ndarray, prototype_rows: np.ndarray,
              model: MMM, direct_model: MMM, correspondences: np.ndarray, alpha: np.ndarray, beta: np.ndarray,
-             est, cfg: dict, top_k: int, truth: Truth | None = None, examples: int = 6) -> dict:
+             est, *, cfg: dict, top_k: int, truth: Truth | None = None, examples: int = 6) -> dict:
     """The evaluation on every ``cfg['evaluate_every']``-th valid frame of the held-out utterances.
 
     ``frames`` (S, H, W, 3) uint8; ``index`` from :func:`.region.read_index`; ``whitened`` (S, D)
@@ -181,14 +173,15 @@ def evaluate(frames: np.ndarray, index: dict, whitened: np.ndarray, prototype_ro
         raise ValueError("MMM evaluation: no held-out frames (the corpus has fewer utterances than "
                          "mmm.holdout_every; set it smaller)")
     nearest = squared_distances(whitened[rows], whitened[prototype_rows]).argmin(1)
-    direct_flows = direct(frames, int(prototype_rows[0]), rows, est)
+    direct_flows = direct(frames, root=int(prototype_rows[0]), rows=rows, est=est)
     scores = {m: [] for m in METHODS}
     pick = set(rows[np.linspace(0, len(rows) - 1, min(examples, len(rows))).round().astype(int)].tolist())
     shown = {"rows": [], "original": [], "synthetic": [], "alpha": [], "beta": []}
     epe = {"dijkstra": [], "direct": [], "zero_flow": []}
     for n, r in enumerate(rows):
         image = np.asarray(frames[r], np.float32) / 255
-        recon = reconstruct(model, direct_model, image, alpha[r], beta[r], direct_flows[n], int(nearest[n]), top_k)
+        recon = reconstruct(model, direct_model, image, alpha[r], beta[r], direct_flows[n], nearest=int(nearest[n]),
+                            top_k=top_k)
         for m, out in recon.items():
             scores[m].append((psnr(out, image), ssim(out, image)))
         if r in pick:
@@ -207,3 +200,54 @@ def evaluate(frames: np.ndarray, index: dict, whitened: np.ndarray, prototype_ro
                    for k, v in epe.items()} | {"frames": len(rows), "where": "mouth mask"}) if truth else None
     return {"table": summary_table(scores), "solver": solver, "flow_error": flow_error,
             "examples": {k: np.array(v) for k, v in shown.items()}, "frames": int(len(rows))}
+
+
+def _truth_of(truth: SyntheticTruth, reference: dict, index: dict, first_row: int, box: dict,
+              mouth: np.ndarray) -> Truth:
+    """The :class:`Truth` of the synthetic corpus: true correspondences from I_1 (row ``first_row``)."""
+    ref_pose = truth.of_utterance(reference["id"])["homographies"][reference["frame"]]
+    fields = {}
+
+    def field(r):
+        uid = str(index["utterance"][r])
+        if uid not in fields:
+            fields[uid] = truth.of_utterance(uid)["displacement"]
+        return fields[uid][index["frame"][r]]
+
+    first = field(first_row)
+    return Truth(lambda r: true_correspondence(first, field(r), ref_pose, box), mouth)
+
+
+def evaluate_outputs(region_dir: Path, pca_dir: Path, prototypes_dir: Path, flows_dir: Path, analysis_dir: Path, *,
+                     reference: dict, truth: SyntheticTruth | None, flow_backend: str, cfg: dict, top_k: int) -> dict:
+    """:func:`evaluate` on the outputs of the MMM stages; ``reference``: ``reference.json``; ``cfg``:
+    the ``mmm.analysis`` params. Returns {"table", "examples", "metrics"} (``metrics``: what
+    ``metrics/mmm.json`` holds)."""
+    from ..flow import FlowEstimator
+    from .stage import load_model
+
+    region, flows, analysis = Region(region_dir), Flows(flows_dir), Analysis(analysis_dir)
+    index, box, rows = region.index(), region.box(), Prototypes(prototypes_dir).rows()
+    known = None if truth is None else _truth_of(truth, reference, index, int(rows[0]), box, region.masks()["mouth"])
+    result = evaluate(region.frames(), index, Pca(pca_dir).whitened(), rows, load_model(flows_dir),
+                      load_model(flows_dir, direct=True), flows.correspondences(), analysis.alpha(), analysis.beta(),
+                      FlowEstimator(flow_backend), cfg=cfg, top_k=top_k, truth=known)
+    table = result["table"]
+    metrics = {"region": {k: box[k] for k in ("x", "y", "width", "height")}, "frames": box["frames"],
+               "evaluated_frames": result["frames"], "held_out_utterances": len(box["holdout_utterances"]),
+               "pca": read_json(Pca(pca_dir).validation_path), "graph": read_json(flows.graph_path),
+               "analysis": read_json(analysis.info_path),
+               "reconstruction": {r["method"]: {k: r[k] for k in ("psnr_mean_db", "ssim_mean")} for r in table},
+               "beta_solver_vs_cvxpy": result["solver"]}
+    if result["flow_error"]:
+        metrics["flow_error_vs_truth"] = result["flow_error"]
+    return {"table": table, "examples": result["examples"], "metrics": metrics}
+
+
+def save_evaluation(result: dict, *, table: Path, markdown_path: Path, examples: Path, metrics: Path) -> None:
+    """Write :func:`evaluate_outputs`' result: the table (CSV, Markdown), the examples (.npz), the metrics."""
+    write_csv(table, result["table"])
+    write_text(markdown_path, markdown(result["table"]))
+    with atomic_file(examples) as tmp:
+        np.savez(tmp, **result["examples"])
+    write_json(metrics, result["metrics"])

@@ -15,12 +15,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..stabilize.flow import FlowEstimator, to_grey
+from ..flow import FlowEstimator, to_grey
 from .concatenate import concatenate
 from .graph import Tree
 
 
-def correspondences(frames: np.ndarray, tree: Tree, est: FlowEstimator, out: np.ndarray, progress=None) -> None:
+def correspondences(frames: np.ndarray, tree: Tree, est: FlowEstimator, *, out: np.ndarray, progress=None) -> None:
     """Fill ``out`` (S, 2, H, W) float32 (e.g. a memmap) with C^novel of every frame."""
     out[tree.root] = 0
     for node in tree.order[1:]:
@@ -34,7 +34,7 @@ def correspondences(frames: np.ndarray, tree: Tree, est: FlowEstimator, out: np.
         progress.step()
 
 
-def direct(frames: np.ndarray, root: int, rows: np.ndarray, est: FlowEstimator) -> np.ndarray:
+def direct(frames: np.ndarray, *, root: int, rows: np.ndarray, est: FlowEstimator) -> np.ndarray:
     """Flows straight from frame ``root`` to each of ``rows``; (len(rows), 2, H, W) float32."""
     ref = to_grey(frames[root])
     return np.stack([est(ref, to_grey(frames[r])) if r != root else

@@ -36,7 +36,7 @@ def _plus_plus(points: np.ndarray, k: int, rng: np.random.Generator) -> np.ndarr
     return np.array(centres)
 
 
-def kmeans(points: np.ndarray, k: int, seed: int, max_iter: int = 300) -> tuple[np.ndarray, np.ndarray]:
+def kmeans(points: np.ndarray, *, k: int, seed: int, max_iter: int = 300) -> tuple[np.ndarray, np.ndarray]:
     """Lloyd's k-means with k-means++ seeding; (centres (k, D), labels (S,)). An emptied cluster
     is re-seeded at the point farthest from its centre."""
     if k > len(points):
@@ -72,7 +72,7 @@ def nearest_frames(points: np.ndarray, centres: np.ndarray) -> np.ndarray:
     return np.array(chosen)
 
 
-def choose(points: np.ndarray, candidates: np.ndarray, count: int, reference_row: int, seed: int) -> dict:
+def choose(points: np.ndarray, candidates: np.ndarray, *, count: int, reference_row: int, seed: int) -> dict:
     """Prototype rows into ``points`` (S, D whitened), reference I_1 first.
 
     ``candidates`` (bool (S,)) marks the frames that may become prototypes (the training
@@ -80,7 +80,7 @@ def choose(points: np.ndarray, candidates: np.ndarray, count: int, reference_row
     Returns {"rows": (N,) int, "centres": (N, D), "labels": (S_candidates,)}.
     """
     pool = np.flatnonzero(candidates)
-    centres, labels = kmeans(points[pool], count, seed)
+    centres, labels = kmeans(points[pool], k=count, seed=seed)
     rows = pool[nearest_frames(points[pool], centres)]
     first = int(squared_distances(points[reference_row][None], points[rows])[0].argmin())
     order = np.r_[first, np.delete(np.arange(count), first)]

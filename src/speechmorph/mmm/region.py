@@ -17,12 +17,12 @@ take no part in PCA, prototypes, or evaluation.
 from __future__ import annotations
 
 import csv
-import json
 from pathlib import Path
 
 import numpy as np
 
 from .. import media
+from ..artifacts import Region, StabilisedUtterance
 from ..atomic import atomic_file, write_json
 
 MIN_TEXTURE_SHARE = 0.25
@@ -56,45 +56,39 @@ def cut_reference(image: np.ndarray, box: dict) -> np.ndarray:
     return cut(image[m: image.shape[0] - m, m: image.shape[1] - m] if m else image, box)
 
 
-def holdout_ids(ids: list[str], every: int) -> set[str]:
-    """Every ``every``-th utterance of the sorted ids (0 = none): kept out of PCA and prototype
-    selection, and used to measure reconstruction."""
-    return set(sorted(ids)[every - 1::every]) if every else set()
-
-
-def extract(stable_dirs: list[Path], box: dict, holdout: set[str], out_dir: Path) -> int:
+def extract(stable_dirs: list[Path], box: dict, holdout: set[str], *, out_dir: Path) -> int:
     """Write ``frames.npy``, ``index.tsv`` and ``region.json`` (see the module text) from the
     stabilised utterance folders (skipped ones are left out); returns the frame count S."""
-    ok = [Path(d) for d in stable_dirs if json.loads((Path(d) / "record.json").read_text())["status"] == "ok"]
+    ok = [d for d in map(StabilisedUtterance, stable_dirs) if d.ok]
     if not ok:
         raise ValueError("region: no stabilised utterance to take frames from")
-    counts = [json.loads((d / "record.json").read_text())["frames"] for d in ok]
+    counts = [d.record["frames"] for d in ok]
     total = sum(counts)
-    out_dir = Path(out_dir)
-    with atomic_file(out_dir / "frames.npy") as tmp:
+    out = Region(out_dir)
+    with atomic_file(out.frames_path) as tmp:
         frames = np.lib.format.open_memmap(tmp, mode="w+", dtype=np.uint8,
                                            shape=(total, box["height"], box["width"], 3))
         rows, texture = [], []
         for d, n in zip(ok, counts):
             start = len(rows)
-            for i, frame in enumerate(media.iter_frames(d / "frames.mkv")):
+            for i, frame in enumerate(media.iter_frames(d.frames)):
                 if i >= n:
-                    raise ValueError(f"{d / 'frames.mkv'}: more frames than its record.json says ({n})")
+                    raise ValueError(f"{d.frames}: more frames than its {d.record_path.name} says ({n})")
                 image = cut(frame, box)
                 frames[start + i] = image
                 texture.append(float(image.mean(2).std()))
                 rows.append([len(rows), d.name, i, int(d.name in holdout)])
             if len(rows) != start + n:
-                raise ValueError(f"{d / 'frames.mkv'}: {len(rows) - start} frames, record.json says {n}")
+                raise ValueError(f"{d.frames}: {len(rows) - start} frames, {d.record_path.name} says {n}")
         frames.flush()
         del frames
     valid = np.array(texture) >= MIN_TEXTURE_SHARE * np.median(texture)
-    with atomic_file(out_dir / "index.tsv") as tmp:
+    with atomic_file(out.index_path) as tmp:
         with open(tmp, "w", newline="") as fh:
             w = csv.writer(fh, delimiter="\t", lineterminator="\n")
             w.writerow(["row", "utterance", "frame", "holdout", "valid"])
             w.writerows(r + [int(v)] for r, v in zip(rows, valid))
-    write_json(out_dir / "region.json", {**box, "frames": total, "utterances": len(ok),
+    write_json(out.box_path, {**box, "frames": total, "utterances": len(ok),
                                          "invalid_frames": [f"{r[1]}:{r[2]}" for r, v in zip(rows, valid) if not v],
                                          "holdout_utterances": sorted(holdout & {d.name for d in ok})})
     return total

@@ -28,9 +28,10 @@ from pathlib import Path
 
 import numpy as np
 
+from ..artifacts import Analysis, Flows, Pca, Prototypes, Region
 from ..atomic import atomic_dir, atomic_file, write_json
-from ..stabilize.flow import FlowEstimator
-from ..workflow_tools.logs import Progress
+from ..flow import FlowEstimator
+from ..logs import Progress
 from . import empca, flows, graph, prototypes, region
 from .model import MMM
 
@@ -39,21 +40,17 @@ log = logging.getLogger(__name__)
 CHUNK_FRAMES = 256
 
 
-def extract_region(stable_dirs: list[Path], masks: dict, margin: int, cfg: dict, holdout: set[str],
-                   out_dir: Path) -> dict:
+def extract_region(stable_dirs: list[Path], masks: dict, out_dir: Path, *, margin: int, cfg: dict,
+                   holdout: set[str]) -> dict:
     """Cut every stabilised frame to the MMM region (``cfg`` = the ``mmm`` params block)."""
     mask = masks["mouth"] if cfg["region"] == "mouth" else masks["head"]
     box = region.box_of(mask, cfg["region_grow"], margin)
     with atomic_dir(out_dir) as tmp:
-        total = region.extract(stable_dirs, box, holdout, tmp)
-        np.savez_compressed(tmp / "masks.npz", **{k: region.cut_reference(v, box) for k, v in masks.items()
+        total = region.extract(stable_dirs, box, holdout, out_dir=tmp)
+        np.savez_compressed(Region(tmp).masks_path, **{k: region.cut_reference(v, box) for k, v in masks.items()
                                                   if k != "reference"})
     log.info("region %dx%d at (%d, %d): %d frames", box["width"], box["height"], box["x"], box["y"], total)
     return box
-
-
-def _frames(region_dir: Path) -> np.ndarray:
-    return np.load(Path(region_dir) / "frames.npy", mmap_mode="r")
 
 
 def _training_chunks(frames: np.ndarray, keep: np.ndarray) -> empca.Chunks:
@@ -66,13 +63,14 @@ def _training_chunks(frames: np.ndarray, keep: np.ndarray) -> empca.Chunks:
     return gen
 
 
-def fit_pca(region_dir: Path, cfg: dict, seed: int, out_dir: Path) -> dict:
+def fit_pca(region_dir: Path, out_dir: Path, *, cfg: dict, seed: int) -> dict:
     """EM-PCA on the training frames, every frame projected, and the validation on a subset."""
-    frames = _frames(region_dir)
-    index = region.read_index(Path(region_dir) / "index.tsv")
+    frames = Region(region_dir).frames()
+    index = Region(region_dir).index()
     train = ~index["holdout"] & index["valid"]
     t0 = time.perf_counter()
-    model = empca.fit(_training_chunks(frames, train), cfg["components"], cfg["em_iterations"], seed)
+    model = empca.fit(_training_chunks(frames, train), components=cfg["components"], iterations=cfg["em_iterations"],
+                      seed=seed)
     fit_s = time.perf_counter() - t0
     coeffs = np.concatenate([model.project(y) for y in empca.chunks_of(frames, CHUNK_FRAMES)()]).astype(np.float32)
     rng = np.random.default_rng(seed)
@@ -80,7 +78,7 @@ def fit_pca(region_dir: Path, cfg: dict, seed: int, out_dir: Path) -> dict:
     subset = np.sort(rng.choice(pool, min(cfg["validation_frames"], len(pool)), replace=False))
     sub = np.asarray(frames[subset]).reshape(len(subset), -1)
     k = min(cfg["components"], len(subset) - 1)
-    em_sub = empca.fit(empca.chunks_of(sub, CHUNK_FRAMES), k, cfg["em_iterations"], seed)
+    em_sub = empca.fit(empca.chunks_of(sub, CHUNK_FRAMES), components=k, iterations=cfg["em_iterations"], seed=seed)
     exact = empca.exact(sub.astype(np.float32) / 255, k)
     angles = empca.principal_angles_deg(em_sub.components, exact.components)
     validation = {"frames": int(len(subset)), "components": k, "iterations": cfg["em_iterations"],
@@ -92,9 +90,10 @@ def fit_pca(region_dir: Path, cfg: dict, seed: int, out_dir: Path) -> dict:
                                                                                                  model.mean)), 4),
                   "fit_seconds": round(fit_s, 2), "training_frames": int(train.sum())}
     with atomic_dir(out_dir) as tmp:
-        np.savez(tmp / "pca.npz", mean=model.mean, components=model.components, variances=model.variances)
-        np.save(tmp / "coefficients.npy", coeffs)
-        write_json(tmp / "validation.json", validation)
+        out = Pca(tmp)
+        np.savez(out.model_path, mean=model.mean, components=model.components, variances=model.variances)
+        np.save(out.coefficients_path, coeffs)
+        write_json(out.validation_path, validation)
     return validation
 
 
@@ -114,14 +113,13 @@ def reference_row(index: dict, reference: dict) -> int:
     return int(hit[0])
 
 
-def choose_prototypes(region_dir: Path, pca_dir: Path, reference: dict, count: int, seed: int,
-                      out_dir: Path) -> dict:
+def choose_prototypes(region_dir: Path, pca_dir: Path, reference: dict, *, out_dir: Path, count: int,
+                      seed: int) -> dict:
     """k-means prototypes among the training frames; I_1 nearest to the stabilisation reference."""
-    index = region.read_index(Path(region_dir) / "index.tsv")
-    pca = np.load(Path(pca_dir) / "pca.npz")
-    z = prototypes.whiten(np.load(Path(pca_dir) / "coefficients.npy"), pca["variances"])
+    index = Region(region_dir).index()
+    z = Pca(pca_dir).whitened()
     ref_row = reference_row(index, reference)
-    chosen = prototypes.choose(z, ~index["holdout"] & index["valid"], count, ref_row, seed)
+    chosen = prototypes.choose(z, ~index["holdout"] & index["valid"], count=count, reference_row=ref_row, seed=seed)
     rows = chosen["rows"]
     info = {"count": int(count), "reference_rule": "the prototype nearest (Mahalanobis) to the stabilisation "
                                                    "reference frame (neutral, closed mouth)",
@@ -129,34 +127,35 @@ def choose_prototypes(region_dir: Path, pca_dir: Path, reference: dict, count: i
             "prototypes": [{"row": int(r), "utterance": str(index["utterance"][r]), "frame": int(index["frame"][r]),
                             "cluster_size": int((chosen["labels"] == i).sum())} for i, r in enumerate(rows)]}
     with atomic_dir(out_dir) as tmp:
-        np.savez(tmp / "prototypes.npz", rows=rows, centres=chosen["centres"])
-        write_json(tmp / "prototypes.json", info)
+        out = Prototypes(tmp)
+        np.savez(out.arrays_path, rows=rows, centres=chosen["centres"])
+        write_json(out.info_path, info)
     return info
 
 
-def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, cfg: dict, out_dir: Path) -> dict:
+def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, *, out_dir: Path, cfg: dict) -> dict:
     """Corpus graph, Dijkstra tree from I_1, concatenated correspondences of every frame."""
-    frames = _frames(region_dir)
-    pca = np.load(Path(pca_dir) / "pca.npz")
-    z = prototypes.whiten(np.load(Path(pca_dir) / "coefficients.npy"), pca["variances"])
-    rows = np.load(Path(prototypes_dir) / "prototypes.npz")["rows"]
+    frames = Region(region_dir).frames()
+    z = Pca(pca_dir).whitened()
+    rows = Prototypes(prototypes_dir).rows()
     t0 = time.perf_counter()
     tree = graph.shortest_path_tree(z, cfg["neighbours"], int(rows[0]))
     graph_s = time.perf_counter() - t0
     est = FlowEstimator(cfg["flow_backend"])
     with atomic_dir(out_dir) as tmp:
-        out = np.lib.format.open_memmap(tmp / "correspondences.npy", mode="w+", dtype=np.float32,
+        written = Flows(tmp)
+        out = np.lib.format.open_memmap(written.correspondences_path, mode="w+", dtype=np.float32,
                                         shape=(len(frames), 2) + frames.shape[1:3])
         t1 = time.perf_counter()
-        flows.correspondences(frames, tree, est, out, Progress(log, "concatenated flows", len(frames)))
+        flows.correspondences(frames, tree, est, out=out, progress=Progress(log, "concatenated flows", len(frames)))
         flow_s = time.perf_counter() - t1
         images = np.asarray(frames[rows], np.float32) / 255
         model_flows = np.asarray(out[rows])
-        direct = flows.direct(frames, int(rows[0]), rows, est)
+        direct = flows.direct(frames, root=int(rows[0]), rows=rows, est=est)
         out.flush()
         del out
-        np.savez(tmp / "model.npz", images=images, flows=model_flows, direct_flows=direct, rows=rows)
-        np.savez(tmp / "tree.npz", parent=tree.parent, distance=tree.distance, depth=tree.depth, order=tree.order)
+        np.savez(written.model_path, images=images, flows=model_flows, direct_flows=direct, rows=rows)
+        np.savez(written.tree_path, parent=tree.parent, distance=tree.distance, depth=tree.depth, order=tree.order)
         info = {"frames": int(len(frames)), "neighbours": cfg["neighbours"], "bridges": tree.bridges,
                 "flow_backend": cfg["flow_backend"],
                 "path_hops": {"median": float(np.median(tree.depth)), "max": int(tree.depth.max()),
@@ -164,13 +163,13 @@ def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, cfg: di
                               "prototypes_max": int(tree.depth[rows].max())},
                 "seconds": {"graph": round(graph_s, 2), "flows": round(flow_s, 2)},
                 "flows_per_second": round(len(frames) / max(flow_s, 1e-9), 1)}
-        write_json(tmp / "graph.json", info)
+        write_json(written.graph_path, info)
     return info
 
 
 def load_model(flows_dir: Path, direct: bool = False) -> MMM:
     """The MMM of the flows stage (with the direct prototype flows when ``direct``)."""
-    m = np.load(Path(flows_dir) / "model.npz")
+    m = Flows(flows_dir).arrays()
     return MMM(m["images"], m["direct_flows"] if direct else m["flows"])
 
 
@@ -180,10 +179,10 @@ def shard_rows(total: int, shards: int, shard: int) -> np.ndarray:
     return np.arange(bounds[shard], bounds[shard + 1])
 
 
-def analyze_shard(region_dir: Path, flows_dir: Path, shard: int, shards: int, solver: str, out: Path) -> dict:
+def analyze_shard(region_dir: Path, flows_dir: Path, out: Path, *, shard: int, shards: int, solver: str) -> dict:
     """α, β of one block of frames; ``out`` is an .npz (``rows``, ``alpha``, ``beta``, ``seconds``)."""
-    frames = _frames(region_dir)
-    corr = np.load(Path(flows_dir) / "correspondences.npy", mmap_mode="r")
+    frames = Region(region_dir).frames()
+    corr = Flows(flows_dir).correspondences()
     model = load_model(flows_dir)
     rows = shard_rows(len(frames), shards, shard)
     alpha = np.zeros((len(rows), model.count))
@@ -215,9 +214,10 @@ def merge_analysis(shard_files: list[Path], total: int, out_dir: Path) -> dict:
                                        "max": int(nonzero.max())},
             "beta_sum_error_max": float(np.abs(beta.sum(1) - 1).max())}
     with atomic_dir(out_dir) as tmp:
-        np.save(tmp / "alpha.npy", alpha)
-        np.save(tmp / "beta.npy", beta)
-        write_json(tmp / "analysis.json", info)
+        out = Analysis(tmp)
+        np.save(out.alpha_path, alpha)
+        np.save(out.beta_path, beta)
+        write_json(out.info_path, info)
     return info
 
 

@@ -172,7 +172,7 @@ def reorient(synth_flow: np.ndarray, prototype_flow: np.ndarray) -> np.ndarray:
 
 
 def warp_prototype(image: np.ndarray, synth_flow: np.ndarray, prototype_flow: np.ndarray,
-                   fill: bool) -> tuple[np.ndarray, np.ndarray]:
+                   *, fill: bool) -> tuple[np.ndarray, np.ndarray]:
     """6.5 for one prototype: W(I_i, C_i^synth); (warped (H, W, C) float32, hole (H, W) bool),
     holes already filled (and none marked) when ``fill``."""
     warped, hole = forward_warp(image, reorient(synth_flow, prototype_flow))
@@ -215,7 +215,7 @@ def _warp_prototypes(images, flows, synth, fill, out, holes):
 
 
 def warp_prototypes(images: np.ndarray, flows: np.ndarray, synth_flow: np.ndarray,
-                    fill: bool) -> tuple[np.ndarray, np.ndarray]:
+                    *, fill: bool) -> tuple[np.ndarray, np.ndarray]:
     """:func:`warp_prototype` for every prototype in one compiled loop: ``images`` (n, H, W, C),
     ``flows`` (n, 2, H, W), ``synth_flow`` (2, H, W); returns (warped (n, H, W, C) float32,
     holes (n, H, W) bool)."""

@@ -14,7 +14,6 @@ Per utterance ``<out>/`` holds
 
 from __future__ import annotations
 
-import json
 import logging
 import time
 from pathlib import Path
@@ -22,7 +21,8 @@ from pathlib import Path
 
 from .. import media
 from ..alignment import read_textgrid, write_textgrid
-from ..atomic import atomic_dir, write_json
+from ..artifacts import Alignment, IngestedUtterance
+from ..atomic import atomic_dir
 from ..errors import InputError
 from .aligner import AlignmentFailed, ForcedAligner, frame_phones
 from .pronunciations import missing_words, normalise, oov_message, read_pronunciations
@@ -49,22 +49,22 @@ def _write_frames(path: Path, labels: list[str], fps: float) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
-def align_utterance(ingest_dir: str | Path, out_dir: str | Path, aligner: ForcedAligner, on_error: str) -> dict:
+def align_utterance(ingest_dir: str | Path, *, out_dir: str | Path, aligner: ForcedAligner, on_error: str) -> dict:
     """Align one ingested utterance into ``out_dir``; returns its record."""
-    ingest_dir = Path(ingest_dir)
-    rec = json.loads((ingest_dir / "record.json").read_text())
-    if rec["status"] != "ok":
+    ingest = IngestedUtterance(ingest_dir)
+    rec = ingest.record
+    if not ingest.ok:
         record = {"id": rec["id"], "status": "skipped", "path": rec.get("path"),
                   "reason": f"skipped at ingest: {rec.get('reason')}"}
         with atomic_dir(out_dir) as tmp:
-            write_json(tmp / "record.json", record)
+            Alignment(tmp).write_record(record)
         return record
-    audio_path = ingest_dir / "audio_16k.wav"
+    audio_path = ingest.audio_16k
     audio, _ = media.read_wav(audio_path)
     words = normalise(rec["transcript"])
     shipped = None
-    if (ingest_dir / "alignment.TextGrid").exists():
-        tiers, _ = read_textgrid(ingest_dir / "alignment.TextGrid")
+    if ingest.alignment.exists():
+        tiers, _ = read_textgrid(ingest.alignment)
         shipped = tiers if "phones" in tiers and "words" in tiers else None
     t0 = time.perf_counter()
     check_error = None
@@ -76,7 +76,7 @@ def align_utterance(ingest_dir: str | Path, out_dir: str | Path, aligner: Forced
                 record = {"id": rec["id"], "status": "skipped", "path": str(audio_path),
                           "reason": f"alignment failed: {err}"}
                 with atomic_dir(out_dir) as tmp:
-                    write_json(tmp / "record.json", record)
+                    Alignment(tmp).write_record(record)
                 return record
             raise InputError(audio_path, f"alignment failed: {err}") from err
         ps_words = ps_phones = None
@@ -88,11 +88,12 @@ def align_utterance(ingest_dir: str | Path, out_dir: str | Path, aligner: Forced
     if check_error:
         record["check_error"] = check_error
     with atomic_dir(out_dir) as tmp:
+        out = Alignment(tmp)
         end = max(rec["duration_s"], use_phones[-1].end, use_words[-1].end)
-        write_textgrid(tmp / "alignment.TextGrid", {"words": use_words, "phones": use_phones}, end)
+        write_textgrid(out.textgrid, {"words": use_words, "phones": use_phones}, end)
         if ps_words is not None:
             end = max(rec["duration_s"], ps_phones[-1].end, ps_words[-1].end)
-            write_textgrid(tmp / "pocketsphinx.TextGrid", {"words": ps_words, "phones": ps_phones}, end)
-        _write_frames(tmp / "frame_phones.tsv", frame_phones(use_phones, rec["frames"], rec["fps"]), rec["fps"])
-        write_json(tmp / "record.json", record)
+            write_textgrid(out.pocketsphinx, {"words": ps_words, "phones": ps_phones}, end)
+        _write_frames(out.frame_phones, frame_phones(use_phones, rec["frames"], rec["fps"]), rec["fps"])
+        out.write_record(record)
     return record

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
 
 from ..alignment import read_textgrid
+from ..artifacts import Alignment, IngestedUtterance
 from .aligner import boundary_errors
 
 
@@ -26,13 +26,13 @@ def summarize(align_dirs: list[Path], ingest_dirs: list[Path], fps: float) -> tu
     (GRID's ``.align``, or the synthetic truth); phones are compared where the
     corpus ships them (synthetic).
     """
-    by_id = {Path(d).name: Path(d) for d in ingest_dirs}
+    by_id = {Path(d).name: IngestedUtterance(d) for d in ingest_dirs}
     words_err, phones_err = [], []
     counts = {"utterances": 0, "aligned": 0, "skipped": 0, "check_failed": 0}
     skipped = []
     align_s = audio_s = 0.0
-    for d in map(Path, align_dirs):
-        rec = json.loads((d / "record.json").read_text())
+    for d in map(Alignment, align_dirs):
+        rec = d.record
         counts["utterances"] += 1
         if rec["status"] != "ok":
             counts["skipped"] += 1
@@ -44,11 +44,11 @@ def summarize(align_dirs: list[Path], ingest_dirs: list[Path], fps: float) -> tu
         if "check_error" in rec:
             counts["check_failed"] += 1
             continue
-        shipped_path = by_id[d.name] / "alignment.TextGrid"
+        shipped_path = by_id[d.name].alignment
         if not shipped_path.exists():
             continue
         shipped, _ = read_textgrid(shipped_path)
-        mine, _ = read_textgrid(d / "pocketsphinx.TextGrid")
+        mine, _ = read_textgrid(d.pocketsphinx)
         words_err.append(boundary_errors(shipped["words"], mine["words"]))
         if "phones" in shipped:
             try:

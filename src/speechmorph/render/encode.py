@@ -12,7 +12,7 @@ import numpy as np
 from ..atomic import atomic_file
 
 
-def write_mp4(path: str | Path, frames: Iterable[np.ndarray], fps: float, size: tuple[int, int],
+def write_mp4(path: str | Path, frames: Iterable[np.ndarray], *, fps: float, size: tuple[int, int],
               audio: np.ndarray | None = None, audio_rate: int | None = None, crf: int = 18) -> int:
     """Write (H, W, 3) uint8 RGB ``frames`` as H.264 (yuv420p, even sizes) with optional
     ``audio`` (C, N) float32 in [-1, 1] as AAC; atomically. Returns the frame count."""

@@ -24,6 +24,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from ..atomic import atomic_file
+
 CHEEK_GROW_PX = 6
 
 
@@ -74,9 +76,10 @@ def cheeks(mouth: np.ndarray) -> np.ndarray:
 
 
 def save(path, model: NoiseModel) -> None:
-    """Write a noise model as .npz (``mean``, ``std``, ``raw_mean``, ``raw_std``, ``scale``, ``rho``)."""
-    np.savez(path, mean=model.mean, std=model.std, raw_mean=model.raw_mean, raw_std=model.raw_std,
-             scale=model.scale, rho=model.rho)
+    """Write a noise model as .npz (``mean``, ``std``, ``raw_mean``, ``raw_std``, ``scale``, ``rho``), atomically."""
+    with atomic_file(path) as tmp:
+        np.savez(tmp, mean=model.mean, std=model.std, raw_mean=model.raw_mean, raw_std=model.raw_std,
+                 scale=model.scale, rho=model.rho)
 
 
 def load(path) -> NoiseModel:

@@ -32,7 +32,8 @@ def input_names(folder: str | Path | None) -> list[str]:
     return sorted(names)
 
 
-def phones_of(folder: Path, name: str, fps: float, dictionary_extra: str | None = None) -> tuple[list[str], tuple | None]:
+def phones_of(folder: Path, *, name: str, fps: float,
+              dictionary_extra: str | None = None) -> tuple[list[str], tuple | None]:
     """The frame phones of input ``name`` and its audio ((C, N) float32, rate) if it has any."""
     folder = Path(folder)
     wav = folder / f"{name}.wav"
@@ -44,15 +45,16 @@ def phones_of(folder: Path, name: str, fps: float, dictionary_extra: str | None 
             raise ValueError(f"{grid}: no 'phones' tier (tiers: {', '.join(tiers)})")
         phones = tiers["phones"]
     else:
-        return phones_from_audio(wav, (folder / f"{name}.txt").read_text(), fps, dictionary_extra,
-                                 folder / f"{name}.txt"), audio
+        return phones_from_audio(wav, transcript=(folder / f"{name}.txt").read_text(), fps=fps,
+                                 dictionary_extra=dictionary_extra,
+                                 transcript_file=folder / f"{name}.txt"), audio
     n = int(round(duration * fps))
     if n < 1:
         raise ValueError(f"{grid}: shorter than one frame")
     return frame_phones(phones, n, fps), audio
 
 
-def phones_from_audio(wav: Path, transcript: str, fps: float, dictionary_extra: str | None = None,
+def phones_from_audio(wav: Path, *, transcript: str, fps: float, dictionary_extra: str | None = None,
                       transcript_file: Path | None = None, aligner=None) -> list[str]:
     """Frame phones of audio ``wav`` with its ``transcript``, force-aligned by pocketsphinx as
     the align stage does (``aligner``: a loaded one to reuse, else one is loaded)."""

@@ -15,7 +15,6 @@ the mouth mask), which rises as the lips part and show the mouth cavity.
 
 from __future__ import annotations
 
-import json
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,7 +22,8 @@ from pathlib import Path
 import numpy as np
 
 from .. import media
-from ..mmm.evaluation import psnr, ssim
+from ..artifacts import Analysis, IngestedUtterance, Region
+from ..image_metrics import psnr, ssim
 from ..mmm.model import MMM
 from ..mmm.stage import load_model
 from ..trajectory.articulator import METHODS
@@ -47,10 +47,9 @@ class MouthModel:
         thesis' independent noise, or the default's temporal one (as fitted)."""
         if method not in METHODS:
             raise ValueError(f"articulation method {method!r}: expected one of {METHODS}")
-        region_dir = Path(region_dir)
+        region = Region(region_dir)
         model = noise.load(noise_path)
-        return cls(load_model(Path(flows_dir)), dict(np.load(region_dir / "masks.npz")),
-                   json.loads((region_dir / "region.json").read_text()),
+        return cls(load_model(Path(flows_dir)), region.masks(), region.box(),
                    model if method == "default" else model.temporal(1.0, 0.0))
 
 
@@ -107,7 +106,7 @@ def ring_of(mouth: np.ndarray) -> np.ndarray:
 
 
 def render(phones: list[str], articulator, mouth: MouthModel, backgrounds: np.ndarray, homographies: np.ndarray,
-           out: Path, *, fps: float, top_k: int, seed: int, audio: tuple[np.ndarray, int] | None = None,
+           *, out: Path, fps: float, top_k: int, seed: int, audio: tuple[np.ndarray, int] | None = None,
            session: str | None = None) -> dict:
     """Render ``phones`` (T,) onto ``backgrounds`` (at least T frames (H, W, 3) uint8) whose
     homographies (>= T, 3, 3) map reference -> frame; write ``out`` (mp4). ``articulator`` gives
@@ -124,13 +123,14 @@ def render(phones: list[str], articulator, mouth: MouthModel, backgrounds: np.nd
     shape = masks["mouth"].shape
     mouths = mouth.noise.add_sequence((mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), top_k)
                                        for t in range(len(phones))), rng)
-    own = np.stack([composite.background_region(backgrounds[t], corner, homographies[t], shape)
+    own = np.stack([composite.background_region(backgrounds[t], corner=corner, h=homographies[t], shape=shape)
                     for t in range(len(phones))])
     gain, offset = composite.colour_transform(mouths, own, ring_of(masks["mouth"]))
     shown = np.clip(mouths * gain + offset, 0, 1).astype(np.float32)
-    frames = (composite.composite(backgrounds[t], shown[t], masks["mouth_soft"], corner, homographies[t])
+    frames = (composite.composite(backgrounds[t], shown[t], masks["mouth_soft"], corner=corner, h=homographies[t])
               for t in range(len(phones)))
-    n = write_mp4(out, frames, fps, backgrounds[0].shape[:2], *(audio if audio is not None else (None, None)))
+    samples, rate = audio if audio is not None else (None, None)
+    n = write_mp4(out, frames, fps=fps, size=backgrounds[0].shape[:2], audio=samples, audio_rate=rate)
     return {"regions": shown, "frames": n, "seconds": time.perf_counter() - t0}
 
 
@@ -148,5 +148,13 @@ def compare(real: np.ndarray, synthetic: np.ndarray, mouth: np.ndarray) -> dict:
 
 def audio_of(ingest_dir: Path) -> tuple[np.ndarray, int]:
     """The utterance's original audio (C, N) float32 and rate."""
-    samples, rate = media.read_wav(Path(ingest_dir) / "audio_orig.wav")
+    samples, rate = media.read_wav(IngestedUtterance(ingest_dir).audio_orig)
     return samples, rate
+
+
+def fit_noise_of_corpus(region_dir: Path, flows_dir: Path, analysis_dir: Path, *, count: int, clips: int, top_k: int,
+                        seed: int) -> noise.NoiseModel:
+    """:func:`fit_noise` on the outputs of the MMM stages."""
+    region, analysis = Region(region_dir), Analysis(analysis_dir)
+    return fit_noise(region.frames(), region.index(), load_model(Path(flows_dir)), analysis.alpha(), analysis.beta(),
+                     region.masks(), count=count, clips=clips, top_k=top_k, seed=seed)

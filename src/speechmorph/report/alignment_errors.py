@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 from . import save_figure  # noqa: E402
 
 
-def plot_boundary_errors(errors_s: np.ndarray, out: str | Path, corpus_name: str, fps: float) -> None:
+def plot_boundary_errors(errors_s: np.ndarray, *, out: str | Path, corpus_name: str, fps: float) -> None:
     """Histogram (10 ms bins) of |boundary error| in ms, with the median and one video frame marked."""
     fig, ax = plt.subplots(figsize=(5, 3.2))
     ms = np.asarray(errors_s) * 1e3

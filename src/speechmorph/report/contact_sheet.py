@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from . import save_figure  # noqa: E402
+from ..artifacts import IngestedUtterance, SyntheticTruth  # noqa: E402
 from ..corpus.manifest import read_manifest  # noqa: E402
 from ..media import iter_frames  # noqa: E402
 
@@ -60,17 +61,16 @@ def _overlay_truth(ax, face: dict, truth: dict, t: int) -> None:
     ax.set_title(f"{truth['phones'][t]}  j={jaw:.2f} w={width:+.2f} p={protr:.2f}", fontsize=6)
 
 
-def plot_contact_sheet(manifest: str | Path, utterance_dirs: list[str | Path], out: str | Path,
+def plot_contact_sheet(manifest: str | Path, utterance_dirs: list[str | Path], *, out: str | Path,
                        corpus_name: str, n_utterances: int, frames_per_utterance: int,
-                       truth_dir: str | Path | None = None) -> None:
+                       truth: SyntheticTruth | None = None) -> None:
     """Draw the contact sheet of the first ``n_utterances`` utterances of the manifest as a PNG.
 
-    ``truth_dir`` (synthetic corpus) holds ``face.npz`` and ``<id>.npz``; with it the
-    ground truth is drawn on every frame.
+    With ``truth`` (synthetic corpus) the ground truth is drawn on every frame.
     """
     rows = read_manifest(manifest)[:n_utterances]
-    dirs = {Path(d).name: Path(d) for d in utterance_dirs}
-    face = dict(np.load(Path(truth_dir) / "face.npz")) if truth_dir else None
+    dirs = {d.name: d for d in map(IngestedUtterance, utterance_dirs)}
+    face = truth.face() if truth else None
     k = frames_per_utterance
     aspect = rows[0]["height"] / rows[0]["width"]
     width, height = 1.2 + 1.6 * k, (1.6 * aspect + 0.25) * len(rows) + 0.6
@@ -79,8 +79,8 @@ def plot_contact_sheet(manifest: str | Path, utterance_dirs: list[str | Path], o
                         hspace=0.25 / (1.6 * aspect))
     for r, row in enumerate(rows):
         idx = pick_frames(row["frames"], k)
-        frames = _frames_at(dirs[row["id"]] / "frames.mkv", idx)
-        truth = dict(np.load(Path(truth_dir) / f"{row['id']}.npz")) if truth_dir else None
+        frames = _frames_at(dirs[row["id"]].frames, idx)
+        known = truth.of_utterance(row["id"]) if truth else None
         for c in range(k):
             ax = axes[r, c]
             ax.set_axis_off()
@@ -88,8 +88,8 @@ def plot_contact_sheet(manifest: str | Path, utterance_dirs: list[str | Path], o
                 continue
             t = int(idx[c])
             ax.imshow(frames[t])
-            if truth is not None:
-                _overlay_truth(ax, face, truth, t)
+            if known is not None:
+                _overlay_truth(ax, face, known, t)
             else:
                 ax.set_title(f"frame {t}", fontsize=6)
         axes[r, 0].text(-0.05, 0.5, f"{row['id']}\n{row['transcript']}", transform=axes[r, 0].transAxes,

@@ -13,9 +13,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from . import save_figure  # noqa: E402
+from ..artifacts import Flows, Prototypes  # noqa: E402
 
 
-def plot_prototypes(images: np.ndarray, info: list[dict], out: str | Path, title: str) -> None:
+def plot_prototypes(images: np.ndarray, info: list[dict], *, out: str | Path, title: str) -> None:
     """Figure 6-1: every prototype in a grid, labelled with its utterance and frame."""
     n = len(images)
     cols = min(8, n)
@@ -36,7 +37,7 @@ def plot_prototypes(images: np.ndarray, info: list[dict], out: str | Path, title
     save_figure(fig, out)
 
 
-def plot_reconstructions(originals: np.ndarray, synthetic: np.ndarray, out: str | Path, title: str) -> None:
+def plot_reconstructions(originals: np.ndarray, synthetic: np.ndarray, *, out: str | Path, title: str) -> None:
     """Figure 6-3: originals on the top row, their synthetic reconstructions below."""
     n = len(originals)
     fig, axes = plt.subplots(2, n, figsize=(2.0 * n, 3.2), squeeze=False)
@@ -52,7 +53,7 @@ def plot_reconstructions(originals: np.ndarray, synthetic: np.ndarray, out: str 
     save_figure(fig, out)
 
 
-def plot_parameters(alpha: np.ndarray, beta: np.ndarray, out: str | Path, title: str) -> None:
+def plot_parameters(alpha: np.ndarray, beta: np.ndarray, *, out: str | Path, title: str) -> None:
     """Figure 6-4: α (top) and β (bottom) of one frame, per prototype."""
     idx = np.arange(1, len(alpha) + 1)
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 4.2), sharex=True)
@@ -67,3 +68,19 @@ def plot_parameters(alpha: np.ndarray, beta: np.ndarray, out: str | Path, title:
     fig.suptitle(title, fontsize=9)
     fig.tight_layout()
     save_figure(fig, out)
+
+
+def plot_figures(flows_dir: Path, prototypes_dir: Path, examples_path: Path, metrics: dict, *, prototypes_out: Path,
+                 reconstructions_out: Path, parameters_out: Path, corpus_name: str) -> None:
+    """Figures 6-1, 6-3 and 6-4 from the MMM stages' outputs (``metrics``: ``metrics/mmm.json``)."""
+    images = Flows(flows_dir).arrays()["images"]
+    examples = np.load(examples_path)
+    plot_prototypes(images, Prototypes(prototypes_dir).info()["prototypes"], out=prototypes_out,
+                    title=f"{corpus_name}: the {len(images)} prototypes (I_1 first, outlined)")
+    mmm = metrics["reconstruction"]["mmm"]
+    plot_reconstructions(examples["original"], examples["synthetic"], out=reconstructions_out,
+                         title=f"{corpus_name}: held-out frames (top) and their MMM reconstructions (bottom); PSNR "
+                         f"{mmm['psnr_mean_db']:.1f} dB, SSIM {mmm['ssim_mean']:.3f} on "
+                         f"{metrics['evaluated_frames']} frames")
+    plot_parameters(examples["alpha"][0], examples["beta"][0], out=parameters_out,
+                    title=f"{corpus_name}: analysed parameters of held-out frame (row {int(examples['rows'][0])})")

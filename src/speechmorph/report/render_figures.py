@@ -32,7 +32,7 @@ def plot_noise(model, out: str | Path, title: str) -> None:
     save_figure(fig, out)
 
 
-def plot_compositing(background: np.ndarray, synthetic: np.ndarray, composite: np.ndarray, out: str | Path,
+def plot_compositing(background: np.ndarray, synthetic: np.ndarray, composite: np.ndarray, *, out: str | Path,
                      title: str) -> None:
     """Figure 8-2: the background frame (uint8), the synthetic mouth (float), the composite (uint8)."""
     fig, axes = plt.subplots(1, 3, figsize=(11, 3.2), gridspec_kw={"width_ratios": [3, 1.2, 3]})
@@ -46,7 +46,7 @@ def plot_compositing(background: np.ndarray, synthetic: np.ndarray, composite: n
     save_figure(fig, out)
 
 
-def plot_side_by_side(real: list, synthetic: list, labels: list[str], out: str | Path, title: str) -> None:
+def plot_side_by_side(real: list, synthetic: list, labels: list[str], *, out: str | Path, title: str) -> None:
     """Real (top) and synthetic (bottom) region frames of several utterances."""
     n = len(real)
     fig, axes = plt.subplots(2, n, figsize=(2.1 * n, 3.0), squeeze=False)
@@ -58,3 +58,20 @@ def plot_side_by_side(real: list, synthetic: list, labels: list[str], out: str |
     fig.suptitle(title, fontsize=8)
     fig.tight_layout()
     save_figure(fig, out)
+
+
+def plot_heldout(result: dict, method: str, *, frames_out: Path, compositing_out: Path, corpus_name: str) -> None:
+    """The side-by-side figure of held-out frames and figure 8-2 from
+    :func:`speechmorph.render.jobs.evaluate_heldout`'s ``result`` (the chosen ``method``)."""
+    from ..media import iter_frames
+
+    parts, s = result["parts"], result["summaries"][method]
+    plot_side_by_side([p["real_example"] for p in parts][:6], [p["synthetic_example"] for p in parts][:6],
+                      [str(p["id"]) for p in parts][:6], out=frames_out,
+                      title=f"{corpus_name}: held-out frames, real (top) and re-synthesised from the alignment by the "
+                      f"{method} method (bottom); PSNR {s['psnr_db_mean']:.1f} dB, SSIM {s['ssim_mean']:.3f}")
+    first = parts[0]
+    mid = len(first["psnr_db"]) // 2
+    composite = next(f for i, f in enumerate(iter_frames(result["video"])) if i == mid)
+    plot_compositing(first["background"], first["synthetic_example"], composite, out=compositing_out,
+                     title=f"{corpus_name}: {first['id']} frame {mid}: background, synthetic mouth, composite")

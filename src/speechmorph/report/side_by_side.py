@@ -19,11 +19,12 @@ def labelled(frame: np.ndarray, label: str) -> np.ndarray:
     return out
 
 
-def side_by_side(videos: list[tuple[str, Path]], out: Path, fps: float, audio: tuple[np.ndarray, int] | None) -> int:
+def side_by_side(videos: list[tuple[str, Path]], *, out: Path, fps: float, audio: tuple[np.ndarray, int] | None) -> int:
     """Write the (label, video) clips next to each other, left to right, cut to the shortest, as
     H.264 + AAC ``out``; returns the frame count."""
     clips = [(label, media.read_frames(path)) for label, path in videos]
     n = min(len(f) for _, f in clips)
     h, w = clips[0][1].shape[1:3]
     frames = (np.hstack([labelled(f[t], label) for label, f in clips]) for t in range(n))
-    return write_mp4(out, frames, fps, (h, w * len(clips)), *(audio if audio is not None else (None, None)))
+    samples, rate = audio if audio is not None else (None, None)
+    return write_mp4(out, frames, fps=fps, size=(h, w * len(clips)), audio=samples, audio_rate=rate)

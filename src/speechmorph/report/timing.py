@@ -1,7 +1,7 @@
 """The timing table of a run (thesis chapter 9): time and memory of each rule from Snakemake's
 benchmark files, with the per-frame speeds the metrics record.
 
-Benchmark files are ``results/<corpus>/benchmarks/<stage>/<rule or folder>/...tsv``; per rule:
+Benchmark files are ``results/<corpus>/benchmarks/<rule>/<wildcard values>.tsv``; per rule:
 the number of jobs, the summed job time (s, as if run one after another on one core), the
 longest job, and the largest peak resident memory of any job (MB).
 """
@@ -9,33 +9,30 @@ longest job, and the largest peak resident memory of any job (MB).
 from __future__ import annotations
 
 import csv
-import re
 from collections import defaultdict
 from pathlib import Path
 
-SHARD = re.compile(r"(_[0-9][0-9.e+-]*)+$")
-
-
-def rule_of(path: Path, root: Path, ids: set[str]) -> str:
-    """``stabilize/motion/<id>.tsv`` -> ``stabilize/motion``; ``mmm/analyze_shard_3.tsv`` -> ``mmm/analyze_shard``."""
-    rel = path.relative_to(root)
-    folder = "/".join(rel.parts[:-1])
-    return folder if rel.stem in ids else f"{folder}/{SHARD.sub('', rel.stem)}"
-
-
-def rule_costs(results: Path) -> list[dict]:
-    """Rows (rule, jobs, summed_s, longest_s, peak_mb) of a run's benchmark files."""
-    root = Path(results) / "benchmarks"
-    with open(Path(results) / "corpus" / "manifest.tsv") as fh:
-        ids = {row["id"] for row in csv.DictReader(fh, delimiter="\t")}
+def rule_costs(benchmark_files: list[Path]) -> list[dict]:
+    """Rows (rule, jobs, summed_s, longest_s, peak_mb) of a run's benchmark files (the rule is
+    the name of the file's folder)."""
     jobs = defaultdict(list)
-    for tsv in sorted(root.rglob("*.tsv")):
+    for tsv in sorted(map(Path, benchmark_files)):
         with open(tsv) as fh:
             for row in csv.DictReader(fh, delimiter="\t"):
-                jobs[rule_of(tsv, root, ids)].append((float(row["s"]), float(row["max_rss"] or 0)))
+                jobs[tsv.parent.name].append((float(row["s"]), float(row["max_rss"] or 0)))
     return [{"rule": rule, "jobs": len(v), "summed_s": round(sum(s for s, _ in v), 1),
              "longest_s": round(max(s for s, _ in v), 1), "peak_mb": round(max(m for _, m in v))}
             for rule, v in jobs.items()]
+
+
+def speeds(stabilize: dict, mmm: dict, render: dict) -> dict[str, float]:
+    """The per-frame speeds (frames/s on one core) the stages' metrics record."""
+    stab = stabilize["frames_per_second_one_core"]
+    return {"stabilisation: head tracking": stab["motion"], "stabilisation: warping": stab["warp"],
+            "MMM analysis (alpha, one warp per prototype, beta QP)": mmm["analysis"]["frames_per_second_one_core"],
+            "concatenated flows": mmm["graph"]["flows_per_second"],
+            "rendering (trajectory, synthesis, noise, compositing, encoding)":
+                render["render_frames_per_second_one_core"]}
 
 
 def markdown(rows: list[dict], speeds: dict[str, float] | None = None) -> str:

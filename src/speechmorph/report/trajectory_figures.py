@@ -31,7 +31,7 @@ def nearest_phones(phones: np.ndarray, wanted: tuple[str, ...]) -> list[str]:
     return chosen
 
 
-def plot_histograms(values: np.ndarray, phones: np.ndarray, chosen: list[str], out: str | Path, title: str) -> None:
+def plot_histograms(values: np.ndarray, phones: np.ndarray, chosen: list[str], *, out: str | Path, title: str) -> None:
     """Figure 7-1: one histogram per chosen phone of ``values`` (one α per frame)."""
     fig, axes = plt.subplots(1, len(chosen), figsize=(3 * len(chosen), 2.8), sharex=True)
     bins = np.linspace(np.percentile(values, 0.5), np.percentile(values, 99.5), 30)
@@ -78,3 +78,19 @@ def _runs(phones):
     from ..trajectory.synthesis import segments
 
     return segments(list(phones))
+
+
+def plot_figures(region: Path, analysis: Path, aligned: list[Path], examples: Path, *, histograms: Path,
+                 trajectories: Path, corpus_name: str) -> list[str]:
+    """Figures 7-1 (α_2 histograms of four phones of the training utterances) and 7-2 (the
+    trajectories of ``examples``, the trajectory stage's ``examples.npz``); returns the phones shown."""
+    from ..trajectory import data
+
+    train, _, _ = data.split_usable(data.load(region, analysis, aligned))
+    phones = np.concatenate([u.phones for u in train])
+    alpha1 = np.concatenate([u.alpha[:, 1] if u.alpha.shape[1] > 1 else u.alpha[:, 0] for u in train])
+    chosen = nearest_phones(phones, ("w", "m", "aa", "ow"))
+    plot_histograms(alpha1, phones, chosen, out=histograms,
+                    title=f"{corpus_name}: alpha_2 (the first prototype after I_1) per phone")
+    plot_trajectories(np.load(examples), trajectories, corpus_name)
+    return chosen

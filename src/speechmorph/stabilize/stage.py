@@ -20,7 +20,6 @@ measures the jitter that stabilisation must remove.
 
 from __future__ import annotations
 
-import json
 import logging
 import math
 import time
@@ -30,9 +29,10 @@ import cv2
 import numpy as np
 
 from .. import media
-from ..atomic import atomic_dir, write_json
+from ..artifacts import IngestedUtterance, Motion, Recorded, StabilisedUtterance, SyntheticTruth
+from ..atomic import atomic_dir
 from . import homography, warp
-from .flow import FlowEstimator, to_grey
+from ..flow import FlowEstimator, to_grey
 from .register import Registrar
 from .track import HeadTracker, Window, median_motion, window_flow
 
@@ -57,12 +57,10 @@ def head_box(head: np.ndarray) -> np.ndarray:
     return np.array([[xs.min(), ys.min()], [xs.max(), ys.min()], [xs.min(), ys.max()], [xs.max(), ys.max()]], float)
 
 
-def _skipped(out_dir, ingest_record: dict) -> dict:
-    record = {"id": ingest_record["id"], "status": "skipped",
-              "reason": f"skipped at ingest: {ingest_record.get('reason')}"}
+def _skipped(out_dir, ingest: IngestedUtterance) -> dict:
+    record = {"id": ingest.record["id"], "status": "skipped", "reason": f"skipped at ingest: {ingest.skip_reason}"}
     with atomic_dir(out_dir) as tmp:
-        write_json(tmp / "record.json", record)
-    return record
+        return Recorded(tmp).write_record(record)
 
 
 def _rounded(values) -> list[float]:
@@ -80,7 +78,7 @@ def own_reference_frame(greys: list[np.ndarray], ref: np.ndarray, window: Window
     raise ValueError("every frame is blank in the head window")
 
 
-def estimate_motion(ingest_dir: Path, masks: dict, cfg: dict, out_dir: Path) -> dict:
+def estimate_motion(ingest_dir: Path, masks: dict, *, cfg: dict, out_dir: Path) -> dict:
     """Head pose (a homography per frame, reference -> frame) of one utterance; write ``out_dir``.
 
     The utterance's first non-blank frame is registered to the reference by its face core
@@ -89,9 +87,10 @@ def estimate_motion(ingest_dir: Path, masks: dict, cfg: dict, out_dir: Path) -> 
     reference, is then the image every frame is tracked against (:mod:`.track`). ``cfg`` is the
     ``stabilize`` params block.
     """
-    rec = json.loads((Path(ingest_dir) / "record.json").read_text())
-    if rec["status"] != "ok":
-        return _skipped(out_dir, rec)
+    ingest = IngestedUtterance(ingest_dir)
+    if not ingest.ok:
+        return _skipped(out_dir, ingest)
+    rec = ingest.record
     ref = to_grey(masks["reference"])
     region = rigid_region(masks)
     window = Window.around(region)
@@ -99,7 +98,7 @@ def estimate_motion(ingest_dir: Path, masks: dict, cfg: dict, out_dir: Path) -> 
     box = head_box(masks["head"])
     jump = cfg["max_jump_share"] * min(ref.shape)
     iterations = cfg["refine_iterations"]
-    greys = [to_grey(f) for f in media.iter_frames(Path(ingest_dir) / "frames.mkv")]
+    greys = [to_grey(f) for f in media.iter_frames(ingest.frames)]
     t0 = time.perf_counter()
     first = greys[own_reference_frame(greys, ref, window)]
     similarity, score = Registrar(ref, masks["eyes"], masks["mouth"])(first)
@@ -127,9 +126,10 @@ def estimate_motion(ingest_dir: Path, masks: dict, cfg: dict, out_dir: Path) -> 
               "min_inlier_share": round(min(p.inlier_share for p in poses), 4),
               "restarted_frames": how.count("restarted"), "held_frames": how.count("held")}
     with atomic_dir(out_dir) as tmp:
-        np.save(tmp / "homographies.npy", homs)
-        np.save(tmp / "own_reference.npy", own_ref)
-        write_json(tmp / "record.json", record)
+        out = Motion(tmp)
+        np.save(out.homographies, homs)
+        np.save(out.own_reference, own_ref)
+        out.write_record(record)
     return record
 
 
@@ -146,14 +146,15 @@ def choose_crop(motion_records: list[dict], margin_px: int | None, frame_size: t
             "chosen": "measured" if margin <= cap else f"capped at {MAX_MARGIN_SHARE:.0%} of the frame"}
 
 
-def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, margin: int, backend: str, every: int,
-                        out_dir: Path) -> dict:
+def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, *, out_dir: Path, margin: int,
+                        backend: str, every: int) -> dict:
     """Warp every frame onto the reference, paste the reference eyes, crop; write ``out_dir``."""
-    rec = json.loads((Path(ingest_dir) / "record.json").read_text())
-    if rec["status"] != "ok":
-        return _skipped(out_dir, rec)
-    homs = np.load(Path(motion_dir) / "homographies.npy")
-    own_ref = np.load(Path(motion_dir) / "own_reference.npy")
+    ingest, motion = IngestedUtterance(ingest_dir), Motion(motion_dir)
+    if not ingest.ok:
+        return _skipped(out_dir, ingest)
+    rec = ingest.record
+    homs = np.load(motion.homographies)
+    own_ref = np.load(motion.own_reference)
     reference = masks["reference"]
     eyes = masks["eyes_soft"]
     region = rigid_region(masks)
@@ -164,7 +165,7 @@ def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, margin:
     t0 = time.perf_counter()
 
     def frames():
-        for i, frame in enumerate(media.iter_frames(Path(ingest_dir) / "frames.mkv")):
+        for i, frame in enumerate(media.iter_frames(ingest.frames)):
             warped = warp.to_reference(frame, homs[i])
             if i % every == 0:
                 grey = to_grey(warped)
@@ -174,27 +175,29 @@ def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, margin:
 
     h, w = reference.shape[:2]
     with atomic_dir(out_dir) as tmp:
-        media.write_video(tmp / "frames.mkv", frames(), rec["fps"], (h - 2 * margin, w - 2 * margin))
-        np.save(tmp / "homographies.npy", homs)
+        out = StabilisedUtterance(tmp)
+        media.write_video(out.frames, frames(), fps=rec["fps"], size=(h - 2 * margin, w - 2 * margin))
+        np.save(out.homographies, homs)
         record = {"id": rec["id"], "status": "ok", "frames": len(homs), "margin_px": margin,
                   "seconds": round(time.perf_counter() - t0, 3), "residual_after_px": _rounded(after),
                   "within_after_px": _rounded(within)}
-        write_json(tmp / "record.json", record)
+        out.write_record(record)
     return record
 
 
-def truth_corner_errors(motion_dirs: list[Path], truth_dir: Path, reference_id: str, reference_frame: int,
-                        size: tuple[int, int]) -> np.ndarray:
+def truth_corner_errors(motion_dirs: list[Path], truth: SyntheticTruth, reference: dict,
+                        *, size: tuple[int, int]) -> np.ndarray:
     """Synthetic corpus: per frame, the mean corner distance (px) between the recovered homography
-    and the true one relative to the reference frame's pose (H_t H_ref^-1)."""
-    ref_pose = np.load(truth_dir / f"{reference_id}.npz")["homographies"][reference_frame]
+    and the true one relative to the reference frame's pose (H_t H_ref^-1); ``reference`` is
+    ``reference.json`` (``id``, ``frame``)."""
+    ref_pose = truth.of_utterance(reference["id"])["homographies"][reference["frame"]]
     inv_ref = np.linalg.inv(ref_pose)
     errors = []
-    for d in map(Path, motion_dirs):
-        if not (d / "homographies.npy").exists():
+    for d in map(Motion, motion_dirs):
+        if not d.ok:
             continue
-        est = np.load(d / "homographies.npy")
-        true = np.load(truth_dir / f"{d.name}.npz")["homographies"]
+        est = np.load(d.homographies)
+        true = truth.of_utterance(d.name)["homographies"]
         errors += [homography.corner_error(e, t @ inv_ref, size).mean() for e, t in zip(est, true)]
     return np.array(errors)
 
@@ -218,11 +221,11 @@ class MeanStd:
         return mean, np.sqrt(np.maximum(self.squares / self.n - mean ** 2, 0))
 
 
-def summarize(motion_dirs: list[Path], stable_dirs: list[Path], crop: dict, every: int) -> tuple[dict, dict]:
+def summarize(motion_dirs: list[Path], stable_dirs: list[Path], crop: dict, *, every: int) -> tuple[dict, dict]:
     """Stabilisation metrics, and the images of the figure (a raw and a stabilised frame, mean, std)."""
-    motion = [json.loads((Path(d) / "record.json").read_text()) for d in motion_dirs]
-    stable = [json.loads((Path(d) / "record.json").read_text()) for d in stable_dirs]
-    ok = [(m, s, Path(d)) for m, s, d in zip(motion, stable, stable_dirs) if s["status"] == "ok"]
+    motion = [Motion(d).record for d in motion_dirs]
+    stable = [StabilisedUtterance(d).record for d in stable_dirs]
+    ok = [(m, s, StabilisedUtterance(d)) for m, s, d in zip(motion, stable, stable_dirs) if s["status"] == "ok"]
     def stats(values: list) -> dict:
         v = np.concatenate(values)
         return {"median": round(float(np.median(v)), 4), "p90": round(float(np.percentile(v, 90)), 4)}
@@ -249,9 +252,35 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], crop: dict, ever
     }
     acc = MeanStd()
     for _, _, d in ok:
-        for i, frame in enumerate(media.iter_frames(d / "frames.mkv")):
+        for i, frame in enumerate(media.iter_frames(d.frames)):
             if i % every == 0:
                 acc.add(frame)
     mean, std = acc.result()
     worst_m, _, worst_d = max(ok, key=lambda t: t[0]["max_head_shift_px"])
     return metrics, {"worst_id": worst_d.name, "mean": mean, "std": std}
+
+
+def first_frame(path: Path, index: int) -> np.ndarray:
+    """Frame ``index`` of the video at ``path``."""
+    return next(f for i, f in enumerate(media.iter_frames(path)) if i == index)
+
+
+def summarize_corpus(motion_dirs: list[Path], stable_dirs: list[Path], ingest_dirs: list[Path], crop: dict,
+                     reference: dict, truth: SyntheticTruth | None, *, every: int) -> tuple[dict, dict]:
+    """:func:`summarize`, with the homography corner error against the truth of the synthetic corpus,
+    and the frames of the figure: the raw and stabilised frame of largest head motion (``raw``,
+    ``stable``, ``worst_id``, ``frame``) besides ``mean`` and ``std``. The folders pairwise, in order."""
+    metrics, images = summarize(motion_dirs, stable_dirs, crop, every=every)
+    ingests = {d.name: d for d in map(IngestedUtterance, ingest_dirs)}
+    if truth is not None:
+        size = first_frame(next(iter(ingests.values())).frames, 0).shape[:2]
+        err = truth_corner_errors(motion_dirs, truth, reference, size=size)
+        metrics["homography_corner_error_px"] = {"frames": int(err.size), "mean": round(float(err.mean()), 4),
+                                                 "max": round(float(err.max()), 4)}
+    worst = images["worst_id"]
+    homs = np.load({d.name: d for d in map(Motion, motion_dirs)}[worst].homographies)
+    images["frame"] = int(np.argmax([np.abs(h - np.eye(3)).sum() for h in homs]))
+    images["raw"] = first_frame(ingests[worst].frames, images["frame"])
+    images["stable"] = first_frame({d.name: d for d in map(StabilisedUtterance, stable_dirs)}[worst].frames,
+                                   images["frame"])
+    return metrics, images

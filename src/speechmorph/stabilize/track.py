@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import homography, warp
-from .flow import FlowEstimator, match_brightness
+from ..flow import FlowEstimator, match_brightness
 
 MIN_INLIER_SHARE = 0.5
 WINDOW_PAD_PX = 16
@@ -58,7 +58,7 @@ def median_motion(flow: np.ndarray, region: np.ndarray, window: Window) -> float
 
 
 def refine(est: FlowEstimator, ref: np.ndarray, grey: np.ndarray, region: np.ndarray, window: Window,
-           start: np.ndarray, iterations: int) -> tuple[np.ndarray, float]:
+           start: np.ndarray, *, iterations: int) -> tuple[np.ndarray, float]:
     """Homography (3, 3) reference -> ``grey`` refined from ``start``; and its inlier share."""
     h, share = start, 0.0
     for _ in range(iterations):
@@ -102,10 +102,11 @@ class HeadTracker:
         return share >= MIN_INLIER_SHARE and self._jump(h) <= self.max_jump_px
 
     def __call__(self, grey: np.ndarray) -> Pose:
-        h, share = refine(self.est, self.ref, grey, self.region, self.window, self.previous, self.iterations)
+        h, share = refine(self.est, self.ref, grey, self.region, self.window, self.previous, iterations=self.iterations)
         pose = Pose(h, share, "tracked")
         if not self._plausible(h, share) and self.previous is not self.start:
-            h, share = refine(self.est, self.ref, grey, self.region, self.window, self.start, self.iterations)
+            h, share = refine(self.est, self.ref, grey, self.region, self.window, self.start,
+                              iterations=self.iterations)
             pose = Pose(h, share, "restarted")
         if not self._plausible(h, share):
             pose = Pose(self.previous.copy(), share, "held")

@@ -47,7 +47,7 @@ def _per_sample(phones: list[Segment], n: int, rate: int):
     return t, idx
 
 
-def synthesize(phones: list[Segment], duration: float, rate: int, rng: np.random.Generator) -> np.ndarray:
+def synthesize(phones: list[Segment], *, duration: float, rate: int, rng: np.random.Generator) -> np.ndarray:
     """Mono audio (N,) float32 in [-1, 1] of ``duration`` seconds at ``rate`` Hz."""
     n = int(round(duration * rate))
     t, idx = _per_sample(phones, n, rate)

@@ -156,7 +156,8 @@ def make_face(height: int, width: int, rng: np.random.Generator) -> Face:
         ridge = np.exp(-((x - g.cx - side * 0.045 * width) ** 2) / (2 * (1.5 * s) ** 2))
         ridge = ridge * ((y > nose_top) & (y < nose_bot))
         img = img * (1 - 0.18 * ridge[..., None])
-        nostril = _soft((1 - np.sqrt(_ellipse(x, y, g.cx + side * 0.035 * width, nose_bot, 0.022 * width, 0.009 * height))) * 3 * s)
+        nostril = _soft((1 - np.sqrt(_ellipse(x, y, g.cx + side * 0.035 * width, nose_bot, 0.022 * width,
+                                              0.009 * height))) * 3 * s)
         img = img * (1 - 0.7 * nostril[..., None]) + np.array([0.3, 0.15, 0.12]) * 0.7 * nostril[..., None]
     # lips: upper and lower lip shapes meeting at the mouth line
     u = (x - g.cx) / g.mouth_half
@@ -187,7 +188,7 @@ def make_face(height: int, width: int, rng: np.random.Generator) -> Face:
     return Face(neutral, background.astype(np.float32), layer_alpha, eyelid.astype(np.float32), masks, g, roi)
 
 
-def mouth_field(g: FaceGeometry, params: np.ndarray, x: np.ndarray, y: np.ndarray, lower: bool) -> np.ndarray:
+def mouth_field(g: FaceGeometry, params: np.ndarray, x: np.ndarray, y: np.ndarray, *, lower: bool) -> np.ndarray:
     """Displacement (2, ...) at reference points (x, y) for the upper (``lower=False``) or lower part.
 
     ``params`` is (jaw, width, protrusion). Each part's field is smooth; the two agree
@@ -235,7 +236,7 @@ def _invert(g: FaceGeometry, params: np.ndarray, x: np.ndarray, y: np.ndarray, l
     """Reference points p with p + d(p) = (x, y) for one part, by fixed-point iteration."""
     px, py = x.copy(), y.copy()
     for _ in range(FIXED_POINT_ITERATIONS):
-        d = mouth_field(g, params, px, py, lower)
+        d = mouth_field(g, params, px, py, lower=lower)
         px, py = x - d[0], y - d[1]
     return px, py
 

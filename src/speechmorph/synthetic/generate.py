@@ -51,7 +51,7 @@ def save_face(face: face_mod.Face, path: str | Path) -> None:
 
 
 def render_frames(face: face_mod.Face, params: np.ndarray, blink: np.ndarray, homographies: np.ndarray,
-                  noise_sigma: float, rng: np.random.Generator):
+                  *, noise_sigma: float, rng: np.random.Generator):
     """Yield (frame uint8 (H, W, 3), true field (2, H, W) float32) per frame."""
     for t in range(len(params)):
         layer = face_mod.articulate_face(face, params[t], float(blink[t]))
@@ -60,7 +60,7 @@ def render_frames(face: face_mod.Face, params: np.ndarray, blink: np.ndarray, ho
         yield np.clip(np.round(img * 255), 0, 255).astype(np.uint8), face_mod.true_field(face, params[t])
 
 
-def generate_utterance(uid: str, cfg: dict, fps: float, seed: int, face: face_mod.Face,
+def generate_utterance(uid: str, *, cfg: dict, fps: float, seed: int, face: face_mod.Face,
                        source_dir: str | Path, truth_dir: str | Path) -> dict:
     """Write one synthetic utterance (video, transcript, TextGrid) and its ground truth.
 
@@ -75,15 +75,15 @@ def generate_utterance(uid: str, cfg: dict, fps: float, seed: int, face: face_mo
     centres = (np.arange(n_frames) + 0.5) / fps
     params = articulation.articulate(phones, centres)
     g = face.geometry
-    homs = motion.head_homographies(rng, centres, (g.cx, g.head_cy), cfg["head_motion_px"])
+    homs = motion.head_homographies(rng, centres, (g.cx, g.head_cy), translation_px=cfg["head_motion_px"])
     blink = motion.blinks(rng, centres, cfg["blink_rate_hz"])
-    sound = audio.synthesize(phones, duration, cfg["audio_rate"], rng)
+    sound = audio.synthesize(phones, duration=duration, rate=cfg["audio_rate"], rng=rng)
     frames, fields = [], []
-    for img, field in render_frames(face, params, blink, homs, cfg["noise_sigma"], rng):
+    for img, field in render_frames(face, params, blink, homs, noise_sigma=cfg["noise_sigma"], rng=rng):
         frames.append(img)
         fields.append(field)
     source_dir, truth_dir = Path(source_dir), Path(truth_dir)
-    media.write_video(source_dir / f"{uid}.mkv", frames, fps, (g.height, g.width),
+    media.write_video(source_dir / f"{uid}.mkv", frames, fps=fps, size=(g.height, g.width),
                       audio=sound[None], audio_rate=cfg["audio_rate"])
     write_text(source_dir / f"{uid}.txt", text + "\n")
     write_textgrid(source_dir / f"{uid}.TextGrid", {"words": words, "phones": phones}, duration)

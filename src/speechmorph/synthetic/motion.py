@@ -19,7 +19,7 @@ def _sway(rng: np.random.Generator, times: np.ndarray, amplitude: float) -> np.n
 
 
 def head_homographies(rng: np.random.Generator, times: np.ndarray, centre: tuple[float, float],
-                      translation_px: float) -> np.ndarray:
+                      *, translation_px: float) -> np.ndarray:
     """Smooth head motion as homographies (T, 3, 3), reference -> frame coordinates.
 
     Each is a similarity about ``centre`` (translation up to about

@@ -101,7 +101,7 @@ def compensate(u: np.ndarray, gain: np.ndarray) -> np.ndarray:
     return mean + (u - mean) * gain
 
 
-def gv_gain(models: training.PhoneModels, labelled: list[tuple[list[str], np.ndarray]], lam: float,
+def gv_gain(models: training.PhoneModels, labelled: list[tuple[list[str], np.ndarray]], *, lam: float,
             order: int) -> np.ndarray:
     """sqrt(Σ within-utterance variance of the targets / Σ that of their syntheses) per dimension,
     over (labels, u) training pairs."""
@@ -110,19 +110,20 @@ def gv_gain(models: training.PhoneModels, labelled: list[tuple[list[str], np.nda
     return np.sqrt(target / np.maximum(synth, 1e-12))
 
 
-def fit(utterances, flows: np.ndarray, cfg: dict, lam: float, order: int, learning_rate: float,
+def fit(utterances, flows: np.ndarray, *, cfg: dict, lam: float, order: int, learning_rate: float,
         iterations: int, every=None) -> ShapeArticulator:
     """The default articulator from training :class:`~.data.Utterance` s and the prototype
     ``flows`` (N, 2, H, W); ``cfg`` is the ``articulation`` params block; ``every``: the
     utterances whose sessions renders may use (default: the training ones)."""
-    space = joint.fit(flows, utterances, every or utterances, cfg["shape_dims"], cfg["appearance_dims"],
-                      cfg["session_normalise"])
+    space = joint.fit(flows, utterances, every or utterances, shape_dims=cfg["shape_dims"],
+                      appearance_dims=cfg["appearance_dims"],
+                      per_utterance=cfg["session_normalise"])
     labeller = context.ContextLabeller(cfg["states"], cfg["min_frames"]).fit([u.phones for u in utterances])
     xs = [space.coordinates(u.alpha, u.coeffs) for u in utterances]
     pairs = [(labeller.labels(u.phones), space.normalised(x)) for u, x in zip(utterances, xs)]
     start = training.fit_sample(pairs)
-    models, _ = training.train(start, pairs, lam, order, learning_rate, iterations)
-    gain = 1 + cfg["global_variance"] * (gv_gain(models, pairs, lam, order) - 1)
+    models, _ = training.train(start, pairs, lam=lam, order=order, learning_rate=learning_rate, iterations=iterations)
+    gain = 1 + cfg["global_variance"] * (gv_gain(models, pairs, lam=lam, order=order) - 1)
     return ShapeArticulator(space, labeller, models, lam, order, gain, np.concatenate(xs) / space.scale,
                             np.concatenate([u.beta for u in utterances]), cfg["beta_neighbours"],
                             cfg["beta_smooth_frames"])

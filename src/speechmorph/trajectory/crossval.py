@@ -25,7 +25,7 @@ def _pairs(utts: list[Utterance], kind: str) -> list[tuple[list[str], np.ndarray
     return [(u.phones, u.params(kind)) for u in utts]
 
 
-def sse(models: training.PhoneModels, utts: list[Utterance], kind: str, lam: float, order: int) -> float:
+def sse(models: training.PhoneModels, utts: list[Utterance], *, kind: str, lam: float, order: int) -> float:
     """Σ ||z - y||² over the utterances' frames (unseen phones backed off to the pooled Gaussian)."""
     total = 0.0
     for u in utts:
@@ -37,7 +37,7 @@ def split(utts: list[Utterance], test: set[str]) -> tuple[list[Utterance], list[
     return [u for u in utts if u.id not in test], [u for u in utts if u.id in test]
 
 
-def evaluate_setting(utts: list[Utterance], test_sets: list[set[str]], lam: float, order: int,
+def evaluate_setting(utts: list[Utterance], test_sets: list[set[str]], *, lam: float, order: int,
                      learning_rate: float, iterations: int) -> dict:
     """Per fold and parameter kind: frames, untrained and trained squared error sums, training history."""
     folds = []
@@ -46,9 +46,10 @@ def evaluate_setting(utts: list[Utterance], test_sets: list[set[str]], lam: floa
         fold = {"fold": k, "test_utterances": len(test_u), "frames": int(sum(len(u.phones) for u in test_u))}
         for kind in KINDS:
             start = training.fit_sample(_pairs(train_u, kind))
-            trained, history = training.train(start, _pairs(train_u, kind), lam, order, learning_rate, iterations)
-            fold[kind] = {"untrained_sse": sse(start, test_u, kind, lam, order),
-                          "trained_sse": sse(trained, test_u, kind, lam, order),
+            trained, history = training.train(start, _pairs(train_u, kind), lam=lam, order=order,
+                                              learning_rate=learning_rate, iterations=iterations)
+            fold[kind] = {"untrained_sse": sse(start, test_u, kind=kind, lam=lam, order=order),
+                          "trained_sse": sse(trained, test_u, kind=kind, lam=lam, order=order),
                           "training_sse_history": [round(h, 6) for h in history]}
         folds.append(fold)
     return {"lambda": lam, "order": order, "folds": folds}
@@ -116,7 +117,8 @@ def sweep_markdown(rows: list[dict], best: dict, columns: list[tuple[str, str]])
     lines = ["| λ | order | " + " | ".join(h for h, _ in columns) + " |", "|---:|---:|" + "---:|" * len(columns)]
     for r in rows:
         mark = " **(optimum)**" if (r["lambda"], r["order"]) == (best["lambda"], best["order"]) else ""
-        lines.append(f"| {r['lambda']:g}{mark} | {r['order']} | " + " | ".join(f"{r[k]:.5f}" for _, k in columns) + " |")
+        lines.append(f"| {r['lambda']:g}{mark} | {r['order']} | " + " | ".join(f"{r[k]:.5f}" for _,
+                                                                               k in columns) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -132,7 +134,7 @@ def markdown(rows: list[dict], best: dict) -> str:
 SHAPE_METHODS = ("constant", "phones", "untrained", "trained", "trained_gv")
 
 
-def evaluate_shape_setting(utts: list[Utterance], test_sets: list[set[str]], flows: np.ndarray, cfg: dict,
+def evaluate_shape_setting(utts: list[Utterance], test_sets: list[set[str]], flows: np.ndarray, *, cfg: dict,
                            lam: float, order: int, learning_rate: float, iterations: int) -> dict:
     """The default method's cross-validation in its own space (:mod:`.joint`, session-normalised,
     whitened units): per fold the space and the models are fitted on the training part;
@@ -142,12 +144,14 @@ def evaluate_shape_setting(utts: list[Utterance], test_sets: list[set[str]], flo
     folds = []
     for k, test in enumerate(test_sets):
         train_u, test_u = split(utts, test)
-        art = articulator.fit(train_u, flows, cfg, lam, order, learning_rate, iterations)
+        art = articulator.fit(train_u, flows, cfg=cfg, lam=lam, order=order, learning_rate=learning_rate,
+                              iterations=iterations)
         space = art.space
         z_of = {u.id: space.normalised(space.coordinates(u.alpha, u.coeffs)) for u in train_u + test_u}
         plain_pairs = [(u.phones, z_of[u.id]) for u in train_u]
-        plain, _ = training.train(training.fit_sample(plain_pairs), plain_pairs, lam, order, learning_rate,
-                                  iterations)
+        plain, _ = training.train(training.fit_sample(plain_pairs), plain_pairs, lam=lam, order=order,
+                                  learning_rate=learning_rate,
+                                  iterations=iterations)
         untrained = training.fit_sample([(art.labeller.labels(u.phones), z_of[u.id]) for u in train_u])
         sse = dict.fromkeys(SHAPE_METHODS, 0.0)
         for u in test_u:

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..mmm.region import read_index
+from ..artifacts import Alignment, Analysis, Pca, Region
 
 
 @dataclass
@@ -38,18 +38,20 @@ def read_frame_phones(path: Path) -> list[str]:
         return [row["phone"] for row in csv.DictReader(fh, delimiter="\t")]
 
 
-def load(region_dir: Path, analysis_dir: Path, align_dir: Path, pca_dir: Path | None = None) -> list[Utterance]:
-    """Every analysed utterance, in the row order of the region frames (with the PCA
-    coefficients of ``pca_dir``'s ``coefficients.npy`` when given)."""
-    index = read_index(Path(region_dir) / "index.tsv")
-    alpha = np.load(Path(analysis_dir) / "alpha.npy")
-    beta = np.load(Path(analysis_dir) / "beta.npy")
-    coeffs = np.load(Path(pca_dir) / "coefficients.npy").astype(np.float64) if pca_dir else None
+def load(region_dir: Path, analysis_dir: Path, align_dirs: list[Path], *,
+         pca_dir: Path | None = None) -> list[Utterance]:
+    """Every analysed utterance, in the row order of the region frames, with its phones from the
+    per-utterance alignment folders ``align_dirs`` (and the PCA coefficients of ``pca_dir`` when given)."""
+    index = Region(region_dir).index()
+    analysis = Analysis(analysis_dir)
+    alpha, beta = analysis.alpha(), analysis.beta()
+    coeffs = Pca(pca_dir).coefficients().astype(np.float64) if pca_dir else None
+    alignments = {d.name: d for d in map(Alignment, align_dirs)}
     out = []
     ids, starts = np.unique(index["utterance"], return_index=True)
     for uid, start in sorted(zip(ids, starts), key=lambda t: t[1]):
         rows = np.flatnonzero(index["utterance"] == uid)
-        path = Path(align_dir) / "utterances" / str(uid) / "frame_phones.tsv"
+        path = alignments[str(uid)].frame_phones
         phones = read_frame_phones(path)
         if len(phones) != len(rows):
             raise ValueError(f"{path}: {len(phones)} frame phones for {len(rows)} analysed frames")

@@ -22,7 +22,7 @@ RIDGE = 1e-2
 POWERS = (1.0, 2.0)
 
 
-def mixing(phones, names: dict[str, int], rate: float, power: float) -> np.ndarray:
+def mixing(phones, names: dict[str, int], *, rate: float, power: float) -> np.ndarray:
     """(T, P) normalised dominance of each phone at each frame."""
     t = np.arange(len(phones), dtype=float)
     out = np.zeros((len(phones), len(names)))
@@ -47,7 +47,7 @@ class DominanceModel:
         unseen = sorted({p for p in phones if p not in self.names})
         names = self.names | {p: len(self.names) + i for i, p in enumerate(unseen)}
         targets = np.vstack([self.targets, np.tile(self.fallback, (len(unseen), 1))])
-        return mixing(phones, names, self.rate, self.power) @ targets
+        return mixing(phones, names, rate=self.rate, power=self.power) @ targets
 
 
 def fit(utterances: list[tuple[list[str], np.ndarray]]) -> DominanceModel:
@@ -59,7 +59,7 @@ def fit(utterances: list[tuple[list[str], np.ndarray]]) -> DominanceModel:
     best = None
     for rate in RATES:
         for power in POWERS:
-            m = np.concatenate([mixing(ph, names, rate, power) for ph, _ in utterances])
+            m = np.concatenate([mixing(ph, names, rate=rate, power=power) for ph, _ in utterances])
             normal = m.T @ m
             rho = RIDGE * np.trace(normal) / len(names)
             targets = np.linalg.solve(normal + rho * np.eye(len(names)), m.T @ z + rho * means)

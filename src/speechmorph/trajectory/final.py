@@ -23,7 +23,7 @@ def _rms(pairs) -> float:
     return float(np.sqrt(sum(float(((a - b) ** 2).sum()) for a, b in pairs) / sum(len(a) for a, _ in pairs)))
 
 
-def fit_and_test(train: list[Utterance], test: list[Utterance], lam: float, order: int, learning_rate: float,
+def fit_and_test(train: list[Utterance], test: list[Utterance], *, lam: float, order: int, learning_rate: float,
                  iterations: int) -> dict:
     """Models per kind (``start``, ``trained``), held-out RMS errors per method (and the
     ``dominance`` and ``constant`` baselines of :mod:`.crossval`),
@@ -33,7 +33,8 @@ def fit_and_test(train: list[Utterance], test: list[Utterance], lam: float, orde
         pairs = _pairs(train, kind)
         start = training.fit_sample(pairs)
         t0 = time.perf_counter()
-        trained, history = training.train(start, pairs, lam, order, learning_rate, iterations)
+        trained, history = training.train(start, pairs, lam=lam, order=order, learning_rate=learning_rate,
+                                          iterations=iterations)
         out["training_seconds"][kind] = round(time.perf_counter() - t0, 2)
         dom = dominance.fit(pairs)
         out["models"][kind] = {"start": start, "trained": trained, "history": history}
@@ -50,7 +51,7 @@ def fit_and_test(train: list[Utterance], test: list[Utterance], lam: float, orde
     return out
 
 
-def save_models(path, result: dict, lam: float, order: int) -> None:
+def save_models(path, result: dict, *, lam: float, order: int) -> None:
     """Write ``models.npz`` (see the module text)."""
     arrays = {"lambda": lam, "order": order}
     for kind, m in result["models"].items():
@@ -71,7 +72,7 @@ def load_models(path, kind: str, trained: bool = True) -> tuple[training.PhoneMo
     return models, float(z["lambda"]), int(z["order"])
 
 
-def fit_and_test_default(train: list[Utterance], test: list[Utterance], flows, cfg: dict, lam: float, order: int,
+def fit_and_test_default(train: list[Utterance], test: list[Utterance], flows, *, cfg: dict, lam: float, order: int,
                          learning_rate: float, iterations: int) -> dict:
     """The default articulator (:mod:`.articulator`) fitted on every training utterance (with the
     sessions of the training and test utterances); its held-out RMS in its own space for the
@@ -79,7 +80,8 @@ def fit_and_test_default(train: list[Utterance], test: list[Utterance], flows, c
     compensation; per test utterance the synthesised α and β rendered onto its own session
     (``synth``) and the trajectories in the space (``shape``)."""
     t0 = time.perf_counter()
-    art = articulator.fit(train, flows, cfg, lam, order, learning_rate, iterations, every=train + test)
+    art = articulator.fit(train, flows, cfg=cfg, lam=lam, order=order, learning_rate=learning_rate,
+                          iterations=iterations, every=train + test)
     seconds = round(time.perf_counter() - t0, 2)
     z = {u.id: art.space.normalised(art.space.coordinates(u.alpha, u.coeffs)) for u in test}
     trained = {u.id: art.smooth_trajectory(u.phones) for u in test}

@@ -86,7 +86,8 @@ class JointSpace:
                    session_of, bool(arrays[f"{prefix}per_utterance"]))
 
 
-def fit(flows: np.ndarray, train, every, shape_dims: int, appearance_dims: int, per_utterance: bool = True) -> JointSpace:
+def fit(flows: np.ndarray, train, every, *, shape_dims: int, appearance_dims: int,
+        per_utterance: bool = True) -> JointSpace:
     """The space from the training :class:`~.data.Utterance` s (α, and ``coeffs`` when
     ``appearance_dims``), with the offsets of the training utterances and the session of
     every other utterance of ``every``; ``per_utterance`` False: no session normalisation
@@ -117,3 +118,12 @@ def typical_session(space: JointSpace) -> str:
     ids = [i for i in space.offsets if i != "__mean__"]
     d = [float((((space.offsets[i] - space.offsets["__mean__"]) / space.scale) ** 2).sum()) for i in ids]
     return ids[int(np.argmin(d))]
+
+
+def background_choice(given: str | None, space: JointSpace) -> dict:
+    """The background utterance of new renders (``render.background.json``: ``id``, ``rule``):
+    ``given`` (the ``render.background`` param) or :func:`typical_session`."""
+    if given is not None:
+        return {"id": given, "rule": "render.background"}
+    return {"id": typical_session(space), "rule": "the training utterance whose mean mouth shape and appearance "
+                                                  "are nearest the corpus mean"}

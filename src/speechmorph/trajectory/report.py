@@ -54,7 +54,7 @@ def rows(stats: dict, sweep: list[dict], thesis: dict, default: dict) -> list[di
     return out
 
 
-def markdown(table: list[dict], stats: dict, thesis: dict, default: dict, folds: int) -> str:
+def markdown(table: list[dict], stats: dict, thesis: dict, default: dict, *, folds: int) -> str:
     """The articulation table as Markdown (``folds``: of the sweep's cross-validation)."""
     lines = [f"Cross-validated RMS per frame ({folds} folds over the training utterances); thesis at λ = {thesis['lambda']:g}, "
              f"order {thesis['order']}; default at λ = {default['lambda']:g}, order {default['order']}. Phone R²: "

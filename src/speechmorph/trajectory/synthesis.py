@@ -122,7 +122,7 @@ class System:
         return out
 
 
-def build(phones, means: np.ndarray, variances: np.ndarray, phone_index: dict[str, int], lam: float,
+def build(phones, means: np.ndarray, variances: np.ndarray, phone_index: dict[str, int], *, lam: float,
           order: int) -> System:
     """The system 7.6 of one utterance. ``means``, ``variances`` (P, d) per phone, rows named by
     ``phone_index``; ``phones`` (T,) the frame phones."""
@@ -137,8 +137,8 @@ def build(phones, means: np.ndarray, variances: np.ndarray, phone_index: dict[st
     return System(a, bands, means[idx])
 
 
-def synthesize(phones, means: np.ndarray, variances: np.ndarray, phone_index: dict[str, int], lam: float,
+def synthesize(phones, means: np.ndarray, variances: np.ndarray, phone_index: dict[str, int], *, lam: float,
                order: int) -> np.ndarray:
     """The trajectory y (T, d) of 7.6 for a phone stream."""
-    system = build(phones, means, variances, phone_index, lam, order)
+    system = build(phones, means, variances, phone_index, lam=lam, order=order)
     return system.solve(system.a * system.mu)

@@ -76,7 +76,7 @@ class PhoneModels:
     def trajectory(self, phones, lam: float, order: int) -> np.ndarray:
         """The trajectory (T, d) of 7.6 for a phone stream (unseen phones backed off, see :meth:`covering`)."""
         m = self.covering(phones)
-        return synthesize(phones, m.means, m.variances, m.index, lam, order)
+        return synthesize(phones, m.means, m.variances, m.index, lam=lam, order=order)
 
 
 def fit_sample(utterances: list[tuple[list[str], np.ndarray]]) -> PhoneModels:
@@ -92,9 +92,9 @@ def fit_sample(utterances: list[tuple[list[str], np.ndarray]]) -> PhoneModels:
     return PhoneModels(names, means, np.maximum(variances, floor), floor, (z.mean(0), np.maximum(pooled, floor)))
 
 
-def error_and_gradients(models: PhoneModels, phones, z: np.ndarray, lam: float, order: int):
+def error_and_gradients(models: PhoneModels, phones, z: np.ndarray, *, lam: float, order: int):
     """E (7.7) of one utterance, and ∂E/∂μ, ∂E/∂σ² (P, d)."""
-    system = build(phones, models.means, models.variances, models.index, lam, order)
+    system = build(phones, models.means, models.variances, models.index, lam=lam, order=order)
     y = system.solve(system.a * system.mu)
     resid = z - y
     g = system.solve(-2 * resid)
@@ -109,7 +109,7 @@ def error_and_gradients(models: PhoneModels, phones, z: np.ndarray, lam: float, 
     return float((resid ** 2).sum()), d_mu, d_var
 
 
-def train(models: PhoneModels, utterances: list[tuple[list[str], np.ndarray]], lam: float, order: int,
+def train(models: PhoneModels, utterances: list[tuple[list[str], np.ndarray]], *, lam: float, order: int,
           learning_rate: float, iterations: int) -> tuple[PhoneModels, list[float]]:
     """Online gradient descent (7.13-7.14) for ``iterations`` passes over the utterances (in the
     given order); returns the trained copy and the summed training error of each pass (while
@@ -119,10 +119,10 @@ def train(models: PhoneModels, utterances: list[tuple[list[str], np.ndarray]], l
     for _ in range(iterations):
         total = 0.0
         for phones, z in utterances:
-            err, d_mu, d_var = error_and_gradients(m, phones, z, lam, order)
+            err, d_mu, d_var = error_and_gradients(m, phones, z, lam=lam, order=order)
             total += err
             m.means -= learning_rate * d_mu
             m.variances = np.maximum(m.variances - learning_rate * d_var, m.floor)
         history.append(total)
-    history.append(sum(error_and_gradients(m, p, z, lam, order)[0] for p, z in utterances))
+    history.append(sum(error_and_gradients(m, p, z, lam=lam, order=order)[0] for p, z in utterances))
     return m, history

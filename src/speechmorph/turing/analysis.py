@@ -25,7 +25,7 @@ def read_key(path: Path) -> dict[str, dict]:
         return {r["clip"]: {"utterance": r["utterance"], "kind": r["kind"]} for r in csv.DictReader(fh)}
 
 
-def score_trial(paradigm: str, stimuli: list[str], response: str, key: dict) -> bool:
+def score_trial(paradigm: str, *, stimuli: list[str], response: str, key: dict) -> bool:
     """Whether a response names the real clip (or the right kind) correctly."""
     answer = KEYS[paradigm].get(str(response).strip().lower())
     if paradigm == "double":
@@ -49,7 +49,7 @@ def table(rows: list[dict], key: dict) -> list[dict]:
     """Table 10.1 rows (paradigm, subjects, percent_correct, t, p) from scored responses."""
     per = {}
     for r in rows:
-        ok = score_trial(r["paradigm"], r["stimuli"].split("|"), r["response"], key)
+        ok = score_trial(r["paradigm"], stimuli=r["stimuli"].split("|"), response=r["response"], key=key)
         per.setdefault(r["paradigm"], {}).setdefault(r["subject"], []).append(ok)
     out = []
     for paradigm in ("single", "fast", "double"):
@@ -96,7 +96,7 @@ def clip_features(frames: np.ndarray, mouth: np.ndarray) -> np.ndarray:
 FEATURES = ("frame_change_mean", "frame_change_std", "sharpness", "fine_noise", "opening_std", "opening_speed")
 
 
-def observe(real: dict[str, np.ndarray], synthetic: dict[str, np.ndarray], mouth: np.ndarray, folds: int,
+def observe(real: dict[str, np.ndarray], synthetic: dict[str, np.ndarray], mouth: np.ndarray, *, folds: int,
             seed: int) -> dict:
     """The objective observer on real and synthetic region clips (uid -> (T, h, w, 3) float):
     its cross-validated accuracy and the mean of every feature per kind of clip."""
@@ -110,13 +110,14 @@ def observe(real: dict[str, np.ndarray], synthetic: dict[str, np.ndarray], mouth
     features, labels = np.array(features), np.array(labels)
     if len(uids) < 2:
         return {"clips": len(labels), "accuracy": None, "note": "needs at least 2 utterances"}
-    out = observer_accuracy(features, labels, np.array(groups), folds, seed)
-    out["feature_means"] = {kind: {name: round(float(v), 6) for name, v in zip(FEATURES, features[labels == lab].mean(0))}
+    out = observer_accuracy(features, labels, np.array(groups), folds=folds, seed=seed)
+    out["feature_means"] = {kind: {name: round(float(v), 6) for name, v in zip(FEATURES,
+                                                                               features[labels == lab].mean(0))}
                             for kind, lab in (("real", 1), ("synthetic", 0))}
     return out
 
 
-def observer_accuracy(features: np.ndarray, labels: np.ndarray, groups: np.ndarray, folds: int, seed: int) -> dict:
+def observer_accuracy(features: np.ndarray, labels: np.ndarray, groups: np.ndarray, *, folds: int, seed: int) -> dict:
     """Cross-validated accuracy of a logistic-regression observer telling real (1) from synthetic
     (0) clips; folds split by utterance (``groups``) so a pair never straddles train and test."""
     rng = np.random.default_rng(seed)

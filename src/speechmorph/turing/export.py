@@ -22,6 +22,9 @@ from pathlib import Path
 from ..atomic import atomic_dir
 from .trials import PARADIGMS, clip_names, subject_trials
 
+#: The answer key of an export folder: clip, utterance, kind.
+ANSWER_KEY = "answer_key.csv"
+
 #: (file in node_modules, name in experiment/jspsych/)
 JSPSYCH_FILES = (("jspsych/dist/index.browser.min.js", "jspsych.js"), ("jspsych/css/jspsych.css", "jspsych.css"),
                  ("@jspsych/plugin-video-keyboard-response/dist/index.browser.min.js",
@@ -29,7 +32,7 @@ JSPSYCH_FILES = (("jspsych/dist/index.browser.min.js", "jspsych.js"), ("jspsych/
 CORRECT_KEY = {"real": "r", "synthetic": "s", 1: "1", 2: "2"}
 
 
-def export(clips: dict[tuple[str, str], Path], node_modules: Path, subjects: int, seed: int, out_dir: Path) -> dict:
+def export(clips: dict[tuple[str, str], Path], node_modules: Path, *, subjects: int, seed: int, out_dir: Path) -> dict:
     """Write the export for ``clips`` {(utterance, kind): mp4}, kind in {real, synthetic}."""
     missing = [src for src, _ in JSPSYCH_FILES if not (Path(node_modules) / src).is_file()]
     if missing:
@@ -53,14 +56,14 @@ def export(clips: dict[tuple[str, str], Path], node_modules: Path, subjects: int
             shutil.copyfile(Path(node_modules) / src, exp / "jspsych" / dst)
         for key, path in clips.items():
             shutil.copyfile(path, exp / "stimuli" / names[key])
-        with open(tmp / "answer_key.csv", "w", newline="") as fh:
+        with open(tmp / ANSWER_KEY, "w", newline="") as fh:
             w = csv.writer(fh, lineterminator="\n")
             w.writerow(["clip", "utterance", "kind"])
             w.writerows(sorted((n, u, k) for (u, k), n in names.items()))
         for paradigm in PARADIGMS:
             rows = []
             for s in range(subjects):
-                trials = subject_trials(uids, paradigm, s, names, seed)
+                trials = subject_trials(uids, paradigm=paradigm, subject=s, names=names, seed=seed)
                 (exp / "trials" / f"{paradigm}_{s}.json").write_text(
                     json.dumps([{"stimuli": t["stimuli"]} for t in trials]))
                 rows += [(s, i, *(t["stimuli"] + [""])[:2], CORRECT_KEY[t["truth"]]) for i, t in enumerate(trials)]

@@ -15,7 +15,7 @@ from .trials import PARADIGMS, subject_trials
 CHOICES = {"single": ("r", "s"), "fast": ("r", "s"), "double": ("1", "2")}
 
 
-def simulate(uids: list[str], names: dict, subjects: int, seed: int, out_dir: Path) -> list[Path]:
+def simulate(uids: list[str], names: dict, *, subjects: int, seed: int, out_dir: Path) -> list[Path]:
     """One CSV per paradigm and subject under ``out_dir``; returns their paths."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -27,7 +27,7 @@ def simulate(uids: list[str], names: dict, subjects: int, seed: int, out_dir: Pa
             with open(path, "w", newline="") as fh:
                 w = csv.writer(fh, lineterminator="\n")
                 w.writerow(["paradigm", "subject", "trial", "stimuli", "response", "task"])
-                for i, t in enumerate(subject_trials(uids, paradigm, s, names, seed)):
+                for i, t in enumerate(subject_trials(uids, paradigm=paradigm, subject=s, names=names, seed=seed)):
                     w.writerow([paradigm, s, i, "|".join(t["stimuli"]), CHOICES[paradigm][rng.integers(2)], "response"])
             paths.append(path)
     return paths

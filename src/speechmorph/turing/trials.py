@@ -28,7 +28,7 @@ def clip_names(uids: list[str], seed: int) -> dict[tuple[str, str], str]:
     return {clips[i]: f"clip_{n:03d}.mp4" for n, i in enumerate(order)}
 
 
-def subject_trials(uids: list[str], paradigm: str, subject: int, names: dict, seed: int) -> list[dict]:
+def subject_trials(uids: list[str], *, paradigm: str, subject: int, names: dict, seed: int) -> list[dict]:
     """One subject's trials: dicts with ``stimuli`` (clip names) and ``truth`` (``real``/``synthetic``
     per single trial, or the position 1/2 of the real clip for double)."""
     if paradigm not in PARADIGMS:

@@ -28,9 +28,21 @@ def _dotted(src_root: Path, path: Path) -> str:
     return ".".join(parts)
 
 
+def _import_statements(text: str) -> str:
+    """The top-level import statements of a Snakemake file (the rest is not Python)."""
+    out, depth = [], 0
+    for line in text.splitlines():
+        if depth or line.startswith(("import ", "from ")):
+            out.append(line)
+            depth += line.count("(") - line.count(")")
+    return "\n".join(out)
+
+
 def _imports(path: Path, src_root: Path) -> set[str]:
-    """Dotted names of the package modules (and candidate submodules) that ``path`` imports."""
-    tree = ast.parse(path.read_text(), filename=str(path))
+    """Dotted names of the package modules (and candidate submodules) that ``path`` imports
+    (a Python file, or a Snakemake file's import statements)."""
+    text = path.read_text()
+    tree = ast.parse(text if path.suffix == ".py" else _import_statements(text), filename=str(path))
     here = _dotted(src_root, path) if path.is_relative_to(src_root) else ""
     is_package = path.name == "__init__.py"
     names: set[str] = set()
@@ -53,7 +65,8 @@ def _imports(path: Path, src_root: Path) -> set[str]:
 
 
 def package_files(script: str | Path, src_root: str | Path) -> list[Path]:
-    """Package files a script runs: its speechmorph imports, followed transitively, parents included."""
+    """Package files a script (or a Snakemake file) runs: its speechmorph imports, followed
+    transitively, parents included."""
     src_root = Path(src_root)
     todo, seen = [Path(script)], set()
     files: set[Path] = set()

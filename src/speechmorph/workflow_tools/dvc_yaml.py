@@ -8,8 +8,10 @@ output folders of the stage's rules (the path up to the first wildcard), its
 metrics the JSON files they write under ``results/<corpus>/metrics/`` (CSV files
 there are its plots, drawn by ``dvc plots show``), its deps
 the Snakefile, common.smk, the params schema, its rules file, the rule scripts,
-the declared package code and the outs of the stages it runs after; its params
-the declared params.yaml keys.
+the package code they import (the closure :mod:`.code_digest` follows), the declared
+extra files and the outs of the stages it runs after; its params the declared
+params.yaml keys. Metrics are ``persist``ed too, so that a rerun of a stage does not
+delete them before Snakemake decides which of its jobs to run.
 
     python -m speechmorph.workflow_tools.dvc_yaml --write dvc.yaml   # regenerate
     python -m speechmorph.workflow_tools.dvc_yaml --check dvc.yaml   # exit 1 if stale
@@ -24,18 +26,21 @@ from pathlib import Path
 
 import yaml
 
-from ..config import REPO
+from .code_digest import package_files
 
 HEADER = ("# Generated from the Snakemake workflow by `make dvc-yaml`; do not edit by hand.\n"
           "# A test fails while this file is stale.\n")
 SNAKEMAKE = ".venv/bin/snakemake"
 RERUN_TRIGGERS = "code input params software-env"
 #: Workflow files every stage depends on.
-COMMON_DEPS = ["Snakefile", "workflow/rules/common.smk", "workflow/schemas/params.schema.yaml"]
+COMMON_DEPS = ["Snakefile", "workflow/rules/common.smk", "src/speechmorph/params.schema.yaml"]
+#: The repository this tool writes dvc.yaml for: the checkout the package is installed from (editable).
+REPO = Path(__file__).resolve().parents[3]
 
 
 def render_workflow(snakefile: Path = REPO / "Snakefile") -> str:
-    """Parse the workflow with the default params.yaml and render its dvc.yaml."""
+    """Parse the workflow with its params.yaml and render its dvc.yaml (paths relative to the
+    Snakefile's folder, whose ``src/`` holds the package code the deps list)."""
     from snakemake.api import SnakemakeApi
     from snakemake.settings.types import OutputSettings, Quietness, ResourceSettings
 
@@ -44,7 +49,7 @@ def render_workflow(snakefile: Path = REPO / "Snakefile") -> str:
         with SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as api:
             wapi = api.workflow(resource_settings=ResourceSettings(cores=1), snakefile=snakefile,
                                 workdir=snakefile.parent)
-            return render(wapi._workflow)
+            return render(wapi._workflow, Path(snakefile).parent)
     finally:
         os.chdir(cwd)
 
@@ -70,23 +75,32 @@ def _collapse(paths: list[str]) -> list[str]:
     return out
 
 
-def stages(workflow) -> dict:
-    """The dvc.yaml ``stages`` mapping."""
+def stage_code(files: list[Path], root: Path = REPO) -> list[str]:
+    """The package files (paths relative to ``root``) that a stage's rule scripts import,
+    transitively: the code its jobs run, the closure :func:`.code_digest.digest` covers."""
+    return sorted({os.path.relpath(f, root) for script in files for f in package_files(script, root / "src")})
+
+
+def stages(workflow, root: Path = REPO) -> dict:
+    """The dvc.yaml ``stages`` mapping (paths relative to the repository ``root``)."""
+    from snakemake.io import is_flagged
+
     declared = workflow.globals["DVC_STAGES"]
     metrics_dir = workflow.globals["RESULTS"] + "/metrics/"
     result: dict = {}
     outs_of: dict[str, list[str]] = {}
     for name, decl in declared.items():
         rules = [workflow.get_rule(r) for r in decl["rules"] if workflow.is_rule(r)]
-        outputs = [str(f) for r in rules for f in r.output]
+        outputs = [str(f) for r in rules for f in r.output if not is_flagged(f, "temp")]   # temp(): deleted
         metrics = sorted(p for p in outputs if p.startswith(metrics_dir) and p.endswith(".json"))
         plots = sorted(p for p in outputs if p.startswith(metrics_dir) and p.endswith(".csv"))
         outs = _collapse([_out_root(p) for p in outputs if p not in metrics + plots])
         outs_of[name] = outs + metrics + plots
-        rule_files = sorted({os.path.relpath(r.snakefile, REPO) for r in rules})
-        scripts = sorted({os.path.normpath(os.path.join(os.path.relpath(r.basedir, REPO), r.script))
+        rule_files = sorted({os.path.relpath(r.snakefile, root) for r in rules})
+        scripts = sorted({os.path.normpath(os.path.join(os.path.relpath(r.basedir, root), r.script))
                           for r in rules if r.script})
-        deps = COMMON_DEPS + rule_files + scripts + decl["code"] + [o for s in decl["after"] for o in outs_of[s]]
+        deps = (COMMON_DEPS + rule_files + scripts + stage_code([root / f for f in scripts], root) + decl["extra"]
+                + [o for s in decl["after"] for o in outs_of[s]])
         stage = {
             "cmd": f"{SNAKEMAKE} {name} --cores all --rerun-triggers {RERUN_TRIGGERS}",
             "deps": deps,
@@ -94,16 +108,16 @@ def stages(workflow) -> dict:
             "outs": [{o: {"persist": True}} for o in outs],
         }
         if metrics:
-            stage["metrics"] = [{m: {"cache": False}} for m in metrics]
+            stage["metrics"] = [{m: {"cache": False, "persist": True}} for m in metrics]
         if plots:
-            stage["plots"] = [{p: {"cache": False, **PLOT_AXES.get(os.path.basename(p), {})}} for p in plots]
+            stage["plots"] = [{p: {"cache": False, "persist": True, **PLOT_AXES.get(os.path.basename(p), {})}} for p in plots]
         result[name] = stage
     return result
 
 
-def render(workflow) -> str:
+def render(workflow, root: Path = REPO) -> str:
     """dvc.yaml as text."""
-    return HEADER + yaml.safe_dump({"stages": stages(workflow)}, sort_keys=False, width=120)
+    return HEADER + yaml.safe_dump({"stages": stages(workflow, root)}, sort_keys=False, width=120)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -30,3 +30,15 @@ class Progress:
             rate = self.done / max(now - self.start, 1e-9)
             self.logger.info("%s: %d / %d (%.1f/s)", self.what, self.done, self.total, rate)
             self.last = now
+
+
+def start_job(job) -> logging.Logger:
+    """What every rule script does first: log to the rule's log file and keep OpenCV to the
+    job's ``threads:`` (one by default, so that per-core speeds in the metrics mean what they say).
+
+    ``job``: the ``snakemake`` object Snakemake injects into a rule script.
+    """
+    import cv2
+
+    cv2.setNumThreads(int(getattr(job, "threads", 1) or 1))
+    return log_to(job.log[0] if job.log else None)

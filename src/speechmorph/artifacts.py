@@ -1,0 +1,264 @@
+"""What the stages hand each other: one class per stage output, naming its files once.
+
+Every class wraps one path (a folder or a file) and knows
+
+- ``PATTERN``: where the output lives under a run's results folder (``results/<corpus>``),
+  with Snakemake wildcards such as ``{uid}``; :meth:`Artifact.pattern` gives the full pattern
+  that the rules files declare as ``output:`` and ``input:``;
+- its files, as properties returning paths (``IngestedUtterance(d).frames`` is the frame
+  cache ``d / FRAMES_VIDEO``); writing code wraps its temporary folder the same way;
+- for per-utterance folders, its ``record.json``: :attr:`Recorded.record`, :attr:`Recorded.ok`,
+  :attr:`Recorded.skip_reason`, and :meth:`Recorded.write_record`.
+
+Stage functions, rule scripts and benchmarks open stage outputs only through these classes.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+
+#: The lossless frame cache of an ingested or stabilised utterance (FFV1 in Matroska).
+FRAMES_VIDEO = "frames.mkv"
+#: The record of a per-utterance stage folder (``status``: ``ok`` or ``skipped`` with a ``reason``).
+RECORD = "record.json"
+#: Homographies (T, 3, 3) float64, reference -> frame.
+HOMOGRAPHIES = "homographies.npy"
+#: The corpus' own alignment (ingest) or the one used downstream (align).
+ALIGNMENT_TEXTGRID = "alignment.TextGrid"
+
+
+def _file(name: str, doc: str) -> property:
+    return property(lambda self: self.path / name, doc=f"``{name}``: {doc}")
+
+
+class Artifact:
+    """One stage output at ``path``."""
+
+    PATTERN = ""
+
+    def __init__(self, path):
+        self.path = Path(path)
+
+    @classmethod
+    def pattern(cls, results: str) -> str:
+        """The output's path pattern under ``results`` (with its wildcards)."""
+        return f"{results}/{cls.PATTERN}"
+
+    @classmethod
+    def of(cls, results, **wildcards) -> "Artifact":
+        """The output of the run at ``results`` for these wildcard values."""
+        return cls(cls.pattern(str(results)).format(**wildcards))
+
+    @classmethod
+    def every(cls, results) -> list["Artifact"]:
+        """Every output of this kind under ``results`` (wildcards matched by a glob), sorted;
+        for tools outside the workflow (benchmarks) that look at a finished run."""
+        glob = re.sub(r"{[^}]+}", "*", cls.PATTERN)
+        return [cls(p) for p in sorted(Path(results).glob(glob))]
+
+    @property
+    def name(self) -> str:
+        """The folder's (or file's) name: the utterance id for per-utterance outputs."""
+        return self.path.name
+
+    def __fspath__(self) -> str:
+        return str(self.path)
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({str(self.path)!r})"
+
+
+class Recorded(Artifact):
+    """A per-utterance folder with a ``record.json``."""
+
+    record_path = _file(RECORD, "the folder's record")
+
+    @cached_property
+    def record(self) -> dict:
+        """The record (``id``, ``status``, and the stage's figures or the skip ``reason``)."""
+        try:
+            return json.loads(self.record_path.read_text())
+        except FileNotFoundError:
+            raise FileNotFoundError(f"{self.record_path}: missing: {self.path} is not a complete stage output") from None
+
+    @property
+    def ok(self) -> bool:
+        return self.record["status"] == "ok"
+
+    @property
+    def skip_reason(self) -> str | None:
+        """Why the utterance was skipped (``None`` when it was not)."""
+        return None if self.ok else self.record.get("reason")
+
+    def write_record(self, record: dict) -> dict:
+        """Write ``record`` as this folder's record (into a temporary folder being built); returns it."""
+        from .atomic import write_json
+        write_json(self.record_path, record)
+        self.__dict__["record"] = record
+        return record
+
+
+class IngestedUtterance(Recorded):
+    """An utterance decoded into the frame cache (corpus stage)."""
+
+    PATTERN = "corpus/utterances/{uid}"
+    frames = _file(FRAMES_VIDEO, "every video frame, lossless (FFV1, 8-bit RGB), no audio")
+    audio_16k = _file("audio_16k.wav", "16 kHz mono 16-bit PCM, for the aligner")
+    audio_orig = _file("audio_orig.wav", "the original audio (its rate and channels), for export")
+    alignment = _file(ALIGNMENT_TEXTGRID, "the corpus' own alignment, when it ships one")
+
+
+class Alignment(Recorded):
+    """Words and phones of one utterance (align stage)."""
+
+    PATTERN = "align/utterances/{uid}"
+    textgrid = _file(ALIGNMENT_TEXTGRID, "words and phones tiers used downstream")
+    pocketsphinx = _file("pocketsphinx.TextGrid", "what the aligner found")
+    frame_phones = _file("frame_phones.tsv", "frame, time_s, phone per video frame")
+
+
+class Motion(Recorded):
+    """Head motion of one utterance (stabilize stage)."""
+
+    PATTERN = "stabilize/motion/{uid}"
+    homographies = _file(HOMOGRAPHIES, "(T, 3, 3) float64, reference -> frame")
+    own_reference = _file("own_reference.npy", "the first non-blank frame warped onto the reference, grey uint8")
+
+
+class StabilisedUtterance(Recorded):
+    """Stabilised, cropped frames of one utterance (stabilize stage)."""
+
+    PATTERN = "stabilize/utterances/{uid}"
+    frames = _file(FRAMES_VIDEO, "stabilised, cropped frames, reference eyes pasted")
+    homographies = _file(HOMOGRAPHIES, "(T, 3, 3) float64 the frames were warped by")
+
+
+class CorpusMasks(Artifact):
+    """The masks on the reference frame (masks stage): one .npz (``reference`` (H, W, 3) uint8,
+    ``head``, ``mouth``, ``eyes``, ``background`` (H, W) bool, and ``*_soft`` float feathered)."""
+
+    PATTERN = "masks/masks.npz"
+
+    def arrays(self) -> dict:
+        return dict(np.load(self.path))
+
+
+class Region(Artifact):
+    """The corpus frames cut to the MMM region (mmm stage; see :mod:`speechmorph.mmm.region`)."""
+
+    PATTERN = "mmm/region"
+    frames_path = _file("frames.npy", "(S, height, width, 3) uint8 RGB")
+    index_path = _file("index.tsv", "row, utterance, frame, holdout, valid")
+    box_path = _file("region.json", "the box (x, y, width, height, margin_px) and counts")
+    masks_path = _file("masks.npz", "the reference-frame masks cut to the region")
+
+    def frames(self) -> np.ndarray:
+        """The frames, memory-mapped (S, height, width, 3) uint8."""
+        return np.load(self.frames_path, mmap_mode="r")
+
+    def index(self) -> dict:
+        """``index.tsv`` as arrays (see :func:`speechmorph.mmm.region.read_index`)."""
+        from .mmm.region import read_index
+        return read_index(self.index_path)
+
+    def box(self) -> dict:
+        return json.loads(self.box_path.read_text())
+
+    def masks(self) -> dict:
+        """Region masks by name ((height, width) bool, and ``*_soft`` float)."""
+        return dict(np.load(self.masks_path))
+
+
+class Pca(Artifact):
+    """EM-PCA of the region frames (mmm stage)."""
+
+    PATTERN = "mmm/pca"
+    model_path = _file("pca.npz", "mean (d,), components (D, d), variances (D,)")
+    coefficients_path = _file("coefficients.npy", "(S, D) float32 of every frame")
+    validation_path = _file("validation.json", "EM-PCA against exact PCA")
+
+    def model(self) -> dict:
+        return dict(np.load(self.model_path))
+
+    def coefficients(self) -> np.ndarray:
+        return np.load(self.coefficients_path)
+
+    def whitened(self) -> np.ndarray:
+        """The coefficients divided by the square roots of the variances (S, D)."""
+        from .mmm.prototypes import whiten
+        return whiten(self.coefficients(), self.model()["variances"])
+
+
+class Prototypes(Artifact):
+    """The MMM prototypes (mmm stage)."""
+
+    PATTERN = "mmm/prototypes"
+    arrays_path = _file("prototypes.npz", "rows (N,) into the region frames, I_1 first; centres (N, D)")
+    info_path = _file("prototypes.json", "their utterance and frame, and the rule that chose I_1")
+
+    def rows(self) -> np.ndarray:
+        return np.load(self.arrays_path)["rows"]
+
+    def info(self) -> dict:
+        return json.loads(self.info_path.read_text())
+
+
+class Flows(Artifact):
+    """Corpus graph, Dijkstra tree and concatenated correspondences (mmm stage)."""
+
+    PATTERN = "mmm/flows"
+    model_path = _file("model.npz", "images (N, H, W, 3), flows and direct_flows (N, 2, H, W) float32")
+    correspondences_path = _file("correspondences.npy", "(S, 2, H, W) float32, C^novel of every frame")
+    tree_path = _file("tree.npz", "parent, distance, depth, order")
+    graph_path = _file("graph.json", "bridges, path lengths, timing")
+
+    def arrays(self) -> dict:
+        return dict(np.load(self.model_path))
+
+    def correspondences(self) -> np.ndarray:
+        return np.load(self.correspondences_path, mmap_mode="r")
+
+
+class Analysis(Artifact):
+    """α, β of every region frame (mmm stage)."""
+
+    PATTERN = "mmm/analysis"
+    alpha_path = _file("alpha.npy", "(S, N) float64")
+    beta_path = _file("beta.npy", "(S, N) float64")
+    info_path = _file("analysis.json", "frames, speed, beta sparsity")
+
+    def alpha(self) -> np.ndarray:
+        return np.load(self.alpha_path)
+
+    def beta(self) -> np.ndarray:
+        return np.load(self.beta_path)
+
+
+class SyntheticTruth(Artifact):
+    """The synthetic corpus' ground truth (corpus stage): folder ``corpus/truth``."""
+
+    PATTERN = "corpus/truth"
+    UTTERANCE = "corpus/truth/{uid}.npz"
+    face_path = _file("face.npz", "the synthetic face and its reference masks")
+
+    @classmethod
+    def utterance_pattern(cls, results: str) -> str:
+        return f"{results}/{cls.UTTERANCE}"
+
+    @classmethod
+    def among(cls, paths) -> "SyntheticTruth | None":
+        """The truth folder of a rule's declared truth files (``None`` when there are none: a real corpus)."""
+        paths = [Path(p) for p in paths]
+        return cls(paths[0].parent) if paths else None
+
+    def face(self) -> dict:
+        return dict(np.load(self.face_path))
+
+    def of_utterance(self, uid: str) -> dict:
+        """One utterance's truth: ``homographies`` (T, 3, 3), ``displacement``, ``articulation``, ..."""
+        return dict(np.load(self.path / f"{uid}.npz"))

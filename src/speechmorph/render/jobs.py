@@ -1,0 +1,150 @@
+"""The render stage's jobs on the earlier stages' outputs: held-out re-synthesis measured against
+the real video, renders from audio + transcript and of new inputs onto the background sequence,
+real clips through the renders' encoder, and the held-out evaluation with its figures."""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+import numpy as np
+
+from .. import media
+from ..artifacts import Alignment, IngestedUtterance, Motion, Region
+from ..atomic import atomic_dir, atomic_file, write_json, write_text
+from ..logs import Progress
+from ..phonetic.aligner import AlignmentFailed
+from ..phonetic.stage import load_aligner
+from ..trajectory import articulator
+from ..trajectory.data import read_frame_phones
+from .encode import write_mp4
+from .evaluation import markdown, summarize
+from .novel import phones_from_audio, phones_of, ping_pong
+from .stage import MouthModel, audio_of, compare, render
+
+log = logging.getLogger(__name__)
+
+
+class Renderer:
+    """An articulation method's articulator and mouth model (the MMM stages' ``region``,
+    ``flows``, the fitted ``noise``), with the render settings ``fps``, ``top_k``, ``seed``."""
+
+    def __init__(self, region: Path, flows: Path, noise: Path, articulator_path: Path, method: str, *, fps: float,
+                 top_k: int, seed: int):
+        self.mouth = MouthModel.load(Path(region), Path(flows), Path(noise), method)
+        self.articulator = articulator.load(articulator_path)
+        self.method, self.fps, self.top_k, self.seed = method, fps, top_k, seed
+
+    def onto(self, phones: list[str], backgrounds: np.ndarray, homographies: np.ndarray, out: Path, *,
+             audio: tuple | None, session: str, fps: float | None = None) -> dict:
+        """:func:`.stage.render` of ``phones`` onto frames of ``session`` (ping-ponged to length),
+        at ``fps`` (default: the renderer's)."""
+        order = ping_pong(len(backgrounds), len(phones))
+        return render(phones, self.articulator, self.mouth, backgrounds[order], homographies[order], out=Path(out),
+                      fps=fps or self.fps, top_k=self.top_k, seed=self.seed, audio=audio, session=session)
+
+    def onto_utterance(self, phones: list[str], ingest_dir: Path, motion_dir: Path, out: Path, *,
+                       audio: tuple | None) -> dict:
+        """Render onto the frames (and head motion) of an ingested corpus utterance."""
+        ingest = IngestedUtterance(ingest_dir)
+        return self.onto(phones, media.read_frames(ingest.frames), np.load(Motion(motion_dir).homographies), out,
+                         audio=audio, session=ingest.name)
+
+
+def render_corpus_utterance(renderer: Renderer, ingest_dir: Path, aligned_dir: Path, background_dir: Path,
+                            background_motion: Path, *, video: Path) -> dict:
+    """A corpus utterance's alignment and audio rendered onto the background sequence."""
+    return renderer.onto_utterance(read_frame_phones(Alignment(aligned_dir).frame_phones), background_dir,
+                                   background_motion, video, audio=audio_of(ingest_dir))
+
+
+def render_input(renderer: Renderer, sources: list[Path], *, name: str, background_dir: Path, background_motion: Path,
+                 video: Path, dictionary_extra: str | None) -> dict:
+    """A new input (``sources``: its ``<name>.TextGrid``, or ``<name>.wav`` + ``<name>.txt``; see
+    :mod:`.novel`) rendered onto the background sequence."""
+    phones, audio = phones_of(Path(sources[0]).parent, name=name, fps=renderer.fps, dictionary_extra=dictionary_extra)
+    return renderer.onto_utterance(phones, background_dir, background_motion, video, audio=audio)
+
+
+def render_heldout(renderer: Renderer, ingest_dir: Path, aligned_dir: Path, motion_dir: Path, region_dir: Path, *,
+                   video: Path, comparison: Path) -> dict:
+    """A held-out utterance re-synthesised from its own alignment onto its own frames, written to
+    ``video``, and compared with the real frames in the MMM region (``comparison``, .npz)."""
+    ingest, region = IngestedUtterance(ingest_dir), Region(region_dir)
+    index = region.index()
+    rows = np.flatnonzero(index["utterance"] == ingest.name)
+    if not rows.size:
+        raise ValueError(f"{ingest.path}: utterance {ingest.name} was not stabilised (skipped), it cannot be rendered")
+    backgrounds = media.read_frames(ingest.frames)
+    result = renderer.onto(read_frame_phones(Alignment(aligned_dir).frame_phones), backgrounds,
+                           np.load(Motion(motion_dir).homographies), video, audio=audio_of(ingest.path),
+                           session=ingest.name, fps=ingest.record["fps"])
+    real = np.asarray(region.frames()[rows], np.float32) / 255
+    cmp = compare(real, result["regions"], renderer.mouth.masks["mouth"])
+    mid = len(real) // 2
+    with atomic_file(comparison) as tmp:
+        np.savez(tmp, id=ingest.name, psnr_db=cmp["psnr_db"], ssim=cmp["ssim"], lip_real=cmp["lip_opening_real"],
+                 lip_synthetic=cmp["lip_opening_synthetic"], lip_correlation=cmp["lip_opening_correlation"],
+                 frames=result["frames"], seconds=result["seconds"], real_example=real[mid],
+                 synthetic_example=result["regions"][mid], background=backgrounds[mid],
+                 synthetic_regions=np.clip(np.round(result["regions"] * 255), 0, 255).astype(np.uint8))
+    return {"frames": result["frames"], "seconds": result["seconds"], "psnr_db": float(np.mean(cmp["psnr_db"])),
+            "ssim": float(np.mean(cmp["ssim"])), "lip_correlation": cmp["lip_opening_correlation"]}
+
+
+def render_from_audio(renderer: Renderer, ingest_dirs: list[Path], background_dir: Path, background_motion: Path, *,
+                      out_dir: Path, dictionary_extra: str | None) -> dict:
+    """Every utterance of ``ingest_dirs`` rendered from its audio and transcript alone (force-aligned
+    as a new input is) onto the background utterance; ``out_dir`` gets ``<id>.mp4`` and ``renders.json``."""
+    background = IngestedUtterance(background_dir)
+    frames, homs = media.read_frames(background.frames), np.load(Motion(background_motion).homographies)
+    aligner = load_aligner(dictionary_extra)
+    rendered, failed = [], {}
+    progress = Progress(log, f"renders from audio ({renderer.method})", len(ingest_dirs))
+    with atomic_dir(Path(out_dir)) as tmp:
+        for ingest in map(IngestedUtterance, ingest_dirs):
+            try:
+                phones = phones_from_audio(ingest.audio_16k, transcript=ingest.record["transcript"], fps=renderer.fps,
+                                           aligner=aligner)
+            except AlignmentFailed as err:
+                failed[ingest.name] = str(err)
+                log.warning("%s: the aligner failed (%s); not rendered", ingest.path, err)
+                continue
+            renderer.onto(phones, frames, homs, tmp / f"{ingest.name}.mp4", audio=audio_of(ingest.path),
+                          session=background.name)
+            rendered.append(ingest.name)
+            progress.step()
+        info = {"method": renderer.method, "background": background.name, "rendered": rendered,
+                "alignment_failed": failed}
+        write_json(tmp / "renders.json", info)
+    return info
+
+
+def encode_real_clip(ingest_dir: Path, out: Path) -> int:
+    """A real utterance re-encoded exactly as the synthetic clips are (H.264 + AAC, the same
+    settings), so that compression gives no cue; returns the frame count."""
+    ingest = IngestedUtterance(ingest_dir)
+    if not ingest.ok:
+        raise ValueError(f"{ingest.path}: utterance {ingest.name} was skipped at ingest, it has no real clip")
+    frames = media.read_frames(ingest.frames)
+    samples, rate = audio_of(ingest.path)
+    return write_mp4(out, iter(frames), fps=ingest.record["fps"], size=frames.shape[1:3], audio=samples,
+                     audio_rate=rate)
+
+
+def evaluate_heldout(comparisons: list[Path], videos: list[Path], *, method: str, metrics: Path, table: Path) -> dict:
+    """The held-out table of every method (the comparisons' folder name) and ``metrics/render.json``
+    (the chosen ``method``'s figures); returns {"summaries", "parts", "video"}: the chosen method's
+    comparisons and the video of its first for the figures."""
+    by_method = {}
+    for path in map(Path, comparisons):
+        by_method.setdefault(path.parent.name, []).append(np.load(path))
+    if not by_method:
+        raise ValueError("render: no held-out utterance to evaluate (the corpus has fewer utterances than "
+                         "mmm.holdout_every; set it smaller)")
+    summaries = {m: summarize(parts) for m, parts in by_method.items()}
+    write_json(metrics, summaries[method] | {"method": method, "methods": summaries})
+    write_text(table, markdown(summaries))
+    parts = by_method[method]
+    video = next(p for p in map(Path, videos) if p.stem == str(parts[0]["id"]))
+    return {"summaries": summaries, "parts": parts, "video": video}

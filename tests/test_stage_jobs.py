@@ -1,0 +1,73 @@
+"""The stages' job functions that rule scripts call: known answers on small inputs."""
+
+import json
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from speechmorph.lipsync.stage import clip_paths
+from speechmorph.render.jobs import evaluate_heldout
+from speechmorph.report.timing import speeds
+from speechmorph.trajectory.joint import background_choice
+from speechmorph.trajectory.stage import chosen_settings
+
+
+def test_chosen_settings_pinned_or_the_sweep_optimum():
+    optimum = {"lambda": 10.0, "order": 4, "default": {"lambda": 1000.0, "order": 2}}
+    free = chosen_settings({"lambda": None, "order": None}, optimum)
+    assert free == {"thesis": {"lambda": 10.0, "order": 4}, "default": {"lambda": 1000.0, "order": 2}}
+    pinned = chosen_settings({"lambda": 100.0, "order": None}, optimum)
+    assert pinned == {"thesis": {"lambda": 100.0, "order": 4}, "default": {"lambda": 100.0, "order": 2}}
+
+
+def test_background_is_given_or_the_most_typical_session():
+    space = SimpleNamespace(scale=np.array([1.0, 2.0]),
+                            offsets={"__mean__": np.zeros(2), "a": np.array([1.0, 0.0]), "b": np.array([0.0, 1.5]),
+                                     "c": np.array([-0.2, 3.0])})
+    assert background_choice("x", space) == {"id": "x", "rule": "render.background"}
+    assert background_choice(None, space)["id"] == "b"          # (0, 1.5 / 2) is nearest the mean in scale units
+
+
+def test_clip_paths_of_files_or_a_folder(tmp_path):
+    for name in ("u2.mp4", "u1.mp4", "renders.json"):
+        (tmp_path / name).write_bytes(b"")
+    assert clip_paths([tmp_path]) == {"u1": tmp_path / "u1.mp4", "u2": tmp_path / "u2.mp4"}
+    assert clip_paths([tmp_path / "u2.mp4"]) == {"u2": tmp_path / "u2.mp4"}
+
+
+def test_evaluate_heldout_summarises_each_method(tmp_path):
+    comparisons = []
+    for method, level in (("thesis", 20.0), ("default", 30.0)):
+        for uid in ("a", "b"):
+            path = tmp_path / method / f"{uid}.npz"
+            path.parent.mkdir(exist_ok=True)
+            np.savez(path, id=uid, psnr_db=np.full(4, level + (uid == "b")), ssim=np.full(4, 0.5), lip_correlation=0.9,
+                     frames=4, seconds=0.5)
+            comparisons.append(path)
+    videos = [tmp_path / "default" / "b.mp4", tmp_path / "default" / "a.mp4"]
+    result = evaluate_heldout(comparisons, videos, method="default", metrics=tmp_path / "m.json",
+                              table=tmp_path / "t.md")
+    metrics = json.loads((tmp_path / "m.json").read_text())
+    assert metrics["method"] == "default" and metrics["psnr_db_mean"] == 30.5
+    assert metrics["methods"]["thesis"]["psnr_db_mean"] == 20.5 and metrics["render_frames_per_second_one_core"] == 8
+    assert result["video"] == tmp_path / "default" / "a.mp4" and "| thesis | a |" in (tmp_path / "t.md").read_text()
+    with pytest.raises(ValueError, match="no held-out utterance"):
+        evaluate_heldout([], [], method="default", metrics=tmp_path / "m2.json", table=tmp_path / "t2.md")
+
+
+def test_speeds_read_the_stage_metrics():
+    got = speeds({"frames_per_second_one_core": {"motion": 20.0, "warp": 30.0}},
+                 {"analysis": {"frames_per_second_one_core": 50.0}, "graph": {"flows_per_second": 200.0}},
+                 {"render_frames_per_second_one_core": 40.0})
+    assert list(got.values()) == [20.0, 30.0, 50.0, 200.0, 40.0]
+
+
+def test_frame_caches_are_byte_reproducible(tmp_path):
+    from speechmorph import media
+
+    frames = np.random.default_rng(0).integers(0, 256, (5, 16, 24, 3), dtype=np.uint8)
+    media.write_video(tmp_path / "a.mkv", frames, fps=25, size=(16, 24))
+    media.write_video(tmp_path / "b.mkv", frames, fps=25, size=(16, 24))
+    assert (tmp_path / "a.mkv").read_bytes() == (tmp_path / "b.mkv").read_bytes()
+    assert np.array_equal(media.read_frames(tmp_path / "a.mkv"), frames)
