@@ -7,18 +7,19 @@ UV_VERSION := 0.13.15
 STAMP := $(VENV)/.installed
 NODE_STAMP := node_modules/.installed
 BROWSER_STAMP := $(VENV)/.browser
+ESPEAK_STAMP := $(VENV)/.espeak
 CORES ?= all
 export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 
-.PHONY: all test venv lock lint dvc-yaml report clean node_modules browser
+.PHONY: all test venv lock lint dvc-yaml report clean node_modules browser espeak
 
 # The run is recorded in DVC afterwards (outs cached, dvc.lock current), so that `dvc status`
 # reports nothing changed and `dvc repro` reruns nothing until code, params or data change.
-all: $(STAMP) $(NODE_STAMP)
-	$(BIN)/snakemake all --cores $(CORES) --workflow-profile workflow/profiles/default
+all: $(STAMP) $(NODE_STAMP) $(ESPEAK_STAMP)
+	$(BIN)/snakemake all --cores $(CORES) --workflow-profile profiles/default
 	$(BIN)/dvc commit --force --quiet
 
-test: $(STAMP) $(NODE_STAMP) $(BROWSER_STAMP)
+test: $(STAMP) $(NODE_STAMP) $(BROWSER_STAMP) $(ESPEAK_STAMP)
 	$(BIN)/python -m pytest -q
 
 venv: $(STAMP)
@@ -46,6 +47,13 @@ $(BROWSER_STAMP): $(STAMP) requirements-browser.lock
 	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements-browser.lock
 	touch $@
 
+# The text front end's voice: Debian's espeak-ng (apt, needs root; without it `speechmorph say`
+# says how to install it and its tests are skipped).
+espeak: $(ESPEAK_STAMP)
+$(ESPEAK_STAMP): $(STAMP)
+	command -v espeak-ng >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq espeak-ng >/dev/null; } || echo "espeak-ng could not be installed: speechmorph say needs it"
+	command -v espeak-ng >/dev/null && touch $@ || true
+
 # Re-resolve the pinned versions (needs the package registry).
 lock: $(STAMP)
 	$(BIN)/uv pip compile pyproject.toml -p 3.11 --no-header -o requirements.lock
@@ -58,7 +66,7 @@ dvc-yaml: $(STAMP)
 	$(BIN)/python -m speechmorph.workflow_tools.dvc_yaml --write dvc.yaml
 
 report: $(STAMP)
-	$(BIN)/snakemake all --cores 1 --workflow-profile workflow/profiles/default --report report.zip
+	$(BIN)/snakemake all --cores 1 --workflow-profile profiles/default --report report.zip
 
 clean:
 	rm -rf results .snakemake report.zip

@@ -104,6 +104,9 @@ render:                     # chapter 8
   background: null          # utterance whose frames (played back and forth) new renders are composited onto; null: the first training utterance
   side_by_side: 3           # held-out utterances shown as report/side_by_side_<id>.mp4 (real | thesis | default)
   inputs: null              # folder of <name>.TextGrid (phones tier) [+ <name>.wav], or <name>.wav + <name>.txt, to render
+  say: []                   # sentences to say, [{name, text}] (render/say/<name>.mp4; or `speechmorph say "..."`)
+  voice: en-us              # eSpeak NG voice of render.say
+  speech_rate: 160          # eSpeak NG words per minute
 
 turing:                     # chapter 10
   utterances: 16            # M: held-out utterances whose real and synthetic clips are the stimuli

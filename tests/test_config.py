@@ -88,3 +88,22 @@ def test_a_negative_seed_is_an_error(params):
     bad["seed"] = -5
     with pytest.raises(ParamsError, match="seed: -5 is less than the minimum of 0"):
         config.validate(bad, REPO)
+
+
+@pytest.mark.parametrize("overlay, message", [
+    ({"mmm": {"holdout_every": 30}}, "mmm.holdout_every: 30 holds out no utterance of the 24"),
+    ({"trajectory": {"sweep": {"folds": 30}}}, "trajectory.sweep.folds: 30 folds, but only 22 training utterances"),
+])
+def test_corpus_limits_are_checked_up_front(overlay, message):
+    import yaml
+
+    from speechmorph.config import check_corpus_limits, validate
+
+    cfg = yaml.safe_load((REPO / "params.yaml").read_text())
+    for key, value in overlay.items():
+        cfg[key] = {**cfg[key], **value}
+    validate(cfg, root=REPO)
+    ids = [f"syn{i:04d}" for i in range(24)]
+    with pytest.raises(ParamsError, match=message):
+        check_corpus_limits(cfg, ids)
+    check_corpus_limits(validate(yaml.safe_load((REPO / "params.yaml").read_text()), root=REPO), ids)

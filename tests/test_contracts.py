@@ -74,7 +74,7 @@ def test_dvc_code_deps_are_the_import_closure():
 
 
 def test_no_module_imports_a_later_stage():
-    order = ["corpus", "phonetic", "masks", "stabilize", "mmm", "trajectory", "render", "lipsync", "turing"]
+    order = ["corpus", "phonetic", "masks", "stabilize", "mmm", "trajectory", "render", "say", "lipsync", "turing"]
     for p in (REPO / "src" / "speechmorph").rglob("*.py"):
         rel = p.relative_to(REPO / "src" / "speechmorph").parts
         if rel[0] not in order:

@@ -71,3 +71,36 @@ def test_frame_caches_are_byte_reproducible(tmp_path):
     media.write_video(tmp_path / "b.mkv", frames, fps=25, size=(16, 24))
     assert (tmp_path / "a.mkv").read_bytes() == (tmp_path / "b.mkv").read_bytes()
     assert np.array_equal(media.read_frames(tmp_path / "a.mkv"), frames)
+
+
+def test_a_failing_job_leaves_its_reason_and_traceback_in_its_log(tmp_path):
+    import subprocess
+    import sys
+
+    log = tmp_path / "job.log"
+    script = ("from types import SimpleNamespace\n"
+              "from speechmorph.logs import start_job\n"
+              f"log = start_job(SimpleNamespace(log=[{str(log)!r}], threads=1))\n"
+              "log.info('working')\n"
+              "raise ValueError('clip.wav: truncated')\n")
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert proc.returncode == 1 and "ValueError: clip.wav: truncated" in proc.stderr
+    text = log.read_text()
+    assert "INFO root: working" in text and "ERROR root: failed: ValueError: clip.wav: truncated" in text
+    assert "Traceback (most recent call last)" in text
+
+
+def test_pca_and_prototype_counts_beyond_the_corpus_name_their_keys(tmp_path):
+    from speechmorph.artifacts import Region
+    from speechmorph.mmm import stage
+
+    region = Region(tmp_path / "region")
+    region.path.mkdir()
+    np.save(region.frames_path, np.random.default_rng(0).integers(0, 256, (6, 4, 4, 3), dtype=np.uint8))
+    region.index_path.write_text("row\tutterance\tframe\tholdout\tvalid\n"
+                                 + "".join(f"{i}\tu{i // 3}\t{i % 3}\t0\t1\n" for i in range(6)))
+    with pytest.raises(ValueError, match="pca.components: 8 components, but the corpus has 6 valid training frames"):
+        stage.fit_pca(region.path, out_dir=tmp_path / "pca", cfg={"components": 8}, seed=0)
+    with pytest.raises(ValueError, match="prototypes.count: 9 prototypes, but the corpus has 6 valid training"):
+        stage.choose_prototypes(region.path, tmp_path / "pca", {"id": "u0", "frame": 0}, out_dir=tmp_path / "p",
+                                count=9, seed=0)

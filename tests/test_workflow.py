@@ -28,7 +28,7 @@ def repo(tmp_path) -> Path:
     dst.mkdir()
     for name in ("Snakefile", "params.yaml", "requirements.lock", "package.json", "package-lock.json"):
         shutil.copy(REPO / name, dst / name)
-    for name in ("workflow", "configs"):
+    for name in ("workflow", "configs", "profiles"):
         shutil.copytree(REPO / name, dst / name, ignore=shutil.ignore_patterns("__pycache__"))
     if (REPO / "node_modules").is_dir():
         (dst / "node_modules").symlink_to(REPO / "node_modules")       # jsPsych, installed by make
@@ -163,6 +163,14 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
         assert (out / "report" / fig).stat().st_size > 10_000
     again = run(repo, "all", "--dry-run")
     assert "Nothing to be done" in again.stdout + again.stderr
+    if shutil.which("espeak-ng"):             # make test installs it; the text front end end to end
+        from speechmorph import cli
+
+        assert cli.main(["say", "hello world, this is a test", "-o", str(tmp_path / "hello.mp4"), "--repo", str(repo),
+                         "--cores", "2"]) == 0
+        speech, rate = media.read_wav(next((out / "render" / "say").glob("say_*.wav")))   # the one said
+        assert abs(len(media.read_frames(tmp_path / "hello.mp4")) - speech.shape[1] / rate * 25) <= 1
+        assert "Nothing to be done" in run(repo, "all", "--dry-run").stdout       # nothing retrained
 
 
 def test_same_seed_same_outputs(repo, tmp_path):
@@ -237,6 +245,15 @@ def test_a_bad_parameter_fails_before_any_job(repo):
     assert proc.returncode != 0
     assert "params: corpus.synthetic.n_utterances: -1 is less than the minimum of 1" in proc.stderr
     assert not (repo / "results").exists()
+
+
+def test_corpus_limits_stop_a_full_run_before_any_job_but_not_a_corpus_run(repo):
+    small = {"corpus": {"synthetic": {"n_utterances": 3}}}
+    proc = run(repo, "all", overlay=small, check=False)
+    assert proc.returncode != 0 and not (repo / "results").exists()
+    assert "mmm.holdout_every: 10 holds out no utterance of the 3" in proc.stderr
+    assert "trajectory.sweep.folds: 5 folds, but only 3 training utterances" in proc.stderr
+    assert run(repo, "corpus", "--dry-run", overlay=small).returncode == 0
 
 
 def test_a_missing_corpus_folder_fails_with_its_name(repo):

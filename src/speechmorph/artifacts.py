@@ -239,6 +239,25 @@ class Analysis(Artifact):
         return np.load(self.beta_path)
 
 
+def _sibling(suffix: str, doc: str) -> property:
+    return property(lambda self: self.path.parent / (self.path.name + suffix), doc=f"``<name>{suffix}``: {doc}")
+
+
+class SaidSentence(Artifact):
+    """A ``render.say`` sentence (render stage): files ``render/say/<name>.*`` sharing the stem."""
+
+    PATTERN = "render/say/{name}"
+    speech = _sibling(".wav", "the speech, 16 kHz mono 16-bit")
+    text = _sibling(".txt", "what is said")
+    dictionary = _sibling(".dict", "pronunciations the aligner loads for it")
+    video = _sibling(".mp4", "the talker saying it, H.264 + AAC")
+
+    @classmethod
+    def file_pattern(cls, results: str, suffix: str) -> str:
+        """The pattern of one of its files (``suffix``: ``.wav``, ``.txt``, ``.dict``, ``.mp4``)."""
+        return cls.pattern(results) + suffix
+
+
 class SyntheticTruth(Artifact):
     """The synthetic corpus' ground truth (corpus stage): folder ``corpus/truth``."""
 

@@ -96,3 +96,23 @@ def _merge(base: dict, update: dict) -> None:
             _merge(base[k], v)
         else:
             base[k] = v
+
+
+def check_corpus_limits(config: dict, ids: list[str]) -> None:
+    """Values in the schema's range that the corpus cannot meet, found before any job runs
+    (``ids``: the corpus' utterance ids); a ParamsError names each key and the limit."""
+    from .split import holdout_ids
+
+    every = config["mmm"]["holdout_every"]
+    held = holdout_ids(ids, every)
+    problems = []
+    if not held:
+        problems.append(f"mmm.holdout_every: {every} holds out no utterance of the {len(ids)}; the MMM evaluation, "
+                        f"held-out renders, lip sync and Turing export need at least one: set it between 1 and "
+                        f"{max(len(ids), 1)}")
+    folds, training = config["trajectory"]["sweep"]["folds"], len(ids) - len(held)
+    if folds > training:
+        problems.append(f"trajectory.sweep.folds: {folds} folds, but only {training} training utterances; "
+                        f"set it at most {training}")
+    if problems:
+        raise ParamsError("invalid parameters for this corpus:\n  " + "\n  ".join(problems))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import sys
 import time
 
 
@@ -32,13 +33,26 @@ class Progress:
             self.last = now
 
 
+def log_failures(logger: logging.Logger) -> None:
+    """Make an uncaught exception end up in the log too: a one-line reason (``Type: message``) and
+    the traceback, before Python prints it to the terminal as usual."""
+    def hook(kind, value, tb):
+        logger.error("failed: %s: %s", kind.__name__, value, exc_info=(kind, value, tb))
+        sys.__excepthook__(kind, value, tb)
+
+    sys.excepthook = hook
+
+
 def start_job(job) -> logging.Logger:
-    """What every rule script does first: log to the rule's log file and keep OpenCV to the
-    job's ``threads:`` (one by default, so that per-core speeds in the metrics mean what they say).
+    """What every rule script does first: log to the rule's log file (warnings and a failure's
+    traceback included) and keep OpenCV to the job's ``threads:`` (one by default, so that
+    per-core speeds in the metrics mean what they say).
 
     ``job``: the ``snakemake`` object Snakemake injects into a rule script.
     """
     import cv2
 
     cv2.setNumThreads(int(getattr(job, "threads", 1) or 1))
-    return log_to(job.log[0] if job.log else None)
+    logger = log_to(job.log[0] if job.log else None)
+    log_failures(logger)
+    return logger

@@ -184,8 +184,17 @@ def write_wav(path: str | Path, audio: np.ndarray, rate: int) -> None:
 
 
 def read_wav(path: str | Path) -> tuple[np.ndarray, int]:
-    """Read a 16-bit PCM WAV as float32 (C, N) in [-1, 1] and its sample rate."""
-    with wave.open(str(path), "rb") as w:
-        n, c, rate = w.getnframes(), w.getnchannels(), w.getframerate()
-        data = np.frombuffer(w.readframes(n), dtype="<i2").reshape(n, c)
+    """Read a 16-bit PCM WAV as float32 (C, N) in [-1, 1] and its sample rate; an InputError
+    names the file when it is not one, or is truncated."""
+    try:
+        with wave.open(str(path), "rb") as w:
+            n, c, rate, width = w.getnframes(), w.getnchannels(), w.getframerate(), w.getsampwidth()
+            raw = w.readframes(n)
+    except (wave.Error, EOFError) as err:
+        raise InputError(path, f"not a PCM WAV file ({err})") from err
+    if width != 2:
+        raise InputError(path, f"{8 * width}-bit samples; expected 16-bit PCM")
+    if len(raw) != n * c * 2:
+        raise InputError(path, f"truncated: the header says {n} samples, the file holds {len(raw) // (2 * c)}")
+    data = np.frombuffer(raw, dtype="<i2").reshape(n, c)
     return (data.T.astype(np.float32) / 32767.0), rate

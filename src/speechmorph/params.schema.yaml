@@ -142,7 +142,7 @@ properties:
     properties:
       region: {enum: [mouth, face], default: mouth, description: "mouth: the box around the mouth mask (the thesis: the MMM 'need only be performed on the region around the mouth'); face: around the head mask."}
       region_grow: {type: number, minimum: 0, default: 0.25, description: The box grows by this share of its size on every side.}
-      holdout_every: {type: integer, minimum: 0, default: 10, description: "Every n-th utterance (sorted ids) is kept out of PCA and prototype selection and used to measure reconstruction; 0 holds none out."}
+      holdout_every: {type: integer, minimum: 1, default: 10, description: "Every n-th utterance (sorted ids) is kept out of PCA, prototype selection and trajectory training, and used to measure reconstruction and rendering (at least one must be held out)."}
 
   pca:
     type: object
@@ -238,6 +238,20 @@ properties:
       heldout_utterances: {type: integer, minimum: 1, default: 10, description: "Held-out utterances (the first, sorted) re-synthesised from their alignment onto their own frames and compared with the real video."}
       background: {type: [string, "null"], default: null, description: "The utterance whose real frames (played forwards then backwards as long as needed) new renders are composited onto; null: the first training utterance."}
       inputs: {type: [string, "null"], default: null, description: "A folder of inputs to render: <name>.TextGrid with a phones tier (and <name>.wav for sound), or <name>.wav with <name>.txt (aligned by pocketsphinx)."}
+      say:
+        type: array
+        default: []
+        description: "Sentences to say: render/say/<name>.mp4 of each (targets, not part of `all`; `speechmorph say` writes one)."
+        items:
+          type: object
+          additionalProperties: false
+          required: [name, text]
+          properties:
+            name: {type: string, pattern: "^[A-Za-z0-9_.-]+$", description: "The output's name."}
+            text: {type: string, description: "What the talker says (English; words outside the CMU dictionary are pronounced as eSpeak NG says them)."}
+            audio: {type: [string, "null"], default: null, description: "The user's own recording of the text (any format FFmpeg reads) instead of eSpeak NG's voice."}
+      voice: {type: string, default: en-us, description: "eSpeak NG voice of render.say (espeak-ng --voices)."}
+      speech_rate: {type: integer, minimum: 80, maximum: 450, default: 160, description: "eSpeak NG's speaking rate for render.say, words per minute."}
 
   turing:
     type: object

@@ -7,7 +7,7 @@ from snakemake.exceptions import WorkflowError
 import speechmorph
 from speechmorph import config as params_schema
 from speechmorph.artifacts import (Alignment, Analysis, CorpusMasks, Flows, IngestedUtterance, Motion, Pca, Prototypes, Region,
-                                   StabilisedUtterance, SyntheticTruth)
+                                   SaidSentence, StabilisedUtterance, SyntheticTruth)
 from speechmorph.errors import InputError, ParamsError
 from speechmorph.split import holdout_ids
 from speechmorph.render.novel import input_names
@@ -45,6 +45,17 @@ except InputError as err:
 
 wildcard_constraints:
     uid="[A-Za-z0-9_.-]+",
+
+
+def corpus_limits(wildcards=None):
+    """No files: checks, while Snakemake builds the DAG of a run that includes the MMM stage and
+    before any job starts, that the corpus can meet mmm.holdout_every and the sweep's folds
+    (a corpus-only run of a small corpus is not stopped by them)."""
+    try:
+        params_schema.check_corpus_limits(config, UTTERANCES)
+    except ParamsError as err:
+        raise WorkflowError(str(err))
+    return []
 
 
 def code_digest(script):

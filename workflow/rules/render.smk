@@ -6,6 +6,8 @@
 # Held-out utterances are rendered by both articulation methods (thesis-exact and the new
 # default) so that every table shows both; on-request renders use articulation.method.
 
+import re
+
 RENDER = config["render"]
 RENDER_DIR = f"{RESULTS}/render"
 METHODS = list(ARTICULATION_METHODS)
@@ -17,6 +19,9 @@ RENDERED = HELDOUT[: RENDER["heldout_utterances"]]
 SIDE_BY_SIDE = RENDERED[: RENDER["side_by_side"]]
 if RENDER["background"] is not None and RENDER["background"] not in UTTERANCES:
     raise WorkflowError(f"params: render.background: {RENDER['background']} is not an utterance of the corpus")
+#: render.say: name -> entry (text, optional recording).
+SAY = {s["name"]: s for s in RENDER["say"]}
+SAY_NAMES = "|".join(re.escape(n) for n in SAY) or "$^"
 try:
     NOVEL = input_names(RENDER["inputs"])
 except FileNotFoundError as err:
@@ -173,6 +178,58 @@ rule render_novel:
         "../scripts/render_novel.py"
 
 
+rule say_speech:
+    input:
+        extra=([EXTRA_PRONUNCIATIONS] if EXTRA_PRONUNCIATIONS else []),
+    output:
+        wav=SaidSentence.file_pattern(RESULTS, ".wav"),
+        text=SaidSentence.file_pattern(RESULTS, ".txt"),
+        dictionary=SaidSentence.file_pattern(RESULTS, ".dict"),
+    params:
+        entry=lambda wc: SAY[wc.name],
+        voice=RENDER["voice"],
+        rate=RENDER["speech_rate"],
+        code=code_digest("say_speech.py"),
+    wildcard_constraints:
+        name=SAY_NAMES,
+    log:
+        f"{RESULTS}/logs/render/say/{{name}}_speech.log",
+    conda:
+        ENV
+    script:
+        "../scripts/say_speech.py"
+
+
+rule render_say:
+    input:
+        **RENDER_COMMON,
+        articulator=ARTICULATORS[METHOD],
+        wav=rules.say_speech.output.wav,
+        text=rules.say_speech.output.text,
+        dictionary=rules.say_speech.output.dictionary,
+    output:
+        video=SaidSentence.file_pattern(RESULTS, ".mp4"),
+    params:
+        method=METHOD,
+        top_k=config["synthesis"]["top_k_beta"],
+        seed=config["seed"],
+        fps=CORPUS["fps"],
+        code=code_digest("render_say.py"),
+    wildcard_constraints:
+        name=SAY_NAMES,
+    log:
+        f"{RESULTS}/logs/render/say/{{name}}.log",
+    conda:
+        ENV
+    script:
+        "../scripts/render_say.py"
+
+
+rule say:
+    input:
+        expand(rules.render_say.output.video, name=list(SAY)),
+
+
 rule render_from_audio:
     input:
         **RENDER_COMMON,
@@ -228,7 +285,7 @@ rule render:
 
 dvc_stage(
     "render",
-    # render_utterance and render_novel are on-request targets: their videos are not stage outputs;
+    # render_utterance, render_novel and the say rules are on-request targets: their videos are not stage outputs;
     # the side-by-side videos are made by the stage's command but live in report/, another stage's folder
     rules=["fit_noise", "render_heldout", "evaluate_renders", "choose_background", "render_from_audio"],
     params=["seed", "render", "synthesis"],

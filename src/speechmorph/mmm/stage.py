@@ -68,6 +68,9 @@ def fit_pca(region_dir: Path, out_dir: Path, *, cfg: dict, seed: int) -> dict:
     frames = Region(region_dir).frames()
     index = Region(region_dir).index()
     train = ~index["holdout"] & index["valid"]
+    if cfg["components"] >= train.sum():
+        raise ValueError(f"pca.components: {cfg['components']} components, but the corpus has {int(train.sum())} "
+                         f"valid training frames; set it below that")
     t0 = time.perf_counter()
     model = empca.fit(_training_chunks(frames, train), components=cfg["components"], iterations=cfg["em_iterations"],
                       seed=seed)
@@ -117,6 +120,10 @@ def choose_prototypes(region_dir: Path, pca_dir: Path, reference: dict, *, out_d
                       seed: int) -> dict:
     """k-means prototypes among the training frames; I_1 nearest to the stabilisation reference."""
     index = Region(region_dir).index()
+    training = int((~index["holdout"] & index["valid"]).sum())
+    if count > training:
+        raise ValueError(f"prototypes.count: {count} prototypes, but the corpus has {training} valid training "
+                         f"frames; set it at most {training}")
     z = Pca(pca_dir).whitened()
     ref_row = reference_row(index, reference)
     chosen = prototypes.choose(z, ~index["holdout"] & index["valid"], count=count, reference_row=ref_row, seed=seed)

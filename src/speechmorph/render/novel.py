@@ -15,9 +15,14 @@ import numpy as np
 
 from .. import media
 from ..alignment import read_textgrid
-from ..phonetic.aligner import frame_phones
+from ..errors import InputError
+from ..phonetic.aligner import AlignmentFailed, frame_phones
 from ..phonetic.pronunciations import normalise
 from ..phonetic.stage import load_aligner
+
+
+#: Audio shorter than this per transcript word cannot be that transcript.
+MIN_SECONDS_PER_WORD = 0.1
 
 
 def input_names(folder: str | Path | None) -> list[str]:
@@ -61,7 +66,22 @@ def phones_from_audio(wav: Path, *, transcript: str, fps: float, dictionary_extr
     words = normalise(transcript)
     if not words:
         raise ValueError(f"{transcript_file or wav}: empty transcript")
-    _, phones = (aligner or load_aligner(dictionary_extra)).align(media.to_mono_16k(wav), words)
+    aligner = aligner or load_aligner(dictionary_extra)
+    unknown = [w for w in dict.fromkeys(words) if not aligner.knows(w)]
+    if unknown:
+        raise InputError(transcript_file or wav, f"no pronunciation for {', '.join(map(repr, unknown))}: add them to "
+                         "the file named by align.dictionary_extra ('word PH ON ES' per line), or say the text with "
+                         "`speechmorph say` / render.say, which pronounce such words with eSpeak NG")
+    audio = media.to_mono_16k(wav)
+    seconds = len(audio) / 16000
+    if not np.abs(audio).max(initial=0) > 1e-4:
+        raise InputError(wav, "the audio is silent")
+    if seconds < MIN_SECONDS_PER_WORD * len(words):
+        raise InputError(wav, f"{seconds:.2f} s of audio for {len(words)} words: too short for its transcript")
+    try:
+        _, phones = aligner.align(audio, words)
+    except AlignmentFailed as err:
+        raise InputError(wav, f"the aligner could not align it to its transcript ({err})") from err
     n = int(round(phones[-1].end * fps))
     if n < 1:
         raise ValueError(f"{wav}: shorter than one frame")

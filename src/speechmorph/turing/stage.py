@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from ..artifacts import Region
-from ..atomic import write_json, write_text
+from ..atomic import atomic_dir, write_json, write_text
 from . import analysis
 from .export import ANSWER_KEY
 from .simulate import simulate
@@ -23,11 +23,11 @@ def analyze(export_dir: Path, comparisons: list[Path], region_dir: Path, respons
     region frames against each method's held-out renders (``comparisons``: ``<method>/<uid>.npz``).
     Writes Table 10.1 (Markdown) and ``metrics/turing.json``; returns the metrics."""
     key = analysis.read_key(Path(export_dir) / ANSWER_KEY)
-    simulated = simulate(uids, clip_names(uids, seed), subjects=simulated_subjects, seed=seed,
-                         out_dir=Path(simulated_out))
-    paths, source = (responses, f"responses in {Path(responses[0]).parent}") if responses else \
-        (simulated, "simulated subjects answering at chance")
-    rows = analysis.table(analysis.read_responses(paths), key)
+    with atomic_dir(Path(simulated_out)) as tmp:                 # the simulated run appears whole or not at all
+        simulated = simulate(uids, clip_names(uids, seed), subjects=simulated_subjects, seed=seed, out_dir=tmp)
+        paths, source = (responses, f"responses in {Path(responses[0]).parent}") if responses else \
+            (simulated, "simulated subjects answering at chance")
+        rows = analysis.table(analysis.read_responses(paths), key)
     write_text(table_out, f"Table 10.1 ({source})\n\n" + analysis.markdown(rows))
     region = Region(region_dir)
     index, frames, mouth = region.index(), region.frames(), region.masks()["mouth"]

@@ -1,25 +1,87 @@
-"""Serve this experiment folder on 127.0.0.1 and save the answers it posts.
+"""Serve this experiment folder and save the answers it posts.
 
-    python3 server.py [port]        # then open http://127.0.0.1:<port>/index.html?paradigm=single&subject=0
+    python3 server.py [port] [--host ADDRESS]
+    # then open http://127.0.0.1:<port>/index.html?paradigm=single&subject=0
 
-POST /save?paradigm=<single|fast|double>&subject=<n> with a CSV body writes
-data/<paradigm>_<n>.csv (atomically; an existing file is kept and the new one numbered).
-Only the Python standard library is needed.
+Only what the experiment needs is served: ``index.html``, ``experiment.js``, ``jspsych/*``,
+``stimuli/*.mp4`` and ``trials/*.json`` (GET and HEAD); everything else, ``data/`` included,
+is 404, and there are no directory listings. ``POST /save?paradigm=<single|fast|double>&
+subject=<n>`` takes the jsPsych CSV of the answers (at most 1 MB, a Content-Length required;
+the columns ``paradigm, subject, trial, stimuli, response`` with that paradigm and subject on
+every row) and writes ``data/<paradigm>_<n>.csv`` atomically (an existing file is kept and the
+new one numbered); anything else is 400 and writes nothing.
+
+It listens on 127.0.0.1 (this computer only) unless ``--host`` names another address, e.g.
+``--host 0.0.0.0`` for the machines of a lab network (it then says so: anyone who can reach the
+port can take part). Only the Python standard library is needed.
 """
 
+import argparse
+import csv
 import http.server
+import io
 import os
 import re
 import sys
 import tempfile
+import threading
 import urllib.parse
-from functools import partial
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PARADIGMS = {"single", "fast", "double"}
+COLUMNS = ("paradigm", "subject", "trial", "stimuli", "response")
+MAX_BODY = 1 << 20
+SERVED = re.compile(r"/(index\.html|experiment\.js|jspsych/[A-Za-z0-9_.-]+|stimuli/[A-Za-z0-9_.-]+\.mp4|"
+                    r"trials/[A-Za-z0-9_.-]+\.json)")
+_SAVING = threading.Lock()
+
+
+def check_answers(body: bytes, paradigm: str, subject: str) -> str | None:
+    """Why ``body`` is not this subject's answers as the experiment writes them (None if it is)."""
+    try:
+        rows = list(csv.DictReader(io.StringIO(body.decode("utf-8"))))
+    except (UnicodeDecodeError, csv.Error) as err:
+        return f"not a CSV file ({err})"
+    if not rows:
+        return "no answers in the CSV"
+    missing = [c for c in COLUMNS if c not in rows[0]]
+    if missing:
+        return f"the CSV lacks the columns {', '.join(missing)}"
+    if any(r["paradigm"] != paradigm or r["subject"] != subject for r in rows):
+        return f"rows of another paradigm or subject than {paradigm} {subject}"
+    return None
+
+
+def save(body: bytes, paradigm: str, subject: str) -> str:
+    """Write the answers to data/ (numbered if the subject's file exists); returns its name."""
+    data = os.path.join(HERE, "data")
+    os.makedirs(data, exist_ok=True)
+    with _SAVING:                                   # one writer at a time: no two saves take one name
+        target, n = os.path.join(data, f"{paradigm}_{subject}.csv"), 1
+        while os.path.exists(target):
+            target, n = os.path.join(data, f"{paradigm}_{subject}_{n}.csv"), n + 1
+        fd, tmp = tempfile.mkstemp(dir=data, suffix=".part")
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(body)
+        os.replace(tmp, target)
+    return os.path.basename(target)
 
 
 class Handler(http.server.SimpleHTTPRequestHandler):
+    def send_head(self):
+        path = urllib.parse.urlparse(self.path).path
+        if path == "/":
+            path = "/index.html"
+        if not SERVED.fullmatch(path):
+            self.send_error(404, "not part of the experiment")
+            return None
+        self.path = path
+        return super().send_head()
+
+    def list_directory(self, path):
+        self.send_error(404, "no listings")
+        return None
+
     def do_POST(self):
         url = urllib.parse.urlparse(self.path)
         query = urllib.parse.parse_qs(url.query)
@@ -28,30 +90,49 @@ class Handler(http.server.SimpleHTTPRequestHandler):
         if url.path != "/save" or paradigm not in PARADIGMS or not re.fullmatch(r"[0-9]+", subject):
             self.send_error(400, "POST /save?paradigm=<single|fast|double>&subject=<n>")
             return
-        body = self.rfile.read(int(self.headers.get("Content-Length", 0)))
-        data = os.path.join(HERE, "data")
-        os.makedirs(data, exist_ok=True)
-        target = os.path.join(data, f"{paradigm}_{subject}.csv")
-        n = 1
-        while os.path.exists(target):
-            target = os.path.join(data, f"{paradigm}_{subject}_{n}.csv")
-            n += 1
-        fd, tmp = tempfile.mkstemp(dir=data, suffix=".part")
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(body)
-        os.replace(tmp, target)
+        length = self.headers.get("Content-Length")
+        if length is None or not re.fullmatch(r"[0-9]+", length.strip()):
+            self.send_error(411 if length is None else 400, "a Content-Length (bytes) is required")
+            return
+        if int(length) > MAX_BODY:
+            self.send_error(413, f"answers of more than {MAX_BODY} bytes")
+            return
+        body = self.rfile.read(int(length))
+        problem = check_answers(body, paradigm, subject)
+        if problem:
+            self.send_error(400, problem)
+            return
+        name = save(body, paradigm, subject)
         self.send_response(200)
+        self.send_header("Content-Type", "text/plain")
         self.end_headers()
-        self.wfile.write(b"saved\n")
+        self.wfile.write(f"saved {name}\n".encode())
 
     def log_message(self, fmt, *args):
         sys.stderr.write("%s\n" % (fmt % args))
 
 
-def main():
-    port = int(sys.argv[1]) if len(sys.argv) > 1 else 8000
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", port), partial(Handler, directory=HERE))
-    print(f"serving {HERE} on http://127.0.0.1:{server.server_address[1]}/", flush=True)
+class Server(http.server.ThreadingHTTPServer):
+    request_queue_size = 128                        # a class of subjects finishing at once is not refused
+
+
+def serve(host: str = "127.0.0.1", port: int = 8000) -> Server:
+    """The server (not yet serving) on ``host``:``port`` (0: any free port)."""
+    handler = lambda *a, **k: Handler(*a, directory=HERE, **k)  # noqa: E731
+    return Server((host, port), handler)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description="Serve the visual Turing test and save its answers.")
+    ap.add_argument("port", nargs="?", type=int, default=8000, help="port (0: any free one); default 8000")
+    ap.add_argument("--host", default="127.0.0.1",
+                    help="address to listen on; default 127.0.0.1 (this computer only), 0.0.0.0 for a lab network")
+    args = ap.parse_args(argv)
+    server = serve(args.host, args.port)
+    if args.host not in ("127.0.0.1", "localhost", "::1"):
+        print(f"warning: listening on {args.host}: anyone who can reach port {server.server_address[1]} can take "
+              "part and post answers", file=sys.stderr, flush=True)
+    print(f"serving {HERE} on http://{args.host}:{server.server_address[1]}/", flush=True)
     server.serve_forever()
 
 

@@ -1,4 +1,4 @@
-# A SLURM cluster: snakemake all --profile workflow/profiles/slurm
+# A SLURM cluster: snakemake all --profile profiles/slurm
 # (needs snakemake-executor-plugin-slurm, installed with the project).
 executor: slurm
 jobs: 100

@@ -1,5 +1,5 @@
-# Local defaults, used by `make all`:
-#   snakemake all --workflow-profile workflow/profiles/default
+# Local defaults. Snakemake finds this profile by itself (profiles/default beside the Snakefile),
+# so plain `snakemake all`, `make all` and the DVC stages' commands all use it.
 # Command-line flags override these.
 cores: all
 rerun-incomplete: true
