@@ -20,7 +20,7 @@ all: $(STAMP) $(NODE_STAMP) $(ESPEAK_STAMP)
 	$(BIN)/dvc commit --force --quiet
 
 test: $(STAMP) $(NODE_STAMP) $(BROWSER_STAMP) $(ESPEAK_STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q --durations=8
 
 venv: $(STAMP)
 
