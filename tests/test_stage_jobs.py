@@ -104,3 +104,18 @@ def test_pca_and_prototype_counts_beyond_the_corpus_name_their_keys(tmp_path):
     with pytest.raises(ValueError, match="prototypes.count: 9 prototypes, but the corpus has 6 valid training"):
         stage.choose_prototypes(region.path, tmp_path / "pca", {"id": "u0", "frame": 0}, out_dir=tmp_path / "p",
                                 count=9, seed=0)
+
+
+def test_renders_are_byte_reproducible(tmp_path):
+    import hashlib
+
+    from speechmorph.render.encode import write_mp4
+
+    rng = np.random.default_rng(1)
+    frames = rng.integers(0, 256, (30, 96, 128, 3), dtype=np.uint8)
+    audio = (0.1 * rng.standard_normal((1, 19200))).astype(np.float32)
+    digests = set()
+    for i in range(6):
+        write_mp4(tmp_path / f"{i}.mp4", iter(frames), fps=25, size=(96, 128), audio=audio, audio_rate=16000)
+        digests.add(hashlib.sha256((tmp_path / f"{i}.mp4").read_bytes()).hexdigest())
+    assert len(digests) == 1

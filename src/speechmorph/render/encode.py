@@ -15,15 +15,17 @@ from ..atomic import atomic_file
 def write_mp4(path: str | Path, frames: Iterable[np.ndarray], *, fps: float, size: tuple[int, int],
               audio: np.ndarray | None = None, audio_rate: int | None = None, crf: int = 18) -> int:
     """Write (H, W, 3) uint8 RGB ``frames`` as H.264 (yuv420p, even sizes) with optional
-    ``audio`` (C, N) float32 in [-1, 1] as AAC; atomically. Returns the frame count."""
+    ``audio`` (C, N) float32 in [-1, 1] as AAC; atomically; the same input gives the same bytes.
+    Returns the frame count."""
     height, width = size
     if height % 2 or width % 2:
         raise ValueError(f"H.264 in yuv420p needs an even frame size, got {width}x{height}")
     n = 0
     with atomic_file(path) as tmp, av.open(str(tmp), "w", format="mp4",
                                            options={"movflags": "faststart"}) as out:
+        # one encoder thread: x264's frame threads made 1 of ~40 encodes of the same frames differ
         vs = out.add_stream("libx264", rate=Fraction(fps).limit_denominator(1001),
-                            options={"crf": str(crf), "preset": "veryfast"})
+                            options={"crf": str(crf), "preset": "veryfast", "threads": "1"})
         vs.width, vs.height, vs.pix_fmt = width, height, "yuv420p"
         astream = None
         if audio is not None:
