@@ -60,9 +60,10 @@ def phones_of(folder: Path, *, name: str, fps: float,
 
 
 def phones_from_audio(wav: Path, *, transcript: str, fps: float, dictionary_extra: str | None = None,
-                      transcript_file: Path | None = None, aligner=None) -> list[str]:
+                      transcript_file: Path | None = None, aligner=None, dither: float = 0.0) -> list[str]:
     """Frame phones of audio ``wav`` with its ``transcript``, force-aligned by pocketsphinx as
-    the align stage does (``aligner``: a loaded one to reuse, else one is loaded)."""
+    the align stage does (``aligner``: a loaded one to reuse, else one is loaded; ``dither``: the
+    standard deviation of seeded white noise added to the audio for the alignment only)."""
     words = normalise(transcript)
     if not words:
         raise ValueError(f"{transcript_file or wav}: empty transcript")
@@ -78,6 +79,8 @@ def phones_from_audio(wav: Path, *, transcript: str, fps: float, dictionary_extr
         raise InputError(wav, "the audio is silent")
     if seconds < MIN_SECONDS_PER_WORD * len(words):
         raise InputError(wav, f"{seconds:.2f} s of audio for {len(words)} words: too short for its transcript")
+    if dither:
+        audio = audio + (dither * np.random.default_rng(0).standard_normal(len(audio))).astype(np.float32)
     try:
         _, phones = aligner.align(audio, words)
     except AlignmentFailed as err:

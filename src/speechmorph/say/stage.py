@@ -13,6 +13,7 @@ from pathlib import Path
 
 from .. import media
 from ..atomic import write_text
+from ..errors import InputError
 from ..phonetic.aligner import ForcedAligner
 from ..phonetic.pronunciations import read_pronunciations
 from ..render.jobs import Renderer
@@ -44,9 +45,25 @@ def prepare_speech(entry: dict, *, voice: str, rate: int, extra: Path | None, wa
     return {"text": text, "seconds": round(seconds, 3), "speech": source, "pronounced_by_espeak": oov}
 
 
+#: Noise levels (standard deviation, full scale 1) tried in turn for the alignment of speech:
+#: eSpeak's voice is noiseless, and pocketsphinx's phone pass failed on 3 of the 15 sentences of
+#: benchmarks/say.py as they are; all 15 aligned with -50 dB of noise (0.003) added.
+ALIGNMENT_DITHER = (0.0, 0.003, 0.01)
+
+
 def render_speech(renderer: Renderer, wav: Path, text_file: Path, dictionary: Path, background_dir: Path,
                   background_motion: Path, *, video: Path) -> dict:
-    """The prepared speech force-aligned (as a new input is) and rendered onto the background sequence."""
-    phones = phones_from_audio(Path(wav), transcript=Path(text_file).read_text(), fps=renderer.fps,
-                               dictionary_extra=str(dictionary), transcript_file=Path(text_file))
-    return renderer.onto_utterance(phones, background_dir, background_motion, video, audio=media.read_wav(wav))
+    """The prepared speech force-aligned (as a new input is; retried with a little seeded noise
+    added for the aligner, :data:`ALIGNMENT_DITHER`) and rendered onto the background sequence."""
+    for dither in ALIGNMENT_DITHER:
+        try:
+            phones = phones_from_audio(Path(wav), transcript=Path(text_file).read_text(), fps=renderer.fps,
+                                       dictionary_extra=str(dictionary), transcript_file=Path(text_file),
+                                       dither=dither)
+            break
+        except InputError as err:
+            if dither == ALIGNMENT_DITHER[-1] or "could not align" not in str(err):
+                raise
+            log.info("%s: no alignment with noise of std %g added; trying more", wav, dither)
+    result = renderer.onto_utterance(phones, background_dir, background_motion, video, audio=media.read_wav(wav))
+    return result | {"alignment_dither": dither}
