@@ -107,3 +107,15 @@ def test_corpus_limits_are_checked_up_front(overlay, message):
     with pytest.raises(ParamsError, match=message):
         check_corpus_limits(cfg, ids)
     check_corpus_limits(validate(yaml.safe_load((REPO / "params.yaml").read_text()), root=REPO), ids)
+
+
+def test_nested_command_line_values_are_read_as_their_type():
+    # what `snakemake --config pca='{components: 0}'` hands over: the nested value as a string
+    cfg = yaml.safe_load((REPO / "params.yaml").read_text())
+    cfg["pca"] = {**cfg["pca"], "components": "0"}
+    with pytest.raises(ParamsError, match="pca.components: 0 is less than the minimum of 1"):
+        config.validate(cfg, root=REPO)
+    cfg["pca"]["components"] = "12"
+    assert config.validate(cfg, root=REPO)["pca"]["components"] == 12
+    cfg["corpus"] = {**cfg["corpus"], "name": "123"}                  # a string key stays a string
+    assert config.validate(cfg, root=REPO)["corpus"]["name"] == "123"

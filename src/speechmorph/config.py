@@ -35,6 +35,23 @@ def _key(path) -> str:
     return ".".join(str(p) for p in path) or "<top level>"
 
 
+def _typed_strings(config: dict, schema: dict) -> None:
+    """Read as YAML, in place, the string values of keys whose schema type is not a string:
+    Snakemake hands nested ``--config key='{sub: 0}'`` values over as strings ('0')."""
+    for key, sub in schema.get("properties", {}).items():
+        if key not in config:
+            continue
+        value, types = config[key], sub.get("type", [])
+        types = [types] if isinstance(types, str) else types
+        if isinstance(value, dict) and "object" in types:
+            _typed_strings(value, sub)
+        elif isinstance(value, str) and types and "string" not in types:
+            try:
+                config[key] = yaml.safe_load(value)
+            except yaml.YAMLError:
+                pass                                # the schema names the key and the type
+
+
 def validate(config: dict, root: str | Path = ".", schema: str | Path = SCHEMA) -> dict:
     """Check ``config`` against the schema and the file system; fill in defaults in place.
 
@@ -49,6 +66,7 @@ def validate(config: dict, root: str | Path = ".", schema: str | Path = SCHEMA) 
         ``params: corpus.synthetic.n_utterances: -1 is less than the minimum of 1``.
     """
     schema_doc = yaml.safe_load(Path(schema).read_text())
+    _typed_strings(config, schema_doc)
     errors = sorted(_Validator(schema_doc).iter_errors(config), key=lambda e: list(e.absolute_path))
     problems = [f"{_key(e.absolute_path)}: {e.message}" for e in errors]
     if not problems:
