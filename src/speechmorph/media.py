@@ -159,6 +159,14 @@ def write_video(path: str | Path, frames: Iterable[np.ndarray], *, fps: float, s
                 out.mux(packet)
 
 
+def frame_at(path: str | Path, index: int) -> np.ndarray:
+    """Frame ``index`` (0-based) of a video file, (H, W, 3) uint8 RGB, decoding up to it."""
+    for i, frame in enumerate(iter_frames(path)):
+        if i == index:
+            return frame
+    raise InputError(path, f"has no frame {index}")
+
+
 def iter_frames(path: str | Path) -> Iterator[np.ndarray]:
     """Yield the (H, W, 3) uint8 RGB frames of a video file one at a time."""
     path = Path(path)

@@ -13,7 +13,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from ..media import iter_frames
+from ..media import frame_at, iter_frames
 
 SCALE = 0.25
 
@@ -58,7 +58,7 @@ def choose_reference(candidates: list[tuple[str, Path, list[int]]], per_utteranc
     median = np.median(stack, axis=0)
     best = int(np.argmin(((stack - median) ** 2).mean(axis=(1, 2))))
     uid, index, path = keys[best]
-    frame = next(f for i, f in enumerate(iter_frames(path)) if i == index)
+    frame = frame_at(path, index)
     return uid, index, frame
 
 

@@ -18,7 +18,7 @@ from ..alignment import SILENCE
 from ..artifacts import Alignment, IngestedUtterance, SyntheticTruth
 from ..atomic import atomic_file
 from ..errors import InputError
-from ..media import iter_frames
+from ..media import frame_at, iter_frames
 from ..logs import Progress
 from . import auto
 
@@ -89,7 +89,7 @@ def masks_of_corpus(reference: dict, ingest_dirs: list[Path], align_dirs: list[P
     ``cfg``: the ``masks`` params block; the folders pairwise, in the same order."""
     ingests = {d.name: d for d in map(IngestedUtterance, ingest_dirs)}
     aligned = {d.name: d for d in map(Alignment, align_dirs)}
-    frame = next(f for i, f in enumerate(iter_frames(ingests[reference["id"]].frames)) if i == reference["frame"])
+    frame = frame_at(ingests[reference["id"]].frames, reference["frame"])
     usable = [(d.frames, aligned[uid].frame_phones) for uid, d in ingests.items() if aligned[uid].ok]
     if cfg["source"] == "files":
         masks = {k: load_image_mask(cfg["files"][k], frame.shape[:2]) for k in NAMES}

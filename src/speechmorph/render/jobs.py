@@ -14,7 +14,6 @@ from ..artifacts import Alignment, IngestedUtterance, Motion, Region
 from ..atomic import atomic_dir, atomic_file, write_json, write_text
 from ..logs import Progress
 from ..errors import InputError
-from ..phonetic.aligner import AlignmentFailed
 from ..phonetic.stage import load_aligner
 from ..trajectory import articulator
 from ..trajectory.data import read_frame_phones
@@ -107,7 +106,7 @@ def render_from_audio(renderer: Renderer, ingest_dirs: list[Path], background_di
             try:
                 phones = phones_from_audio(ingest.audio_16k, transcript=ingest.record["transcript"], fps=renderer.fps,
                                            aligner=aligner)
-            except (AlignmentFailed, InputError) as err:
+            except InputError as err:                     # the aligner failed, or the audio is unusable
                 failed[ingest.name] = str(err)
                 log.warning("%s: the aligner failed (%s); not rendered", ingest.path, err)
                 continue

@@ -63,7 +63,7 @@ def plot_side_by_side(real: list, synthetic: list, labels: list[str], *, out: st
 def plot_heldout(result: dict, method: str, *, frames_out: Path, compositing_out: Path, corpus_name: str) -> None:
     """The side-by-side figure of held-out frames and figure 8-2 from
     :func:`speechmorph.render.jobs.evaluate_heldout`'s ``result`` (the chosen ``method``)."""
-    from ..media import iter_frames
+    from ..media import frame_at
 
     parts, s = result["parts"], result["summaries"][method]
     plot_side_by_side([p["real_example"] for p in parts][:6], [p["synthetic_example"] for p in parts][:6],
@@ -72,6 +72,6 @@ def plot_heldout(result: dict, method: str, *, frames_out: Path, compositing_out
                       f"{method} method (bottom); PSNR {s['psnr_db_mean']:.1f} dB, SSIM {s['ssim_mean']:.3f}")
     first = parts[0]
     mid = len(first["psnr_db"]) // 2
-    composite = next(f for i, f in enumerate(iter_frames(result["video"])) if i == mid)
+    composite = frame_at(result["video"], mid)
     plot_compositing(first["background"], first["synthetic_example"], composite, out=compositing_out,
                      title=f"{corpus_name}: {first['id']} frame {mid}: background, synthetic mouth, composite")

@@ -14,7 +14,7 @@ from pathlib import Path
 from .. import media
 from ..atomic import write_text
 from ..errors import InputError
-from ..phonetic.aligner import ForcedAligner
+from ..phonetic.aligner import AlignmentFailed, ForcedAligner
 from ..phonetic.pronunciations import read_pronunciations
 from ..render.jobs import Renderer
 from ..render.novel import phones_from_audio
@@ -62,7 +62,7 @@ def render_speech(renderer: Renderer, wav: Path, text_file: Path, dictionary: Pa
                                        dither=dither)
             break
         except InputError as err:
-            if dither == ALIGNMENT_DITHER[-1] or "could not align" not in str(err):
+            if dither == ALIGNMENT_DITHER[-1] or not isinstance(err.__cause__, AlignmentFailed):
                 raise
             log.info("%s: no alignment with noise of std %g added; trying more", wav, dither)
     result = renderer.onto_utterance(phones, background_dir, background_motion, video, audio=media.read_wav(wav))

@@ -260,11 +260,6 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], crop: dict, *, e
     return metrics, {"worst_id": worst_d.name, "mean": mean, "std": std}
 
 
-def first_frame(path: Path, index: int) -> np.ndarray:
-    """Frame ``index`` of the video at ``path``."""
-    return next(f for i, f in enumerate(media.iter_frames(path)) if i == index)
-
-
 def summarize_corpus(motion_dirs: list[Path], stable_dirs: list[Path], ingest_dirs: list[Path], crop: dict,
                      reference: dict, truth: SyntheticTruth | None, *, every: int) -> tuple[dict, dict]:
     """:func:`summarize`, with the homography corner error against the truth of the synthetic corpus,
@@ -273,14 +268,14 @@ def summarize_corpus(motion_dirs: list[Path], stable_dirs: list[Path], ingest_di
     metrics, images = summarize(motion_dirs, stable_dirs, crop, every=every)
     ingests = {d.name: d for d in map(IngestedUtterance, ingest_dirs)}
     if truth is not None:
-        size = first_frame(next(iter(ingests.values())).frames, 0).shape[:2]
+        size = media.frame_at(next(iter(ingests.values())).frames, 0).shape[:2]
         err = truth_corner_errors(motion_dirs, truth, reference, size=size)
         metrics["homography_corner_error_px"] = {"frames": int(err.size), "mean": round(float(err.mean()), 4),
                                                  "max": round(float(err.max()), 4)}
     worst = images["worst_id"]
     homs = np.load({d.name: d for d in map(Motion, motion_dirs)}[worst].homographies)
     images["frame"] = int(np.argmax([np.abs(h - np.eye(3)).sum() for h in homs]))
-    images["raw"] = first_frame(ingests[worst].frames, images["frame"])
-    images["stable"] = first_frame({d.name: d for d in map(StabilisedUtterance, stable_dirs)}[worst].frames,
+    images["raw"] = media.frame_at(ingests[worst].frames, images["frame"])
+    images["stable"] = media.frame_at({d.name: d for d in map(StabilisedUtterance, stable_dirs)}[worst].frames,
                                    images["frame"])
     return metrics, images
