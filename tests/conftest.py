@@ -76,3 +76,22 @@ def synthetic_corpus(tmp_path_factory):
         out["truth"].append(root / "truth" / f"{uid}.npz")
         out["speaking"].append([p != "sil" for p in frame_phones(tiers["phones"], n, 25.0)])
     return out
+
+
+LONGEST = ("test_synthetic_corpus_end_to_end", "test_real_grid_clips")     # over a minute each
+
+
+def pytest_collection_modifyitems(items):
+    """Each of the longest tests first in one worker's share: `pytest -n N --dist worksteal` (make
+    test) splits the collection into N consecutive shares, and idle workers steal from queue ends."""
+    longest = [i for name in LONGEST for i in items if i.name == name]
+    rest = [i for i in items if i not in longest]
+    workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    order, given = [], 0
+    for k in range(workers):
+        share = (len(items) - given) // (workers - k)
+        head = longest[k:k + 1] if k < workers - 1 else longest[k:]
+        order += head + rest[:share - len(head)]
+        rest = rest[share - len(head):]
+        given += share
+    items[:] = order + rest

@@ -36,7 +36,7 @@ def server(tmp_path):
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     httpd = module.serve("127.0.0.1", 0)
-    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+    thread = threading.Thread(target=httpd.serve_forever, kwargs={"poll_interval": 0.05}, daemon=True)
     thread.start()
     yield folder, httpd.server_address[1]
     httpd.shutdown()

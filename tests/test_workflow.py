@@ -173,6 +173,20 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
         assert "Nothing to be done" in run(repo, "all", "--dry-run").stdout       # nothing retrained
 
 
+def test_real_grid_clips(repo, grid_subset):
+    small = yaml.safe_load((repo / "configs" / "ci.yaml").read_text())   # sizes for a 3-utterance corpus
+    small["corpus"] = {"name": "grid3", "kind": "grid", "path": str(grid_subset)}
+    run(repo, "mmm", "trajectory", overlay=small)     # rendering and export: the synthetic run covers them
+    rows = read_manifest(repo / "results" / "grid3" / "corpus" / "manifest.tsv")
+    assert [r["id"] for r in rows] == sorted(GRID_IDS)
+    assert all(r["width"] == 360 and r["height"] == 288 and r["audio_rate"] == 44100 for r in rows)
+    assert rows[0]["transcript"] == "bin blue at f three soon"
+    mmm = json.loads((repo / "results" / "grid3" / "metrics" / "mmm.json").read_text())
+    assert mmm["frames"] == 225 and mmm["region"]["width"] > 40
+    assert mmm["reconstruction"]["mmm"]["psnr_mean_db"] > mmm["reconstruction"]["nearest_prototype"]["psnr_mean_db"]
+    assert json.loads((repo / "results" / "grid3" / "metrics" / "trajectory.json").read_text())["heldout_utterances"] == 1
+
+
 def test_same_seed_same_outputs(repo, tmp_path):
     run(repo, "corpus", "--configfile", "configs/ci.yaml")
     first = {p.name: hashlib.sha256(p.read_bytes()).hexdigest()
@@ -183,20 +197,6 @@ def test_same_seed_same_outputs(repo, tmp_path):
               for p in (repo / "results" / "ci" / "corpus" / "truth").iterdir()}
     assert first == second and len(first) == 4
     assert len(list((repo / "results" / "ci" / "corpus" / "utterances").iterdir())) == 3
-
-
-def test_real_grid_clips(repo, grid_subset):
-    small = yaml.safe_load((repo / "configs" / "ci.yaml").read_text())   # sizes for a 3-utterance corpus
-    small["corpus"] = {"name": "grid3", "kind": "grid", "path": str(grid_subset)}
-    run(repo, "all", overlay=small)
-    rows = read_manifest(repo / "results" / "grid3" / "corpus" / "manifest.tsv")
-    assert [r["id"] for r in rows] == sorted(GRID_IDS)
-    assert all(r["width"] == 360 and r["height"] == 288 and r["audio_rate"] == 44100 for r in rows)
-    assert rows[0]["transcript"] == "bin blue at f three soon"
-    mmm = json.loads((repo / "results" / "grid3" / "metrics" / "mmm.json").read_text())
-    assert mmm["frames"] == 225 and mmm["region"]["width"] > 40
-    assert mmm["reconstruction"]["mmm"]["psnr_mean_db"] > mmm["reconstruction"]["nearest_prototype"]["psnr_mean_db"]
-    assert json.loads((repo / "results" / "grid3" / "metrics" / "trajectory.json").read_text())["heldout_utterances"] == 1
 
 
 def test_fetch_rule_then_ingest(repo, grid_subset):

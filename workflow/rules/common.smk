@@ -10,9 +10,9 @@ from speechmorph.artifacts import (Alignment, Analysis, CorpusMasks, Flows, Inge
                                    SaidSentence, StabilisedUtterance, SyntheticTruth)
 from speechmorph.errors import InputError, ParamsError
 from speechmorph.split import holdout_ids
-from speechmorph.render.novel import input_names
-from speechmorph.trajectory.articulator import METHODS as ARTICULATION_METHODS
+from speechmorph.trajectory import METHODS as ARTICULATION_METHODS
 from speechmorph.workflow_tools import corpus_ids
+from speechmorph.workflow_tools.novel_inputs import input_names
 from speechmorph.workflow_tools.code_digest import digest as script_code_digest
 
 import json

@@ -2,7 +2,7 @@
 and the objective observer's cross-validated accuracy."""
 
 from speechmorph.logs import start_job
-from speechmorph.trajectory.articulator import METHODS
+from speechmorph.trajectory import METHODS
 from speechmorph.turing.stage import analyze
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)

@@ -4,7 +4,7 @@ and the figure of real against synthetic lip openings."""
 from speechmorph.lipsync.stage import evaluate_sets
 from speechmorph.logs import start_job
 from speechmorph.report.lipsync_figures import plot_sets
-from speechmorph.trajectory.articulator import METHODS
+from speechmorph.trajectory import METHODS
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)

@@ -25,18 +25,6 @@ from ..phonetic.stage import load_aligner
 MIN_SECONDS_PER_WORD = 0.1
 
 
-def input_names(folder: str | Path | None) -> list[str]:
-    """Names of the renderable inputs in ``folder`` (a TextGrid, or a wav with a txt)."""
-    if not folder:
-        return []
-    root = Path(folder)
-    if not root.is_dir():
-        raise FileNotFoundError(f"render.inputs: folder {root} does not exist")
-    names = {p.stem for p in root.glob("*.TextGrid")}
-    names |= {p.stem for p in root.glob("*.wav") if (root / f"{p.stem}.txt").is_file()}
-    return sorted(names)
-
-
 def phones_of(folder: Path, *, name: str, fps: float,
               dictionary_extra: str | None = None) -> tuple[list[str], tuple | None]:
     """The frame phones of input ``name`` and its audio ((C, N) float32, rate) if it has any."""

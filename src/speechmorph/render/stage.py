@@ -26,7 +26,7 @@ from ..artifacts import Analysis, IngestedUtterance, Region
 from ..image_metrics import psnr, ssim
 from ..mmm.model import MMM
 from ..mmm.stage import load_model
-from ..trajectory.articulator import METHODS
+from ..trajectory import METHODS
 from . import composite, noise
 from .encode import write_mp4
 

@@ -32,9 +32,6 @@ from scipy.ndimage import gaussian_filter1d
 
 from . import context, joint, training
 
-#: The articulation methods: how phones drive the mouth (``articulation.method`` in params.yaml).
-METHODS = ("thesis", "default")
-
 @dataclass
 class ThesisArticulator:
     """The thesis' phone models on α and on β (:mod:`.training`) at (λ, order)."""

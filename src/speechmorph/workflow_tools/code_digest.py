@@ -8,6 +8,7 @@ digest covers exactly the package files reached that way, so a rule's jobs rerun
 from __future__ import annotations
 
 import ast
+import functools
 import hashlib
 from pathlib import Path
 
@@ -38,9 +39,17 @@ def _import_statements(text: str) -> str:
     return "\n".join(out)
 
 
-def _imports(path: Path, src_root: Path) -> set[str]:
+def _imports(path: Path, src_root: Path) -> frozenset[str]:
     """Dotted names of the package modules (and candidate submodules) that ``path`` imports
     (a Python file, or a Snakemake file's import statements)."""
+    stat = path.stat()
+    return _parsed_imports(path, src_root, stat.st_mtime_ns, stat.st_size)
+
+
+@functools.lru_cache(maxsize=None)
+def _parsed_imports(path: Path, src_root: Path, mtime_ns: int, size: int) -> frozenset[str]:
+    """:func:`_imports`, parsed once per file version (the workflow digests ~40 scripts whose
+    closures share most files)."""
     text = path.read_text()
     tree = ast.parse(text if path.suffix == ".py" else _import_statements(text), filename=str(path))
     here = _dotted(src_root, path) if path.is_relative_to(src_root) else ""
@@ -61,7 +70,7 @@ def _imports(path: Path, src_root: Path) -> set[str]:
                 continue
             names.add(base)
             names |= {f"{base}.{a.name}" for a in node.names}
-    return names
+    return frozenset(names)
 
 
 def package_files(script: str | Path, src_root: str | Path) -> list[Path]:
