@@ -54,7 +54,7 @@ def test_a_wrong_value_names_its_key(params, key, value, message):
 
 def test_an_unknown_key_is_an_error(params):
     params["pca"]["component"] = 15
-    with pytest.raises(ParamsError, match=r"pca: Additional properties are not allowed \('component'"):
+    with pytest.raises(ParamsError, match=r"params: pca: Additional properties are not allowed \('component' was unexpected\)"):
         config.validate(params, REPO)
 
 
@@ -91,8 +91,10 @@ def test_a_negative_seed_is_an_error(params):
 
 
 @pytest.mark.parametrize("overlay, message", [
-    ({"mmm": {"holdout_every": 30}}, "mmm.holdout_every: 30 holds out no utterance of the 24"),
-    ({"trajectory": {"sweep": {"folds": 30}}}, "trajectory.sweep.folds: 30 folds, but only 22 training utterances"),
+    ({"mmm": {"holdout_every": 30}}, "mmm.holdout_every: 30 holds out no utterance of the 24; the MMM evaluation, "
+                                     "held-out renders, lip sync and Turing export need at least one: set it between 1 and 24"),
+    ({"trajectory": {"sweep": {"folds": 30}}}, "trajectory.sweep.folds: 30 folds, but only 22 training utterances; "
+                                               "set it at most 22"),
 ])
 def test_corpus_limits_are_checked_up_front(overlay, message):
     import yaml
@@ -113,7 +115,7 @@ def test_nested_command_line_values_are_read_as_their_type():
     # what `snakemake --config pca='{components: 0}'` hands over: the nested value as a string
     cfg = yaml.safe_load((REPO / "params.yaml").read_text())
     cfg["pca"] = {**cfg["pca"], "components": "0"}
-    with pytest.raises(ParamsError, match="pca.components: 0 is less than the minimum of 1"):
+    with pytest.raises(ParamsError, match="params: pca.components: 0 is less than the minimum of 1"):
         config.validate(cfg, root=REPO)
     cfg["pca"]["components"] = "12"
     assert config.validate(cfg, root=REPO)["pca"]["components"] == 12

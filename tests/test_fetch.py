@@ -55,7 +55,7 @@ def test_fetch_from_archives_by_url(grid_subset, listing, tmp_path):
 def test_a_checksum_mismatch_leaves_nothing(grid_subset, listing, tmp_path):
     (grid_subset / "align" / "bbal6n.align").write_text("0 1 sil\n")
     dest = tmp_path / "dest"
-    with pytest.raises(InputError, match=r"\(align/bbal6n.align\): checksum mismatch"):
+    with pytest.raises(InputError, match=r"\(align/bbal6n.align\): checksum mismatch: expected [0-9a-f]{64}, got [0-9a-f]{64}"):
         fetch.fetch(str(grid_subset), archives=[], checksums=listing, dest=dest)
     assert not dest.exists()
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".dest")] == []

@@ -1,6 +1,7 @@
 """Ingesting utterances: outputs, every kind of bad input with its message, skip mode, the manifest."""
 
 import json
+import re
 import shutil
 
 import numpy as np
@@ -38,13 +39,15 @@ def _expect_error(src, out, path, reason, fps=25):
     assert err.value.path == str(path)
     assert reason in err.value.reason
     assert not out.exists(), "a failed ingest must leave no output"
+    return err.value.reason
 
 
 def test_truncated_video(grid_subset, tmp_path):
     video = grid_subset / "video" / "bbal6n.mpg"
     data = video.read_bytes()
     video.write_bytes(data[: len(data) // 2])
-    _expect_error(_source("grid", grid_subset, "bbal6n"), tmp_path / "o", video, "truncated: the alignment runs to")
+    reason = _expect_error(_source("grid", grid_subset, "bbal6n"), tmp_path / "o", video, "truncated: the alignment runs to")
+    assert re.fullmatch(r"truncated: the alignment runs to [0-9.]+ s but the video has \d+ frames \([0-9.]+ s\)", reason)
 
 
 def test_unreadable_video(grid_subset, tmp_path):
@@ -81,10 +84,17 @@ def test_other_frame_rate(tmp_path):
                   "frame rate 30 fps differs from the corpus' 25 fps (corpus.fps)")
 
 
+def test_audio_and_video_of_different_lengths(tmp_path):
+    make_clip(tmp_path / "u.mkv", n_frames=10, audio_s=2.0)
+    (tmp_path / "u.txt").write_text("hello")
+    reason = _expect_error(_source("folder", tmp_path, "u"), tmp_path / "o", tmp_path / "u.mkv", "audio lasts")
+    assert reason == "audio lasts 2.00 s but video 0.40 s (10 frames): truncated or out of sync"
+
+
 def test_clip_with_no_frames(tmp_path):
     make_clip(tmp_path / "u.mkv", n_frames=0, audio_s=1.0)
     (tmp_path / "u.txt").write_text("hello")
-    _expect_error(_source("folder", tmp_path, "u"), tmp_path / "o", tmp_path / "u.mkv", "no frames")
+    _expect_error(_source("folder", tmp_path, "u"), tmp_path / "o", tmp_path / "u.mkv", "video stream has no frames")
 
 
 def test_empty_transcript(tmp_path):

@@ -1,5 +1,7 @@
 """New render inputs: every bad one gets an error naming its file and the reason."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -28,23 +30,25 @@ def inputs(tmp_path):
 
 @pytest.mark.parametrize("wav, text, message", [
     ("ok.wav", "place blue at xyzzyq seven soon", "no pronunciation for 'xyzzyq': add them to the file named by "
-                                                  "align.dictionary_extra"),
+                                                  "align.dictionary_extra ('word PH ON ES' per line), or say the text "
+                                                  "with `speechmorph say` / render.say, which pronounce such words with "
+                                                  "eSpeak NG"),
     ("silent.wav", "place blue at f two now", "silent.wav: the audio is silent"),
-    ("short.wav", "place blue at f two now", "short.wav: 0.20 s of audio for 6 words: too short"),
+    ("short.wav", "place blue at f two now", "short.wav: 0.20 s of audio for 6 words: too short for its transcript"),
     ("ok.wav", "  ", "empty transcript"),
 ])
 def test_bad_audio_inputs_are_named(inputs, wav, text, message):
-    with pytest.raises((InputError, ValueError), match=message):
+    with pytest.raises((InputError, ValueError), match=re.escape(message)):
         phones_from_audio(inputs / wav, transcript=text, fps=25)
 
 
 def test_a_truncated_wav_is_named(inputs):
     (inputs / "truncated.txt").write_text("place blue at f two now\n")
-    with pytest.raises(InputError, match=r"truncated.wav: truncated: the header says 32000 samples, the file holds"):
+    with pytest.raises(InputError, match=r"truncated.wav: truncated: the header says 32000 samples, the file holds 15989"):
         phones_of(inputs, name="truncated", fps=25)
 
 
-@pytest.mark.parametrize("name, message", [("broken", "broken.TextGrid"), ("words", "no 'phones' tier")])
+@pytest.mark.parametrize("name, message", [("broken", "broken.TextGrid"), ("words", "no 'phones' tier (tiers: words)")])
 def test_bad_textgrids_are_named(inputs, name, message):
-    with pytest.raises((InputError, ValueError), match=message):
+    with pytest.raises((InputError, ValueError), match=re.escape(message)):
         phones_of(inputs, name=name, fps=25)

@@ -68,7 +68,7 @@ def test_speak_writes_16k_mono_speech(tmp_path):
         assert abs(w.getnframes() / 16000 - seconds) < 1e-6 and 1.0 < seconds < 3.0
     with pytest.raises(espeak.SpeechError, match="empty text"):
         espeak.speak("  ", tmp_path / "e.wav", voice="en-us")
-    with pytest.raises(espeak.SpeechError, match="no voice 'xx-nosuch'.*en-us"):
+    with pytest.raises(espeak.SpeechError, match="eSpeak NG has no voice 'xx-nosuch'; English voices: en-029, en-gb, .*en-us"):
         espeak.speak("hello", tmp_path / "k.wav", voice="xx-nosuch")
 
 
@@ -77,8 +77,8 @@ def test_speak_writes_16k_mono_speech(tmp_path):
     (["say", " ", "-o", "x.mp4"], "empty text: nothing to say"),
     (["say", "hello", "-o", "x.mp4", "--voice", "xx-nosuch"], "no voice 'xx-nosuch'"),
     (["say", "hello", "-o", "x.mp4", "--audio", "nowhere.wav"], "nowhere.wav: no such recording"),
-    (["say", "hello", "-o", "x.mp4", "--corpus", "nosuch", "--repo", str(REPO)], "--corpus nosuch: no"),
-    (["say", "hello", "-o", "x.mp4"], "not a speechmorph checkout (no Snakefile)"),
+    (["say", "hello", "-o", "x.mp4", "--corpus", "nosuch", "--repo", str(REPO)], "--corpus nosuch: no " + str(REPO / "configs" / "nosuch.yaml")),
+    (["say", "hello", "-o", "x.mp4"], ": not a speechmorph checkout (no Snakefile); run from it or give --repo"),
 ])
 def test_say_refuses_bad_requests(args, message, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)                     # not a checkout either: nothing may be written
@@ -93,6 +93,7 @@ def test_say_names_the_training_command_for_an_untrained_corpus(tmp_path, capsys
     (tmp_path / "configs" / "mini.yaml").write_text("corpus: {name: mini}\n")
     assert cli.main(["say", "hello", "-o", "x.mp4", "--repo", str(tmp_path)]) == 2
     err = capsys.readouterr().err
-    assert "corpus synthetic: the models are not trained yet" in err and "`make all`" in err
+    assert "corpus synthetic: the models are not trained yet" in err
+    assert "trajectory/models.npz is missing); train them first with `make all`" in err
     assert cli.main(["say", "hello", "-o", "x.mp4", "--repo", str(tmp_path), "--corpus", "mini"]) == 2
     assert "--configfile configs/mini.yaml" in capsys.readouterr().err

@@ -43,18 +43,25 @@ def server(tmp_path):
 
 
 def request(port, method, path, body=None, headers=None):
+    """(status, body) of one request."""
+    status, _, body = exchange(port, method, path, body, headers)
+    return status, body
+
+
+def exchange(port, method, path, body=None, headers=None):
+    """(status, "status reason", body): the reason is where the server says why it refused."""
     conn = http.client.HTTPConnection("127.0.0.1", port, timeout=30)
     conn.request(method, path, body=body, headers=headers or {})
     response = conn.getresponse()
-    return response.status, response.read()
+    return response.status, f"{response.status} {response.reason}", response.read()
 
 
 @pytest.mark.parametrize("path", ["/data/", "/data/single_1.csv", "/../server.py", "/%2e%2e/server.py",
                                   "/server.py", "/stimuli/", "/trials/../data/single_1.csv", "/answer_key.csv"])
 def test_only_the_experiment_is_served(server, path):
     _, port = server
-    status, body = request(port, "GET", path)
-    assert status == 404 and b"paradigm,subject" not in body
+    _, line, body = exchange(port, "GET", path)
+    assert line == "404 not part of the experiment" and b"paradigm,subject" not in body
 
 
 def test_the_experiment_files_are_served(server):
@@ -63,17 +70,17 @@ def test_the_experiment_files_are_served(server):
         assert request(port, "GET", path)[0] == 200, path
 
 
-@pytest.mark.parametrize("body, headers, status", [
-    (b"x" * 1000, {"Content-Length": str(10 << 20)}, 413),           # a 10 MB body: refused before it is read
-    (b"\x89PNG\r\n\x1a\n\0\0\0garbage\xff", {}, 400),
-    (b"name,value\nx,1\n", {}, 400),
-    (answers(subject="4"), {}, 400),
-    (answers(rows=0), {}, 400),
-    (answers(), {"Content-Length": "-5"}, 400),
+@pytest.mark.parametrize("body, headers, refusal", [
+    (b"x" * 1000, {"Content-Length": str(10 << 20)}, "413 answers of more than 1048576 bytes"),   # before it is read
+    (b"\x89PNG\r\n\x1a\n\0\0\0garbage\xff", {}, "400 not a CSV file ('utf-8' codec can't decode byte 0x89"),
+    (b"name,value\nx,1\n", {}, "400 the CSV lacks the columns paradigm, subject, trial, stimuli, response"),
+    (answers(subject="4"), {}, "400 rows of another paradigm or subject than single 3"),
+    (answers(rows=0), {}, "400 no answers in the CSV"),
+    (answers(), {"Content-Length": "-5"}, "400 a Content-Length (bytes) is required"),
 ])
-def test_bad_posts_are_refused_and_write_nothing(server, body, headers, status):
+def test_bad_posts_are_refused_and_write_nothing(server, body, headers, refusal):
     folder, port = server
-    assert request(port, "POST", "/save?paradigm=single&subject=3", body, headers)[0] == status
+    assert exchange(port, "POST", "/save?paradigm=single&subject=3", body, headers)[1].startswith(refusal)
     assert sorted(p.name for p in (folder / "data").iterdir()) == ["single_1.csv"]
 
 
@@ -82,7 +89,8 @@ def test_a_post_without_content_length_is_refused(server):
     conn = http.client.HTTPConnection("127.0.0.1", port, timeout=30)
     conn.putrequest("POST", "/save?paradigm=single&subject=3")
     conn.endheaders()
-    assert conn.getresponse().status == 411
+    response = conn.getresponse()
+    assert f"{response.status} {response.reason}" == "411 a Content-Length (bytes) is required"
     assert not (folder / "data" / "single_3.csv").exists()
 
 

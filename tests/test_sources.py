@@ -45,12 +45,12 @@ def test_missing_corpus_folder(tmp_path):
 
 def test_grid_folder_without_align(tmp_path):
     (tmp_path / "video").mkdir()
-    with pytest.raises(InputError, match="lacks this sub-folder"):
+    with pytest.raises(InputError, match=r"align: GRID corpus folder lacks this sub-folder \(expected video/ and align/\)"):
         sources.scan("grid", tmp_path)
 
 
 def test_empty_folder_corpus(tmp_path):
-    with pytest.raises(InputError, match="no utterances found"):
+    with pytest.raises(InputError, match=r"no utterances found for corpus kind 'folder' \(expected"):
         sources.scan("folder", tmp_path)
 
 

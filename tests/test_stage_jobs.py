@@ -99,7 +99,7 @@ def test_pca_and_prototype_counts_beyond_the_corpus_name_their_keys(tmp_path):
     np.save(region.frames_path, np.random.default_rng(0).integers(0, 256, (6, 4, 4, 3), dtype=np.uint8))
     region.index_path.write_text("row\tutterance\tframe\tholdout\tvalid\n"
                                  + "".join(f"{i}\tu{i // 3}\t{i % 3}\t0\t1\n" for i in range(6)))
-    with pytest.raises(ValueError, match="pca.components: 8 components, but the corpus has 6 valid training frames"):
+    with pytest.raises(ValueError, match="pca.components: 8 components, but the corpus has 6 valid training frames; set it below that"):
         stage.fit_pca(region.path, out_dir=tmp_path / "pca", cfg={"components": 8}, seed=0)
     with pytest.raises(ValueError, match="prototypes.count: 9 prototypes, but the corpus has 6 valid training"):
         stage.choose_prototypes(region.path, tmp_path / "pca", {"id": "u0", "frame": 0}, out_dir=tmp_path / "p",

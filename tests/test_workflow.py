@@ -4,9 +4,13 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
+import re
 import shutil
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -187,16 +191,52 @@ def test_real_grid_clips(repo, grid_subset):
     assert json.loads((repo / "results" / "grid3" / "metrics" / "trajectory.json").read_text())["heldout_utterances"] == 1
 
 
-def test_same_seed_same_outputs(repo, tmp_path):
-    run(repo, "corpus", "--configfile", "configs/ci.yaml")
-    first = {p.name: hashlib.sha256(p.read_bytes()).hexdigest()
-             for p in (repo / "results" / "ci" / "corpus" / "truth").iterdir()}
+TIMINGS = re.compile(r"(^|_)s$|second")        # JSON keys of times and rates: fit_s, seconds, flows_per_second
+
+
+def _without_timings(value):
+    if isinstance(value, dict):
+        return {k: _without_timings(v) for k, v in value.items() if not TIMINGS.search(k)}
+    return [_without_timings(v) for v in value] if isinstance(value, list) else value
+
+
+def _outputs(root: Path) -> dict[str, object]:
+    """Every output file under ``root`` but logs and benchmarks: JSON without its timings, else a digest."""
+    out = {}
+    for path in sorted(root.rglob("*")):
+        rel = path.relative_to(root).as_posix()
+        if path.is_file() and rel.split("/")[0] not in ("logs", "benchmarks"):
+            out[rel] = (_without_timings(json.loads(path.read_text())) if path.suffix == ".json"
+                        else hashlib.sha256(path.read_bytes()).hexdigest())
+    return out
+
+
+def test_a_run_killed_during_the_mmm_analysis_resumes_to_a_clean_runs_outputs(repo, tmp_path):
+    """Two runs from empty results, byte for byte (timings aside): one clean, one killed with
+    SIGKILL (Snakemake and its jobs) while the MMM analysis runs, unlocked and run again as the
+    README's Troubleshooting says."""
+    target = ["merge_analysis", "--configfile", "configs/ci.yaml"]
+    run(repo, *target)
+    clean = _outputs(repo / "results" / "ci")
     shutil.rmtree(repo / "results")
-    run(repo, "corpus", "--configfile", "configs/ci.yaml")
-    second = {p.name: hashlib.sha256(p.read_bytes()).hexdigest()
-              for p in (repo / "results" / "ci" / "corpus" / "truth").iterdir()}
-    assert first == second and len(first) == 4
-    assert len(list((repo / "results" / "ci" / "corpus" / "utterances").iterdir())) == 3
+    shutil.rmtree(repo / ".snakemake")
+    started = repo / "results" / "ci" / "logs" / "mmm" / "analyze_shard_0.log"
+    proc = subprocess.Popen(SNAKEMAKE + target + ["--cores", "2"], cwd=repo, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 600
+        while not started.exists() and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert proc.poll() is None, "the run ended before the MMM analysis started"
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    assert not (repo / "results" / "ci" / "mmm" / "analysis").exists()
+    run(repo, "--unlock", *target)
+    run(repo, *target)
+    resumed = _outputs(repo / "results" / "ci")
+    assert resumed.keys() == clean.keys() and "mmm/analysis/alpha.npy" in clean
+    assert [k for k in clean if clean[k] != resumed[k]] == []
 
 
 def test_fetch_rule_then_ingest(repo, grid_subset):
@@ -258,7 +298,7 @@ def test_corpus_limits_stop_a_full_run_before_any_job_but_not_a_corpus_run(repo)
 
 def test_a_missing_corpus_folder_fails_with_its_name(repo):
     proc = run(repo, "all", overlay={"corpus": {"name": "g", "kind": "grid", "path": "no/such/grid"}}, check=False)
-    assert proc.returncode != 0 and "corpus.path: folder no/such/grid does not exist" in proc.stderr
+    assert proc.returncode != 0 and "params: corpus.path: folder no/such/grid does not exist" in proc.stderr
 
 
 def test_lint_is_clean():

@@ -15,6 +15,7 @@ region, PSNR (dB, images in [0, 1]) and SSIM (scikit-image, colour), for
 
 from __future__ import annotations
 
+import logging
 import time
 from pathlib import Path
 from dataclasses import dataclass
@@ -26,8 +27,11 @@ import numpy as np
 from ..artifacts import Analysis, Flows, Pca, Prototypes, Region, SyntheticTruth
 from ..atomic import atomic_file, read_json, write_csv, write_json, write_text
 from ..image_metrics import psnr, ssim
+from ..logs import Progress
 from . import qp
 from .model import MMM
+
+log = logging.getLogger(__name__)
 
 METHODS = {
     "mmm": "MMM, Dijkstra flows, top-K beta",
@@ -178,6 +182,7 @@ def evaluate(frames: np.ndarray, index: dict, whitened: np.ndarray, prototype_ro
     pick = set(rows[np.linspace(0, len(rows) - 1, min(examples, len(rows))).round().astype(int)].tolist())
     shown = {"rows": [], "original": [], "synthetic": [], "alpha": [], "beta": []}
     epe = {"dijkstra": [], "direct": [], "zero_flow": []}
+    progress = Progress(log, "held-out frames reconstructed", len(rows))
     for n, r in enumerate(rows):
         image = np.asarray(frames[r], np.float32) / 255
         recon = reconstruct(model, direct_model, image, alpha[r], beta[r], direct_flows[n], nearest=int(nearest[n]),
@@ -193,6 +198,7 @@ def evaluate(frames: np.ndarray, index: dict, whitened: np.ndarray, prototype_ro
             epe["dijkstra"].append(endpoint_error(np.asarray(correspondences[r]), t, truth.mouth))
             epe["direct"].append(endpoint_error(direct_flows[n], t, truth.mouth))
             epe["zero_flow"].append(endpoint_error(np.zeros_like(t), t, truth.mouth))
+        progress.step()
     check = rows[: cfg["solver_check_frames"]]
     solver = solver_agreement(model, [np.asarray(frames[r], np.float32) / 255 for r in check],
                               [alpha[r] for r in check])

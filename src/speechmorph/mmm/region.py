@@ -17,6 +17,7 @@ take no part in PCA, prototypes, or evaluation.
 from __future__ import annotations
 
 import csv
+import logging
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +25,9 @@ import numpy as np
 from .. import media
 from ..artifacts import Region, StabilisedUtterance
 from ..atomic import atomic_file, write_json
+from ..logs import Progress
+
+log = logging.getLogger(__name__)
 
 MIN_TEXTURE_SHARE = 0.25
 
@@ -69,6 +73,7 @@ def extract(stable_dirs: list[Path], box: dict, holdout: set[str], *, out_dir: P
         frames = np.lib.format.open_memmap(tmp, mode="w+", dtype=np.uint8,
                                            shape=(total, box["height"], box["width"], 3))
         rows, texture = [], []
+        progress = Progress(log, f"region {box['width']}x{box['height']} cut from utterances", len(ok))
         for d, n in zip(ok, counts):
             start = len(rows)
             for i, frame in enumerate(media.iter_frames(d.frames)):
@@ -80,6 +85,7 @@ def extract(stable_dirs: list[Path], box: dict, holdout: set[str], *, out_dir: P
                 rows.append([len(rows), d.name, i, int(d.name in holdout)])
             if len(rows) != start + n:
                 raise ValueError(f"{d.frames}: {len(rows) - start} frames, {d.record_path.name} says {n}")
+            progress.step()
         frames.flush()
         del frames
     valid = np.array(texture) >= MIN_TEXTURE_SHARE * np.median(texture)

@@ -13,10 +13,15 @@ mean of all training frames at every frame: what a model that ignores the phones
 
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 
+from ..logs import Progress
 from . import articulator, dominance, training
 from .data import Utterance
+
+log = logging.getLogger(__name__)
 
 KINDS = ("alpha", "beta")
 
@@ -41,6 +46,7 @@ def evaluate_setting(utts: list[Utterance], test_sets: list[set[str]], *, lam: f
                      learning_rate: float, iterations: int) -> dict:
     """Per fold and parameter kind: frames, untrained and trained squared error sums, training history."""
     folds = []
+    progress = Progress(log, f"thesis models at λ={lam:g}, order {order}: folds", len(test_sets))
     for k, test in enumerate(test_sets):
         train_u, test_u = split(utts, test)
         fold = {"fold": k, "test_utterances": len(test_u), "frames": int(sum(len(u.phones) for u in test_u))}
@@ -52,6 +58,7 @@ def evaluate_setting(utts: list[Utterance], test_sets: list[set[str]], *, lam: f
                           "trained_sse": sse(trained, test_u, kind=kind, lam=lam, order=order),
                           "training_sse_history": [round(h, 6) for h in history]}
         folds.append(fold)
+        progress.step()
     return {"lambda": lam, "order": order, "folds": folds}
 
 
@@ -142,6 +149,7 @@ def evaluate_shape_setting(utts: list[Utterance], test_sets: list[set[str]], flo
     Gaussians (``phones``, trained), the context models untrained and trained, and trained with
     the global-variance compensation (``trained_gv``)."""
     folds = []
+    progress = Progress(log, f"default models at λ={lam:g}, order {order}: folds", len(test_sets))
     for k, test in enumerate(test_sets):
         train_u, test_u = split(utts, test)
         art = articulator.fit(train_u, flows, cfg=cfg, lam=lam, order=order, learning_rate=learning_rate,
@@ -163,6 +171,7 @@ def evaluate_shape_setting(utts: list[Utterance], test_sets: list[set[str]], flo
             for m, y in preds.items():
                 sse[m] += float(((z - y) ** 2).sum())
         folds.append({"fold": k, "frames": int(sum(len(u.phones) for u in test_u)), "shape": sse, "dims": space.dims})
+        progress.step()
     return {"lambda": lam, "order": order, "folds": folds}
 
 
