@@ -103,7 +103,7 @@ def main() -> None:
     test = sorted(heldout, key=lambda u: u.id)[: args.utterances]
     flows = Flows.of(r).arrays()["flows"]
     best = json.loads((r / "trajectory" / "optimum.json").read_text())["default"]
-    mouth = MouthModel.load(Region.of(r).path, Flows.of(r).path, r / "render" / "noise.npz", "default")
+    mouth = MouthModel.load(Region.of(r).path, Flows.of(r).path, r / "render" / "noise.npz", method="default")
     real_lm = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz")
     detector = LandmarkDetector()
     traj = params["trajectory"]

@@ -62,7 +62,7 @@ def main() -> None:
                       audio_rate=w[4][1])
         base = frames / (time.perf_counter() - t0)
         for method, path in methods.items():
-            mouth = MouthModel.load(Region.of(r).path, Flows.of(r).path, r / "render" / "noise.npz", method)
+            mouth = MouthModel.load(Region.of(r).path, Flows.of(r).path, r / "render" / "noise.npz", method=method)
             art = articulator.load(path)
             _render(work[0], art, mouth, Path(tmp) / "warm.mp4", top_k)                          # compile
             t0 = time.perf_counter()

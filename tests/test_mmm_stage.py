@@ -45,7 +45,7 @@ def test_true_correspondence_composes_the_fields_and_the_pose():
     d1[1] = -2.0                                            # the frame: the face moved 2 px up
     pose = np.array([[1, 0, 3.0], [0, 1, -1.0], [0, 0, 1]])  # a pure shift: it cancels out
     box = {"x": 10, "y": 10, "width": 20, "height": 16, "margin_px": 2}
-    flow = evaluation.true_correspondence(d0, d1, pose, box)
+    flow = evaluation.true_correspondence(d0, d1, pose, box=box)
     assert flow.shape == (2, 16, 20)
     assert np.allclose(flow[0], -1.0, atol=1e-4) and np.allclose(flow[1], -2.0, atol=1e-4)
     mask = np.ones((16, 20), bool)

@@ -129,7 +129,7 @@ def _apply(h: np.ndarray, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.
     return (h[0, 0] * x + h[0, 1] * y + h[0, 2]) / w, (h[1, 0] * x + h[1, 1] * y + h[1, 2]) / w
 
 
-def true_correspondence(d_first: np.ndarray, d_frame: np.ndarray, ref_pose: np.ndarray, box: dict) -> np.ndarray:
+def true_correspondence(d_first: np.ndarray, d_frame: np.ndarray, ref_pose: np.ndarray, *, box: dict) -> np.ndarray:
     """Synthetic corpus: the true flow (2, h, w) from I_1 to a frame, on the region grid.
 
     ``d_first``, ``d_frame``: the true mouth fields (2, H, W) of I_1's frame and of the frame
@@ -221,7 +221,7 @@ def _truth_of(truth: SyntheticTruth, reference: dict, index: dict, first_row: in
         return fields[uid][index["frame"][r]]
 
     first = field(first_row)
-    return Truth(lambda r: true_correspondence(first, field(r), ref_pose, box), mouth)
+    return Truth(lambda r: true_correspondence(first, field(r), ref_pose, box=box), mouth)
 
 
 def evaluate_outputs(region_dir: Path, pca_dir: Path, prototypes_dir: Path, flows_dir: Path, analysis_dir: Path, *,

@@ -31,7 +31,7 @@ class Renderer:
 
     def __init__(self, region: Path, flows: Path, noise: Path, articulator_path: Path, method: str, *, fps: float,
                  top_k: int, seed: int):
-        self.mouth = MouthModel.load(Path(region), Path(flows), Path(noise), method)
+        self.mouth = MouthModel.load(Path(region), Path(flows), Path(noise), method=method)
         self.articulator = articulator.load(articulator_path)
         self.method, self.fps, self.top_k, self.seed = method, fps, top_k, seed
 

@@ -42,7 +42,7 @@ class MouthModel:
     noise: noise.NoiseModel
 
     @classmethod
-    def load(cls, region_dir: Path, flows_dir: Path, noise_path: Path, method: str) -> "MouthModel":
+    def load(cls, region_dir: Path, flows_dir: Path, noise_path: Path, *, method: str) -> "MouthModel":
         """The MMM, masks and box of the MMM stages and the noise model of ``method``: the
         thesis' independent noise, or the default's temporal one (as fitted)."""
         if method not in METHODS:

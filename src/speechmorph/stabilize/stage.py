@@ -111,8 +111,8 @@ def estimate_motion(ingest_dir: Path, masks: dict, *, cfg: dict, out_dir: Path) 
     for i, grey in enumerate(greys):
         poses.append(tracker(grey))
         if i % cfg["metric_every"] == 0:
-            before.append(median_motion(window_flow(est, ref, grey, region, window), region, window))
-            within.append(median_motion(window_flow(est, first, grey, first_region, first_window),
+            before.append(median_motion(window_flow(est, ref, grey, region=region, window=window), region, window))
+            within.append(median_motion(window_flow(est, first, grey, region=first_region, window=first_window),
                                         first_region, first_window))
     seconds = time.perf_counter() - t0
     homs = np.stack([p.h for p in poses])
@@ -169,8 +169,8 @@ def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, *, out_
             warped = warp.to_reference(frame, homs[i])
             if i % every == 0:
                 grey = to_grey(warped)
-                after.append(median_motion(window_flow(est, ref_grey, grey, region, window), region, window))
-                within.append(median_motion(window_flow(est, own_ref, grey, region, window), region, window))
+                for motion, to in ((after, ref_grey), (within, own_ref)):
+                    motion.append(median_motion(window_flow(est, to, grey, region=region, window=window), region, window))
             yield warp.crop(warp.paste(warped, reference, eyes), margin)
 
     h, w = reference.shape[:2]

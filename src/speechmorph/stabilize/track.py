@@ -45,7 +45,7 @@ class Window:
         return np.ascontiguousarray(image[self.y0:self.y1, self.x0:self.x1])
 
 
-def window_flow(est: FlowEstimator, ref: np.ndarray, grey: np.ndarray, region: np.ndarray,
+def window_flow(est: FlowEstimator, ref: np.ndarray, grey: np.ndarray, *, region: np.ndarray,
                 window: Window) -> np.ndarray:
     """Flow (2, h, w) from ``ref`` to ``grey`` (brightness-matched inside ``region``), in the window."""
     return est(window.cut(ref), window.cut(match_brightness(grey, ref, region)))
@@ -62,7 +62,7 @@ def refine(est: FlowEstimator, ref: np.ndarray, grey: np.ndarray, region: np.nda
     """Homography (3, 3) reference -> ``grey`` refined from ``start``; and its inlier share."""
     h, share = start, 0.0
     for _ in range(iterations):
-        flow = window_flow(est, ref, warp.to_reference(grey, h), region, window)
+        flow = window_flow(est, ref, warp.to_reference(grey, h), region=region, window=window)
         src, dst = homography.correspondences(flow, window.cut(region))
         offset = np.float32([window.x0, window.y0])
         residual, inliers = homography.fit(src + offset, dst + offset)

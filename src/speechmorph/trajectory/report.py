@@ -31,7 +31,7 @@ def space_statistics(utts: list[Utterance], art: ShapeArticulator) -> dict:
     return out
 
 
-def rows(stats: dict, sweep: list[dict], thesis: dict, default: dict) -> list[dict]:
+def rows(stats: dict, sweep: list[dict], *, thesis: dict, default: dict) -> list[dict]:
     """Table rows: (configuration, space, phone R², CV RMS, constant RMS, reduction) at the optima
     ``thesis`` and ``default`` ({lambda, order}) of the sweep rows (CSV rows as dicts)."""
     def at(best):

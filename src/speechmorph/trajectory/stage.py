@@ -81,7 +81,7 @@ def train_final(region: Path, analysis: Path, aligned: list[Path], pca: Path, fl
                                          lam=chosen["default"]["lambda"], order=chosen["default"]["order"],
                                          learning_rate=cfg["learning_rate"], iterations=cfg["iterations"])
     stats = report.space_statistics(train, default["articulator"])
-    table = report.rows(stats, sweep_rows, chosen["thesis"], chosen["default"])
+    table = report.rows(stats, sweep_rows, thesis=chosen["thesis"], default=chosen["default"])
     pinned = cfg["lambda"] is not None or cfg["order"] is not None
     metrics = {"lambda": lam, "order": order, "default_lambda": chosen["default"]["lambda"],
                "default_order": chosen["default"]["order"],
