@@ -107,15 +107,23 @@ def test_pca_and_prototype_counts_beyond_the_corpus_name_their_keys(tmp_path):
 
 
 def test_renders_are_byte_reproducible(tmp_path):
+    """The same frames, encoded 12 times in one process, give the same bytes. Synthetic-corpus
+    frames (240x200, not a multiple of 16 wide): with x264's macroblock-tree rate control the
+    first encode of each process differed from the rest (3 of 3 processes)."""
     import hashlib
 
+    from speechmorph import media
     from speechmorph.render.encode import write_mp4
+    from speechmorph.synthetic import generate
 
-    rng = np.random.default_rng(1)
-    frames = rng.integers(0, 256, (30, 96, 128, 3), dtype=np.uint8)
-    audio = (0.1 * rng.standard_normal((1, 19200))).astype(np.float32)
+    cfg = {"height": 240, "width": 200, "audio_rate": 16000, "noise_sigma": 0.008, "head_motion_px": 1.5,
+           "blink_rate_hz": 1.0, "mix": {"one_syllable": 0.0, "two_syllable": 0.0, "sentence": 1.0}}
+    generate.generate_utterance("syn0001", cfg=cfg, fps=25.0, seed=3, face=generate.make_face(cfg, 3),
+                                source_dir=tmp_path, truth_dir=tmp_path / "truth")
+    frames = media.read_frames(tmp_path / "syn0001.mkv")[:40]
+    audio = (0.1 * np.random.default_rng(1).standard_normal((1, 25600))).astype(np.float32)
     digests = set()
-    for i in range(6):
-        write_mp4(tmp_path / f"{i}.mp4", iter(frames), fps=25, size=(96, 128), audio=audio, audio_rate=16000)
+    for i in range(12):
+        write_mp4(tmp_path / f"{i}.mp4", iter(frames), fps=25, size=(240, 200), audio=audio, audio_rate=16000)
         digests.add(hashlib.sha256((tmp_path / f"{i}.mp4").read_bytes()).hexdigest())
     assert len(digests) == 1

@@ -23,9 +23,10 @@ def write_mp4(path: str | Path, frames: Iterable[np.ndarray], *, fps: float, siz
     n = 0
     with atomic_file(path) as tmp, av.open(str(tmp), "w", format="mp4",
                                            options={"movflags": "faststart"}) as out:
-        # one encoder thread: x264's frame threads made 1 of ~40 encodes of the same frames differ
+        # The same frames give the same bytes only with one thread and without x264's macroblock-tree
+        # rate control: with it, encodes of the same frames in one process differed (3 of 8, 200x240).
         vs = out.add_stream("libx264", rate=Fraction(fps).limit_denominator(1001),
-                            options={"crf": str(crf), "preset": "veryfast", "threads": "1"})
+                            options={"crf": str(crf), "preset": "veryfast", "threads": "1", "x264-params": "mbtree=0"})
         vs.width, vs.height, vs.pix_fmt = width, height, "yuv420p"
         astream = None
         if audio is not None:
