@@ -5,7 +5,6 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import re
 import shutil
 import signal
 import subprocess
@@ -17,7 +16,7 @@ import pytest
 import yaml
 
 from speechmorph.corpus.manifest import read_manifest
-from speechmorph.workflow_tools import dvc_yaml
+from speechmorph.workflow_tools import compare, dvc_yaml
 
 from conftest import GRID_IDS, REPO, make_clip
 
@@ -191,33 +190,13 @@ def test_real_grid_clips(repo, grid_subset):
     assert json.loads((repo / "results" / "grid3" / "metrics" / "trajectory.json").read_text())["heldout_utterances"] == 1
 
 
-TIMINGS = re.compile(r"(^|_)s$|second")        # JSON keys of times and rates: fit_s, seconds, flows_per_second
-
-
-def _without_timings(value):
-    if isinstance(value, dict):
-        return {k: _without_timings(v) for k, v in value.items() if not TIMINGS.search(k)}
-    return [_without_timings(v) for v in value] if isinstance(value, list) else value
-
-
-def _outputs(root: Path) -> dict[str, object]:
-    """Every output file under ``root`` but logs and benchmarks: JSON without its timings, else a digest."""
-    out = {}
-    for path in sorted(root.rglob("*")):
-        rel = path.relative_to(root).as_posix()
-        if path.is_file() and rel.split("/")[0] not in ("logs", "benchmarks"):
-            out[rel] = (_without_timings(json.loads(path.read_text())) if path.suffix == ".json"
-                        else hashlib.sha256(path.read_bytes()).hexdigest())
-    return out
-
-
 def test_a_run_killed_during_the_mmm_analysis_resumes_to_a_clean_runs_outputs(repo, tmp_path):
     """Two runs from empty results, byte for byte (timings aside): one clean, one killed with
     SIGKILL (Snakemake and its jobs) while the MMM analysis runs, unlocked and run again as the
     README's Troubleshooting says."""
     target = ["merge_analysis", "--configfile", "configs/ci.yaml"]
     run(repo, *target)
-    clean = _outputs(repo / "results" / "ci")
+    clean = compare.outputs(repo / "results" / "ci")
     shutil.rmtree(repo / "results")
     shutil.rmtree(repo / ".snakemake")
     started = repo / "results" / "ci" / "logs" / "mmm" / "analyze_shard_0.log"
@@ -234,9 +213,8 @@ def test_a_run_killed_during_the_mmm_analysis_resumes_to_a_clean_runs_outputs(re
     assert not (repo / "results" / "ci" / "mmm" / "analysis").exists()
     run(repo, "--unlock", *target)
     run(repo, *target)
-    resumed = _outputs(repo / "results" / "ci")
-    assert resumed.keys() == clean.keys() and "mmm/analysis/alpha.npy" in clean
-    assert [k for k in clean if clean[k] != resumed[k]] == []
+    resumed = compare.outputs(repo / "results" / "ci")
+    assert "mmm/analysis/alpha.npy" in clean and compare.differences(clean, resumed) == []
 
 
 def test_fetch_rule_then_ingest(repo, grid_subset):
