@@ -18,6 +18,20 @@ include: "workflow/rules/lipsync.smk"
 include: "workflow/rules/turing.smk"
 include: "workflow/rules/report.smk"
 
+# Bookkeeping jobs (summaries, manifests, figures) run where Snakemake runs, not as cluster jobs;
+# on one machine this changes nothing.
+localrules:
+    write_manifest,
+    check_vocabulary,
+    summarize_alignment,
+    summarize_stabilization,
+    merge_analysis,
+    summarize_sweep,
+    plot_contact_sheet,
+    plot_mmm_figures,
+    plot_trajectory_figures,
+    timing_table,
+
 
 rule all:
     default_target: True

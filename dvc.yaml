@@ -54,7 +54,6 @@ stages:
         persist: true
     metrics:
     - results/synthetic/metrics/corpus.json:
-        cache: false
         persist: true
   align:
     cmd: .venv/bin/snakemake align --cores all --rerun-triggers code input params software-env
@@ -104,7 +103,6 @@ stages:
         persist: true
     metrics:
     - results/synthetic/metrics/align.json:
-        cache: false
         persist: true
   masks:
     cmd: .venv/bin/snakemake masks --cores all --rerun-triggers code input params software-env
@@ -157,7 +155,6 @@ stages:
         persist: true
     metrics:
     - results/synthetic/metrics/masks.json:
-        cache: false
         persist: true
   stabilize:
     cmd: .venv/bin/snakemake stabilize --cores all --rerun-triggers code input params software-env
@@ -212,7 +209,6 @@ stages:
         persist: true
     metrics:
     - results/synthetic/metrics/stabilize.json:
-        cache: false
         persist: true
   mmm:
     cmd: .venv/bin/snakemake mmm --cores all --rerun-triggers code input params software-env
@@ -294,7 +290,6 @@ stages:
         persist: true
     metrics:
     - results/synthetic/metrics/mmm.json:
-        cache: false
         persist: true
   trajectory:
     cmd: .venv/bin/snakemake trajectory --cores all --rerun-triggers code input params software-env
@@ -375,11 +370,9 @@ stages:
         persist: true
     metrics:
     - results/synthetic/metrics/trajectory.json:
-        cache: false
         persist: true
     plots:
     - results/synthetic/metrics/trajectory_sweep.csv:
-        cache: false
         persist: true
         x: lambda
         y: alpha_trained
@@ -491,7 +484,6 @@ stages:
         persist: true
     metrics:
     - results/synthetic/metrics/render.json:
-        cache: false
         persist: true
   lipsync:
     cmd: .venv/bin/snakemake lipsync --cores all --rerun-triggers code input params software-env
@@ -543,7 +535,6 @@ stages:
         persist: true
     metrics:
     - results/synthetic/metrics/lipsync.json:
-        cache: false
         persist: true
   turing:
     cmd: .venv/bin/snakemake turing --cores all --rerun-triggers code input params software-env
@@ -629,7 +620,6 @@ stages:
         persist: true
     metrics:
     - results/synthetic/metrics/turing.json:
-        cache: false
         persist: true
   report:
     cmd: .venv/bin/snakemake report --cores all --rerun-triggers code input params software-env

@@ -4,10 +4,13 @@ from __future__ import annotations
 
 import os
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 REPO = Path(__file__).resolve().parents[1]
 GRID = (REPO.parent / "shared" / "corpora" / "grid_s1").resolve()
@@ -78,19 +81,64 @@ def synthetic_corpus(tmp_path_factory):
     return out
 
 
-LONGEST = ("test_synthetic_corpus_end_to_end", "test_real_grid_clips")     # over a minute each
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+
+
+@pytest.fixture
+def repo(tmp_path) -> Path:
+    """A scratch copy of the workflow (the package itself is imported from the installed tree)."""
+    dst = tmp_path / "repo"
+    dst.mkdir()
+    for name in ("Snakefile", "params.yaml", "requirements.lock", "package.json", "package-lock.json"):
+        shutil.copy(REPO / name, dst / name)
+    for name in ("workflow", "configs", "profiles"):
+        shutil.copytree(REPO / name, dst / name, ignore=shutil.ignore_patterns("__pycache__"))
+    if (REPO / "node_modules").is_dir():
+        (dst / "node_modules").symlink_to(REPO / "node_modules")       # jsPsych, installed by make
+    return dst
+
+
+def run(repo: Path, *args: str, overlay: dict | None = None, check: bool = True) -> subprocess.CompletedProcess:
+    cmd = SNAKEMAKE + list(args) + ["--cores", "2"]
+    if overlay is not None:
+        (repo / "overlay.yaml").write_text(yaml.safe_dump(overlay))
+        cmd += ["--configfile", "overlay.yaml"]
+    proc = subprocess.run(cmd, cwd=repo, capture_output=True, text=True, timeout=900)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-5000:]}")
+    return proc
+
+
+def merged(base: dict, overlay: dict) -> dict:
+    """``base`` with ``overlay``'s values, nested dicts merged key by key (as Snakemake's --configfile)."""
+    return {**base, **{k: merged(base[k], v) if isinstance(v, dict) and isinstance(base.get(k), dict) else v
+                       for k, v in overlay.items()}}
+
+
+def dvc(repo: Path, *args: str) -> str:
+    """Run DVC in ``repo``; its stdout (a failure fails the test)."""
+    proc = subprocess.run([str(Path(sys.executable).parent / "dvc"), *args], cwd=repo, capture_output=True,
+                          text=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return proc.stdout
+
+
+LONGEST = ("test_synthetic_corpus_end_to_end", "test_real_grid_clips",             # ~40-90 s each: with two
+           "test_a_run_killed_during_the_mmm_analysis_resumes_to_a_clean_runs_outputs",  # workers, the first
+           "test_the_corpus_stage_on_slurm_survives_a_cancelled_job_and_equals_a_local_run")  # and third together
 
 
 def pytest_collection_modifyitems(items):
-    """Each of the longest tests first in one worker's share: `pytest -n N --dist worksteal` (make
-    test) splits the collection into N consecutive shares, and idle workers steal from queue ends."""
+    """The longest tests first in the workers' shares, dealt out in turn: `pytest -n N --dist
+    worksteal` (make test) splits the collection into N consecutive shares, and idle workers
+    steal from the ends of the others' queues."""
     longest = [i for name in LONGEST for i in items if i.name == name]
     rest = [i for i in items if i not in longest]
     workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
     order, given = [], 0
     for k in range(workers):
         share = (len(items) - given) // (workers - k)
-        head = longest[k:k + 1] if k < workers - 1 else longest[k:]
+        head = longest[k::workers]
         order += head + rest[:share - len(head)]
         rest = rest[share - len(head):]
         given += share

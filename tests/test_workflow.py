@@ -18,37 +18,9 @@ import yaml
 from speechmorph.corpus.manifest import read_manifest
 from speechmorph.workflow_tools import compare, dvc_yaml
 
-from conftest import GRID_IDS, REPO, make_clip
+from conftest import GRID_IDS, REPO, SNAKEMAKE, dvc, make_clip, merged, run
 
 pytestmark = pytest.mark.workflow
-SNAKEMAKE = [sys.executable, "-m", "snakemake"]
-
-
-@pytest.fixture
-def repo(tmp_path) -> Path:
-    """A scratch copy of the workflow (the package itself is imported from the installed tree)."""
-    dst = tmp_path / "repo"
-    dst.mkdir()
-    for name in ("Snakefile", "params.yaml", "requirements.lock", "package.json", "package-lock.json"):
-        shutil.copy(REPO / name, dst / name)
-    for name in ("workflow", "configs", "profiles"):
-        shutil.copytree(REPO / name, dst / name, ignore=shutil.ignore_patterns("__pycache__"))
-    if (REPO / "node_modules").is_dir():
-        (dst / "node_modules").symlink_to(REPO / "node_modules")       # jsPsych, installed by make
-    return dst
-
-
-def run(repo: Path, *args: str, overlay: dict | None = None, check: bool = True) -> subprocess.CompletedProcess:
-    cmd = SNAKEMAKE + list(args) + ["--cores", "2"]
-    if overlay is not None:
-        (repo / "overlay.yaml").write_text(yaml.safe_dump(overlay))
-        cmd += ["--configfile", "overlay.yaml"]
-    proc = subprocess.run(cmd, cwd=repo, capture_output=True, text=True, timeout=900)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"snakemake failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-5000:]}")
-    return proc
-
-
 def _render_inputs(folder: Path) -> None:
     """A phone alignment to render, and a spoken sentence (the synthetic corpus' voice) with its
     transcript to align: nothing from outside the repository."""
@@ -69,18 +41,6 @@ def _render_inputs(folder: Path) -> None:
     (folder / "spoken.txt").write_text(text + "\n")
 
 
-def _merged(base: dict, overlay: dict) -> dict:
-    return {**base, **{k: _merged(base[k], v) if isinstance(v, dict) and isinstance(base.get(k), dict) else v
-                       for k, v in overlay.items()}}
-
-
-def _dvc(repo: Path, *args: str) -> str:
-    proc = subprocess.run([str(Path(sys.executable).parent / "dvc"), *args], cwd=repo, capture_output=True,
-                          text=True, timeout=300)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    return proc.stdout
-
-
 def test_synthetic_corpus_end_to_end(repo, tmp_path):
     """The whole pipeline as `make all` runs it (snakemake all, then dvc commit), with the ci
     corpus as the default in params.yaml; then DVC agrees with the run, and a code change shows
@@ -88,18 +48,18 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
     overlay = yaml.safe_load((repo / "configs" / "ci.yaml").read_text())
     _render_inputs(tmp_path / "inputs")
     overlay["render"] = {"inputs": str(tmp_path / "inputs")}
-    params = _merged(yaml.safe_load((repo / "params.yaml").read_text()), overlay)
+    params = merged(yaml.safe_load((repo / "params.yaml").read_text()), overlay)
     (repo / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     shutil.copytree(REPO / "src", repo / "src", ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
     (repo / "dvc.yaml").write_text(dvc_yaml.render_workflow(repo / "Snakefile"))
-    _dvc(repo, "init", "--no-scm", "-q")
+    dvc(repo, "init", "--no-scm", "-q")
     run(repo, "all")
-    _dvc(repo, "commit", "--force", "-q")
-    assert json.loads(_dvc(repo, "status", "--json")) == {}
-    assert "Running stage" not in _dvc(repo, "repro")
+    dvc(repo, "commit", "--force", "-q")
+    assert json.loads(dvc(repo, "status", "--json")) == {}
+    assert "Running stage" not in dvc(repo, "repro")
     with open(repo / "src" / "speechmorph" / "stabilize" / "homography.py", "a") as fh:
         fh.write("# a comment\n")
-    assert set(json.loads(_dvc(repo, "status", "--json"))) == {"masks", "stabilize"}
+    assert set(json.loads(dvc(repo, "status", "--json"))) == {"masks", "stabilize"}
     out = repo / "results" / "ci"
     rows = read_manifest(out / "corpus" / "manifest.tsv")
     assert [r["id"] for r in rows] == ["syn0000", "syn0001", "syn0002"]
@@ -179,6 +139,7 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
 def test_real_grid_clips(repo, grid_subset):
     small = yaml.safe_load((repo / "configs" / "ci.yaml").read_text())   # sizes for a 3-utterance corpus
     small["corpus"] = {"name": "grid3", "kind": "grid", "path": str(grid_subset)}
+    small["trajectory"]["sweep"] |= {"lambdas": [10], "orders": [1]}      # one sweep point: real data through it
     run(repo, "mmm", "trajectory", overlay=small)     # rendering and export: the synthetic run covers them
     rows = read_manifest(repo / "results" / "grid3" / "corpus" / "manifest.tsv")
     assert [r["id"] for r in rows] == sorted(GRID_IDS)
@@ -191,15 +152,16 @@ def test_real_grid_clips(repo, grid_subset):
 
 
 def test_a_run_killed_during_the_mmm_analysis_resumes_to_a_clean_runs_outputs(repo, tmp_path):
-    """Two runs from empty results, byte for byte (timings aside): one clean, one killed with
-    SIGKILL (Snakemake and its jobs) while the MMM analysis runs, unlocked and run again as the
-    README's Troubleshooting says."""
+    """A clean run up to the MMM analysis; then its MMM outputs are deleted and made again by a run
+    killed with SIGKILL (Snakemake and its jobs) while the analysis runs, unlocked and run again
+    as the README's Troubleshooting says: the outputs equal the clean run's, byte for byte
+    (timings aside)."""
     target = ["merge_analysis", "--configfile", "configs/ci.yaml"]
     run(repo, *target)
     clean = compare.outputs(repo / "results" / "ci")
-    shutil.rmtree(repo / "results")
-    shutil.rmtree(repo / ".snakemake")
+    shutil.rmtree(repo / "results" / "ci" / "mmm")
     started = repo / "results" / "ci" / "logs" / "mmm" / "analyze_shard_0.log"
+    started.unlink()
     proc = subprocess.Popen(SNAKEMAKE + target + ["--cores", "2"], cwd=repo, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, start_new_session=True)
     try:

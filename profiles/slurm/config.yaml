@@ -6,6 +6,8 @@
 # from the workflow itself.
 executor: slurm
 jobs: 100
+# The cores of one node: a group job's members are laid out to fit in them.
+cores: 2
 rerun-incomplete: true
 show-failed-logs: true
 rerun-triggers: [code, input, params, software-env]
@@ -15,6 +17,8 @@ latency-wait: 30
 seconds-between-status-checks: 5
 slurm-init-seconds-before-status-checks: 5
 slurm-no-account: true
+# squeue, not sacct: sacct needs the accounting database, which a cluster may not run.
+slurm-status-command: squeue
 # The job names are Snakemake's run id (the plugin tracks jobs by it); the rule and its
 # wildcards are in each job's comment: squeue -o "%i %k %T".
 slurm-keep-successful-logs: true

@@ -8,7 +8,7 @@
 # One partition "main" with this node's CPUs and memory (slurmd -C). No accounting database:
 # completed jobs go to a job-completion log, which `sacct --completion` reads. State, logs and
 # PID files live in $SLURM_LOCAL_DIR (default /tmp/speechmorph-slurm); /etc/slurm/slurm.conf is
-# written only if absent or written by this script before.
+# written only if absent or written by this script before, and removed again by stop.
 set -euo pipefail
 
 DIR=${SLURM_LOCAL_DIR:-/tmp/speechmorph-slurm}
@@ -20,8 +20,8 @@ die() { echo "slurm-local: $*" >&2; exit 1; }
 install() {
     command -v slurmctld >/dev/null && command -v munged >/dev/null && return
     [ "$(id -u)" = 0 ] || die "slurm-wlm and munge are not installed, and installing them needs root"
-    apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq slurm-wlm munge >/dev/null
+    { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq slurm-wlm munge >/dev/null; } ||
+        die "apt-get could not install slurm-wlm and munge"
 }
 
 configure() {
@@ -29,7 +29,7 @@ configure() {
     mkdir -p "$DIR/spool/ctld" "$DIR/spool/d" "$DIR/log" /etc/slurm
     local node memory cpus
     node=$(hostname)
-    cpus=$(nproc)
+    cpus=$(slurmd -C | sed -n 's/.*CPUs=\([0-9]*\).*/\1/p')           # not nproc: it obeys OMP_NUM_THREADS
     memory=$(slurmd -C | sed -n 's/.*RealMemory=\([0-9]*\).*/\1/p')
     cat > "$CONF" <<EOF
 $MARK
@@ -87,7 +87,12 @@ stop() {
         rm -f "$DIR/munged.ours"
     fi
     for _ in $(seq 30); do
-        pgrep -x slurmctld >/dev/null || pgrep -x slurmd >/dev/null || return 0
+        if ! pgrep -x slurmctld >/dev/null && ! pgrep -x slurmd >/dev/null; then
+            # with a slurm.conf naming a controller that is down, every scontrol waits 10 s, and so
+            # does every Snakemake start (the SLURM plugin asks scontrol when it loads)
+            [ -f "$CONF" ] && grep -qF "$MARK" "$CONF" && rm -f "$CONF"
+            return 0
+        fi
         sleep 1
     done
     die "slurmctld or slurmd still running after 30 s"

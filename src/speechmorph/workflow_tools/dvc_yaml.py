@@ -10,8 +10,9 @@ there are its plots, drawn by ``dvc plots show``), its deps
 the Snakefile, common.smk, the params schema, its rules file, the rule scripts,
 the package code they import (the closure :mod:`.code_digest` follows), the declared
 extra files and the outs of the stages it runs after; its params the declared
-params.yaml keys. Metrics are ``persist``ed too, so that a rerun of a stage does not
-delete them before Snakemake decides which of its jobs to run.
+params.yaml keys. Metrics and plots are ``persist``ed too, so that a rerun of a stage does not
+delete them before Snakemake decides which of its jobs to run, and cached like the other outs,
+so that they travel through a DVC remote with them (``results/`` is not in git).
 
     python -m speechmorph.workflow_tools.dvc_yaml --write dvc.yaml   # regenerate
     python -m speechmorph.workflow_tools.dvc_yaml --check dvc.yaml   # exit 1 if stale
@@ -108,9 +109,9 @@ def stages(workflow, root: Path = REPO) -> dict:
             "outs": [{o: {"persist": True}} for o in outs],
         }
         if metrics:
-            stage["metrics"] = [{m: {"cache": False, "persist": True}} for m in metrics]
+            stage["metrics"] = [{m: {"persist": True}} for m in metrics]
         if plots:
-            stage["plots"] = [{p: {"cache": False, "persist": True, **PLOT_AXES.get(os.path.basename(p), {})}} for p in plots]
+            stage["plots"] = [{p: {"persist": True, **PLOT_AXES.get(os.path.basename(p), {})}} for p in plots]
         result[name] = stage
     return result
 
