@@ -32,7 +32,8 @@ def cluster():
         return
     proc = subprocess.run([str(CLUSTER), "start"], capture_output=True, text=True, timeout=600)
     if proc.returncode != 0:
-        pytest.skip(f"no local SLURM cluster: {(proc.stderr or proc.stdout).strip().splitlines()[-1:]}")
+        last = (proc.stderr or proc.stdout).strip().splitlines()[-1:] or [f"exit status {proc.returncode}"]
+        pytest.skip(f"no local SLURM cluster: {last[0]}")
     yield
     subprocess.run([str(CLUSTER), "stop"], capture_output=True, timeout=120)
 
