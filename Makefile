@@ -11,8 +11,8 @@ ESPEAK_STAMP := $(VENV)/.espeak
 CORES ?= all
 export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 # Every rule job is a fresh Python process: without cached bytecode each one recompiles the
-# modules it imports (snakemake's own start-up 7.2 s instead of 2.8 s), so the install compiles
-# the environment and our runs may write bytecode even where the shell says not to.
+# modules it imports (snakemake's own start-up 7.2 s instead of 2.8 s), so our runs write
+# bytecode (the first import of a module compiles it once) even where the shell says not to.
 unexport PYTHONDONTWRITEBYTECODE
 
 .PHONY: all test venv lock lint dvc-yaml report clean node_modules browser espeak
@@ -32,7 +32,7 @@ venv: $(STAMP)
 $(STAMP): requirements.lock pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check uv==$(UV_VERSION)
-	$(BIN)/uv pip install --quiet --compile-bytecode --python $(BIN)/python -r requirements.lock
+	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements.lock
 	$(BIN)/uv pip install --quiet --python $(BIN)/python --no-deps -e .
 	touch $@
 
@@ -48,7 +48,7 @@ $(NODE_STAMP): package.json package-lock.json
 browser: $(BROWSER_STAMP)
 $(BROWSER_STAMP): $(STAMP) requirements-browser.lock
 	command -v chromium >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; } || echo "chromium could not be installed: the browser test will be skipped"
-	$(BIN)/uv pip install --quiet --compile-bytecode --python $(BIN)/python -r requirements-browser.lock
+	$(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements-browser.lock
 	touch $@
 
 # The text front end's voice: Debian's espeak-ng (apt, needs root; without it `speechmorph say`
