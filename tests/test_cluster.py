@@ -53,6 +53,7 @@ def _next_job_id() -> int:
     return max([int(i) for i in out + running if i.isdigit()], default=0) + 1
 
 
+@pytest.mark.cluster
 def test_the_corpus_stage_on_slurm_survives_a_cancelled_job_and_equals_a_local_run(cluster, repo):
     """`snakemake corpus --workflow-profile profiles/slurm` on the ci corpus: the ingest group job is
     cancelled with scancel while it runs; the profile's retry resubmits it, the run completes, and
