@@ -53,26 +53,43 @@ def make_clip(path: Path, n_frames: int = 10, fps: float = 25, size=(48, 64), au
     return frames
 
 
+def _shared_dir(tmp_path_factory, name: str) -> Path:
+    """A folder for the whole test run: shared by the pytest-xdist workers (their base
+    folders' parent), the run's own base folder without xdist."""
+    base = tmp_path_factory.getbasetemp()
+    return (base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base) / name
+
+
 @pytest.fixture(scope="session")
 def synthetic_corpus(tmp_path_factory):
     """Eight synthetic utterances (240x200) with ground truth, and per-frame speech labels from their TextGrids.
 
-    Returns a dict: face (Face), ids, frames (paths), truth (paths), speaking (list of bool per frame).
+    Generated once per test run (the first worker to ask writes them under a lock, the others
+    read them). Returns a dict: face (Face), ids, frames (paths), truth (paths), speaking (list
+    of bool per frame), root.
     """
+    import fcntl
+
     from speechmorph.alignment import read_textgrid
     from speechmorph.phonetic.aligner import frame_phones
     from speechmorph.synthetic import generate
 
-    root = tmp_path_factory.mktemp("synthetic")
+    root = _shared_dir(tmp_path_factory, "synthetic")
     cfg = {"height": 240, "width": 200, "audio_rate": 16000, "noise_sigma": 0.008, "head_motion_px": 1.5,
            "blink_rate_hz": 1.0, "mix": {"one_syllable": 1.0, "two_syllable": 1.0, "sentence": 1.0}}
     face = generate.make_face(cfg, 11)
-    generate.save_face(face, root / "truth" / "face.npz")
     ids = [f"syn{i:04d}" for i in range(8)]
+    root.mkdir(parents=True, exist_ok=True)
+    with open(root.parent / "synthetic.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (root / "complete").exists():
+            generate.save_face(face, root / "truth" / "face.npz")
+            for uid in ids:
+                generate.generate_utterance(uid, cfg=cfg, fps=25.0, seed=11, face=face, source_dir=root / "src",
+                                            truth_dir=root / "truth")
+            (root / "complete").touch()
     out = {"face": face, "ids": ids, "frames": [], "truth": [], "speaking": [], "root": root}
     for uid in ids:
-        generate.generate_utterance(uid, cfg=cfg, fps=25.0, seed=11, face=face, source_dir=root / "src",
-                                    truth_dir=root / "truth")
         tiers, _ = read_textgrid(root / "src" / f"{uid}.TextGrid")
         n = len(np.load(root / "truth" / f"{uid}.npz")["blink"])
         out["frames"].append(root / "src" / f"{uid}.mkv")

@@ -55,11 +55,18 @@ def _next_job_id() -> int:
 
 @pytest.mark.cluster
 def test_the_corpus_stage_on_slurm_survives_a_cancelled_job_and_equals_a_local_run(cluster, repo):
-    """`snakemake corpus --workflow-profile profiles/slurm` on the ci corpus: the ingest group job is
-    cancelled with scancel while it runs; the profile's retry resubmits it, the run completes, and
-    the outputs equal those of a local run, file by file (timings aside)."""
+    """`snakemake corpus --workflow-profile profiles/slurm` on two utterances of the ci corpus: the
+    ingest group job is cancelled with scancel while it runs; the profile's retry resubmits it, the
+    run completes, and the outputs equal those of a local run (made meanwhile in a copy of the
+    repository, while the cluster jobs wait for their status checks), file by file (timings aside)."""
+    (repo / "two.yaml").write_text(yaml.safe_dump({"corpus": {"synthetic": {"n_utterances": 2}}}))
+    local_repo = repo.parent / "local"
+    shutil.copytree(repo, local_repo, symlinks=True)
     first = _next_job_id()
-    args = ["corpus", "--configfile", "configs/ci.yaml"]
+    args = ["corpus", "--configfile", "configs/ci.yaml", "two.yaml"]
+    local_log = local_repo / "run.log"           # a file, not a pipe that nobody reads meanwhile
+    local = subprocess.Popen(SNAKEMAKE + args + ["--cores", "1"], cwd=local_repo, stdout=local_log.open("w"),
+                             stderr=subprocess.STDOUT)
     quick = ["--seconds-between-status-checks", "1", "--slurm-init-seconds-before-status-checks", "1"]   # one idle node
     proc = subprocess.Popen(SNAKEMAKE + args + ["--workflow-profile", "profiles/slurm", *quick], cwd=repo,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -81,11 +88,9 @@ def test_the_corpus_stage_on_slurm_survives_a_cancelled_job_and_equals_a_local_r
     states = {j["id"]: j["state"] for j in _jobs_since(first)}
     assert states[cancelled] == "CANCELLED" and len(states) >= 4
     assert sorted(set(s for j, s in states.items() if j != cancelled)) == ["COMPLETED"]
-    on_slurm = compare.outputs(repo / "results" / "ci")
-    shutil.rmtree(repo / "results")
-    run(repo, *args)
-    local = compare.outputs(repo / "results" / "ci")
-    assert "metrics/corpus.json" in local and compare.differences(on_slurm, local) == []
+    assert local.wait(timeout=900) == 0, local_log.read_text()[-4000:]
+    on_slurm, here = (compare.outputs(r / "results" / "ci") for r in (repo, local_repo))
+    assert "metrics/corpus.json" in here and compare.differences(on_slurm, here) == []
 
 
 def test_results_travel_through_a_dvc_remote(repo, tmp_path):
