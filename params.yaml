@@ -12,6 +12,7 @@ corpus:
   ids: null                 # optional subset: a list of ids, or a file (one id per line, or a SHA256SUMS)
   fps: 25                   # frame rate every clip must have
   on_error: fail            # fail: stop at the first bad utterance; skip: report it and go on
+  shard_size: 12            # utterances per job of the per-utterance steps (a changed one redoes its shard)
   fetch:                    # grid: get the corpus before ingesting it
     enabled: false
     source: null            # a folder, a file:// URL, or http(s) URLs of archives

@@ -5,6 +5,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -209,6 +210,24 @@ def test_skip_mode_reports_bad_utterances(repo, tmp_path):
     assert skipped["mute"]["reason"] == "no audio stream" and skipped["mute"]["path"].endswith("mute.mkv")
     assert skipped["orphan"]["reason"].startswith("missing transcript")
     assert "orphan" in (out / "validation.md").read_text()
+
+
+def test_a_changed_clip_redoes_only_its_shard(repo, tmp_path):
+    """Ingest runs one job per shard of corpus.shard_size utterances (sorted ids); a changed
+    source file of one clip reruns its shard and the corpus-wide manifest, not the other shard."""
+    clips = tmp_path / "clips"
+    clips.mkdir()
+    for uid in ("c", "a", "b"):
+        make_clip(clips / f"{uid}.mkv", n_frames=4)
+        (clips / f"{uid}.txt").write_text("hello world")
+    overlay = {"corpus": {"name": "clips", "kind": "folder", "path": str(clips), "shard_size": 2}}
+    first = run(repo, "corpus", overlay=overlay)
+    assert "ingest_utterance_s00" in first.stderr and "ingest_utterance_s01" in first.stderr
+    assert "a: 4 frames" in (repo / "results" / "clips" / "logs" / "corpus" / "ingest" / "s00.log").read_text()
+    (clips / "c.txt").write_text("hello there")
+    plan = run(repo, "corpus", "--dry-run", "--quiet", "rules", overlay=overlay).stdout
+    assert dict(re.findall(r"^(\w+)\s+(\d+)$", plan, re.M)) == {"corpus": "1", "ingest_utterance_s01": "1",
+                                                              "write_manifest": "1", "total": "3"}
 
 
 def test_fail_mode_stops_before_any_job_and_names_the_files(repo, tmp_path):

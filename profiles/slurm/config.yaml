@@ -6,8 +6,6 @@
 # from the workflow itself.
 executor: slurm
 jobs: 100
-# The cores of one node: a group job's members are laid out to fit in them.
-cores: 2
 rerun-incomplete: true
 show-failed-logs: true
 rerun-triggers: [code, input, params, software-env]
@@ -28,16 +26,4 @@ default-resources:
   runtime: 60
   mem_mb: 2000
   cpus_per_task: 1
-# Per-utterance work goes to the cluster in bundles, not one sbatch per utterance and step.
-groups:
-  - generate_synthetic_utterance=generate
-  - ingest_utterance=ingest
-  - align_utterance=align
-  - estimate_head_motion=motion
-  - stabilize_utterance=stabilize
-group-components:
-  - generate=100
-  - ingest=100
-  - align=100
-  - motion=50
-  - stabilize=50
+# Per-utterance work already goes in bundles: one job per shard of corpus.shard_size utterances.

@@ -43,6 +43,13 @@ properties:
         exclusiveMinimum: 0
         default: 25
         description: Frame rate of the corpus; a clip at another rate is bad input.
+      shard_size:
+        type: integer
+        minimum: 1
+        default: 12
+        description: >
+          Utterances per job of the per-utterance steps (ingest, alignment, head motion,
+          stabilisation, synthetic generation); a changed utterance redoes its shard.
       on_error:
         enum: [fail, skip]
         default: fail

@@ -21,29 +21,34 @@ rule check_vocabulary:
         "../scripts/check_vocabulary.py"
 
 
-rule align_utterance:
-    input:
-        utterance=rules.ingest_utterance.output.utterance,
-        vocabulary=rules.check_vocabulary.output.vocabulary,
-    output:
-        aligned=directory(Alignment.pattern(RESULTS)),
-    params:
-        extra=EXTRA_PRONUNCIATIONS,
-        on_error=CORPUS["on_error"],
-        code=code_digest("align_utterance.py"),
-    log:
-        f"{RESULTS}/logs/align/utterances/{{uid}}.log",
-    benchmark:
-        benchmark_of("align_utterance", "uid")
-    conda:
-        ENV
-    script:
-        "../scripts/align_utterance.py"
+for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("align_utterance", [Alignment.pattern(RESULTS)])):
+
+    rule:
+        name:
+            rule_name
+        input:
+            utterances=per_utterance(IngestedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard]),
+            vocabulary=rules.check_vocabulary.output.vocabulary,
+        output:
+            aligned=[directory(d) for d in per_utterance(Alignment.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
+        params:
+            ids=UTTERANCE_SHARDS[shard],
+            extra=EXTRA_PRONUNCIATIONS,
+            on_error=CORPUS["on_error"],
+            code=code_digest("align_utterance.py"),
+        log:
+            f"{RESULTS}/logs/align/utterances/{shard}.log",
+        benchmark:
+            shard_benchmark("align_utterance", shard)
+        conda:
+            ENV
+        script:
+            "../scripts/align_utterance.py"
 
 
 rule summarize_alignment:
     input:
-        aligned=expand(rules.align_utterance.output.aligned, uid=UTTERANCES),
+        aligned=expand(Alignment.pattern(RESULTS), uid=UTTERANCES),
         utterances=utterance_dirs,
     output:
         metrics=f"{RESULTS}/metrics/align.json",
@@ -71,7 +76,7 @@ rule align:
 
 dvc_stage(
     "align",
-    rules=["check_vocabulary", "align_utterance", "summarize_alignment"],
+    rules=["check_vocabulary", *SHARDED_STEPS["align_utterance"]["rules"], "summarize_alignment"],
     params=["align", "corpus.on_error"],
     after=["corpus"],
 )

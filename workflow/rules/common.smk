@@ -13,6 +13,7 @@ from speechmorph.split import holdout_ids
 from speechmorph.trajectory import METHODS as ARTICULATION_METHODS
 from speechmorph.workflow_tools import corpus_ids
 from speechmorph.workflow_tools.novel_inputs import input_names
+from speechmorph.workflow_tools.shards import shard_rule, utterance_shards
 from speechmorph.workflow_tools.code_digest import digest as script_code_digest
 
 import json
@@ -43,6 +44,26 @@ except InputError as err:
     raise WorkflowError(f"corpus: {err}")
 
 
+#: Shard name -> its utterance ids: the per-utterance steps run one job per shard.
+UTTERANCE_SHARDS = utterance_shards(UTTERANCES, CORPUS["shard_size"])
+
+#: The per-utterance steps: step name -> its shard rules' names and the per-utterance output
+#: patterns (with ``{uid}``), for dvc.yaml, the timing table and the profiles.
+SHARDED_STEPS = {}
+
+
+def sharded_step(step, outputs):
+    """Declare per-utterance step ``step`` (its rules ``<step>_<shard>``, one per shard) whose
+    outputs per utterance are ``outputs`` (patterns with ``{uid}``); the rules' names, in shard order."""
+    SHARDED_STEPS[step] = {"rules": [shard_rule(step, s) for s in UTTERANCE_SHARDS], "outputs": list(outputs)}
+    return SHARDED_STEPS[step]["rules"]
+
+
+def per_utterance(pattern, ids):
+    """``pattern`` (with ``{uid}``) for each of ``ids``, in order."""
+    return [pattern.format(uid=uid) for uid in ids]
+
+
 wildcard_constraints:
     uid="[A-Za-z0-9_.-]+",
 
@@ -71,19 +92,29 @@ def is_synthetic():
     return CORPUS["kind"] == "synthetic"
 
 
-def ingest_inputs(wildcards):
+#: The synthetic generator's source files of an utterance (what ingest reads), by kind.
+SYNTHETIC_SOURCES = {kind: f"{RESULTS}/corpus/source/{{uid}}.{ext}"
+                     for kind, ext in (("video", "mkv"), ("transcript", "txt"), ("textgrid", "TextGrid"))}
+
+
+def ingest_sources(uid):
     """The source files of one utterance, so that a changed file re-ingests it."""
     if is_synthetic():
-        return {k: v.format(uid=wildcards.uid) for k, v in rules.generate_synthetic_utterance.output.items()
-                if k != "truth"}
+        return [p.format(uid=uid) for p in SYNTHETIC_SOURCES.values()]
     if CORPUS["fetch"]["enabled"]:
-        return {"listing": rules.fetch_corpus.output.listing}
+        return [f"{CORPUS['path']}/SHA256SUMS"]
     root = REPO / CORPUS["path"]
     if CORPUS["kind"] == "grid":
-        candidates = {"video": f"video/{wildcards.uid}.mpg", "align": f"align/{wildcards.uid}.align"}
+        candidates = [f"video/{uid}.mpg", f"align/{uid}.align"]
     else:
-        candidates = {f"source_{i}": p.name for i, p in enumerate(sorted(root.glob(f"{wildcards.uid}.*")))}
-    return {k: str(Path(CORPUS["path"]) / v) for k, v in candidates.items() if (root / v).is_file()}
+        candidates = [p.name for p in sorted(root.glob(f"{uid}.*"))]
+    return [str(Path(CORPUS["path"]) / v) for v in candidates if (root / v).is_file()]
+
+
+def source_root(wildcards):
+    """The folder ingest finds each utterance's source files in (their layout is the corpus
+    kind's; the shard's input lists them, so that a changed file re-ingests its shard)."""
+    return f"{RESULTS}/corpus/source" if is_synthetic() else CORPUS["path"]
 
 
 #: The synthetic corpus' face and reference masks (its ground truth of figure 5-1).
@@ -103,6 +134,11 @@ def benchmark_of(rule, *wildcards):
     (``job.tsv`` for a rule without wildcards)."""
     name = "_".join(f"{{{w}}}" for w in wildcards) or "job"
     return f"{RESULTS}/benchmarks/{rule}/{name}.tsv"
+
+
+def shard_benchmark(step, shard):
+    """The benchmark file of one shard job of a per-utterance step (the scheme of :func:`benchmark_of`)."""
+    return expand(benchmark_of(step, "shard"), shard=shard)[0]
 
 
 def utterance_dirs(wildcards=None):

@@ -19,25 +19,29 @@ if is_synthetic():
         script:
             "../scripts/generate_synthetic_face.py"
 
-    rule generate_synthetic_utterance:
-        output:
-            video=f"{RESULTS}/corpus/source/{{uid}}.mkv",
-            transcript=f"{RESULTS}/corpus/source/{{uid}}.txt",
-            textgrid=f"{RESULTS}/corpus/source/{{uid}}.TextGrid",
-            truth=SyntheticTruth.utterance_pattern(RESULTS),
-        params:
-            synthetic=CORPUS["synthetic"],
-            fps=CORPUS["fps"],
-            seed=config["seed"],
-            code=code_digest("generate_synthetic_utterance.py"),
-        log:
-            f"{RESULTS}/logs/corpus/generate/{{uid}}.log",
-        benchmark:
-            benchmark_of("generate_synthetic_utterance", "uid")
-        conda:
-            ENV
-        script:
-            "../scripts/generate_synthetic_utterance.py"
+    for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step(
+            "generate_synthetic_utterance", [*SYNTHETIC_SOURCES.values(), SyntheticTruth.utterance_pattern(RESULTS)])):
+
+        rule:
+            name:
+                rule_name
+            output:
+                **{kind: per_utterance(p, UTTERANCE_SHARDS[shard]) for kind, p in SYNTHETIC_SOURCES.items()},
+                truth=per_utterance(SyntheticTruth.utterance_pattern(RESULTS), UTTERANCE_SHARDS[shard]),
+            params:
+                ids=UTTERANCE_SHARDS[shard],
+                synthetic=CORPUS["synthetic"],
+                fps=CORPUS["fps"],
+                seed=config["seed"],
+                code=code_digest("generate_synthetic_utterance.py"),
+            log:
+                f"{RESULTS}/logs/corpus/generate/{shard}.log",
+            benchmark:
+                shard_benchmark("generate_synthetic_utterance", shard)
+            conda:
+                ENV
+            script:
+                "../scripts/generate_synthetic_utterance.py"
 
 
 if CORPUS["fetch"]["enabled"]:
@@ -57,23 +61,28 @@ if CORPUS["fetch"]["enabled"]:
             "../scripts/fetch_corpus.py"
 
 
-rule ingest_utterance:
-    input:
-        unpack(ingest_inputs),
-    output:
-        utterance=directory(IngestedUtterance.pattern(RESULTS)),
-    params:
-        corpus=CORPUS,
-        source_root=(f"{RESULTS}/corpus/source" if is_synthetic() else CORPUS["path"]),
-        code=code_digest("ingest_utterance.py"),
-    log:
-        f"{RESULTS}/logs/corpus/ingest/{{uid}}.log",
-    benchmark:
-        benchmark_of("ingest_utterance", "uid")
-    conda:
-        ENV
-    script:
-        "../scripts/ingest_utterance.py"
+for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("ingest_utterance", [IngestedUtterance.pattern(RESULTS)])):
+
+    rule:
+        name:
+            rule_name
+        input:
+            sources=[f for uid in UTTERANCE_SHARDS[shard] for f in ingest_sources(uid)],
+        output:
+            utterances=[directory(d) for d in per_utterance(IngestedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
+        params:
+            ids=UTTERANCE_SHARDS[shard],
+            corpus=CORPUS,
+            source_root=source_root,
+            code=code_digest("ingest_utterance.py"),
+        log:
+            f"{RESULTS}/logs/corpus/ingest/{shard}.log",
+        benchmark:
+            shard_benchmark("ingest_utterance", shard)
+        conda:
+            ENV
+        script:
+            "../scripts/ingest_utterance.py"
 
 
 rule write_manifest:
@@ -108,7 +117,7 @@ rule corpus:
 
 dvc_stage(
     "corpus",
-    rules=["generate_synthetic_face", "generate_synthetic_utterance", "fetch_corpus",
-           "ingest_utterance", "write_manifest"],
+    rules=["generate_synthetic_face", *SHARDED_STEPS.get("generate_synthetic_utterance", {"rules": []})["rules"],
+           "fetch_corpus", *SHARDED_STEPS["ingest_utterance"]["rules"], "write_manifest"],
     params=["seed", "corpus"],
 )

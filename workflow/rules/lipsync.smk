@@ -9,7 +9,7 @@ LIPSYNC_SETS = {**{f"heldout_{m}": expand(rules.render_heldout.output.video, met
 
 rule lipsync_real_landmarks:
     input:
-        videos=expand(rules.ingest_utterance.output.utterance, uid=HELDOUT),
+        videos=expand(IngestedUtterance.pattern(RESULTS), uid=HELDOUT),
     output:
         landmarks=f"{LIPSYNC_DIR}/landmarks/real.npz",
         reencoded=f"{LIPSYNC_DIR}/landmarks/reencoded.npz",

@@ -7,7 +7,7 @@ MASK_FILES = list(config["masks"]["files"].values()) if config["masks"]["source"
 rule choose_reference:
     input:
         utterances=utterance_dirs,
-        aligned=expand(rules.align_utterance.output.aligned, uid=UTTERANCES),
+        aligned=expand(Alignment.pattern(RESULTS), uid=UTTERANCES),
     output:
         reference=f"{RESULTS}/masks/reference.json",
     params:
@@ -24,7 +24,7 @@ rule derive_masks:
     input:
         reference=rules.choose_reference.output.reference,
         utterances=utterance_dirs,
-        aligned=expand(rules.align_utterance.output.aligned, uid=UTTERANCES),
+        aligned=expand(Alignment.pattern(RESULTS), uid=UTTERANCES),
         files=MASK_FILES,
         truth=truth_files(),
     output:

@@ -8,7 +8,7 @@ SHARDS = list(range(config["analysis"]["shards"]))
 
 rule extract_region:
     input:
-        stable=expand(rules.stabilize_utterance.output.stable, uid=UTTERANCES),
+        stable=expand(StabilisedUtterance.pattern(RESULTS), uid=UTTERANCES),
         limits=corpus_limits,
         masks=rules.derive_masks.output.masks,
         crop=rules.choose_crop.output.crop,

@@ -57,9 +57,9 @@ rule fit_noise:
 
 rule render_heldout:
     input:
-        utterance=rules.ingest_utterance.output.utterance,
-        motion=rules.estimate_head_motion.output.motion,
-        aligned=rules.align_utterance.output.aligned,
+        utterance=IngestedUtterance.pattern(RESULTS),
+        motion=Motion.pattern(RESULTS),
+        aligned=Alignment.pattern(RESULTS),
         region=rules.extract_region.output.region,
         flows=rules.compute_flows.output.flows,
         articulator=lambda wc: ARTICULATORS[wc.method],
@@ -126,8 +126,8 @@ checkpoint choose_background:
 
 
 RENDER_COMMON = dict(
-    background=lambda wc: expand(rules.ingest_utterance.output.utterance, uid=background_uid()),
-    background_motion=lambda wc: expand(rules.estimate_head_motion.output.motion, uid=background_uid()),
+    background=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=background_uid()),
+    background_motion=lambda wc: expand(Motion.pattern(RESULTS), uid=background_uid()),
     region=rules.extract_region.output.region,
     flows=rules.compute_flows.output.flows,
     noise=rules.fit_noise.output.noise,
@@ -138,8 +138,8 @@ rule render_utterance:
     input:
         **RENDER_COMMON,
         articulator=ARTICULATORS[METHOD],
-        utterance=rules.ingest_utterance.output.utterance,
-        aligned=rules.align_utterance.output.aligned,
+        utterance=IngestedUtterance.pattern(RESULTS),
+        aligned=Alignment.pattern(RESULTS),
     output:
         video=f"{RENDER_DIR}/utterances/{{uid}}.mp4",
     params:
@@ -234,7 +234,7 @@ rule render_from_audio:
     input:
         **RENDER_COMMON,
         articulator=lambda wc: ARTICULATORS[wc.method],
-        utterances=expand(rules.ingest_utterance.output.utterance, uid=HELDOUT),
+        utterances=expand(IngestedUtterance.pattern(RESULTS), uid=HELDOUT),
     output:
         renders=directory(f"{RENDER_DIR}/from_audio/{{method}}"),
     params:
@@ -260,7 +260,7 @@ rule render_from_audio:
 
 rule side_by_side:
     input:
-        utterance=rules.ingest_utterance.output.utterance,
+        utterance=IngestedUtterance.pattern(RESULTS),
         thesis=f"{RENDER_DIR}/heldout/thesis/{{uid}}.mp4",
         default=f"{RENDER_DIR}/heldout/default/{{uid}}.mp4",
     output:

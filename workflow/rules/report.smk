@@ -29,9 +29,7 @@ rule plot_contact_sheet:
 BENCHMARK_FILES = [benchmark_of(r) for r in ("derive_masks", "extract_region", "fit_pca", "choose_prototypes",
                                              "compute_flows", "evaluate_mmm", "train_trajectory_models",
                                              "lipsync_real_landmarks")]
-BENCHMARK_FILES += [f for r in ("ingest_utterance", "align_utterance", "estimate_head_motion", "stabilize_utterance")
-                    + (("generate_synthetic_utterance",) if is_synthetic() else ())
-                    for f in expand(benchmark_of(r, "uid"), uid=UTTERANCES)]
+BENCHMARK_FILES += [f for step in SHARDED_STEPS for f in expand(benchmark_of(step, "shard"), shard=UTTERANCE_SHARDS)]
 BENCHMARK_FILES += expand(benchmark_of("analyze_shard", "shard"), shard=SHARDS)
 BENCHMARK_FILES += expand(benchmark_of("trajectory_sweep_point", "lam", "order"), lam=SWEEP_LAMBDAS,
                           order=TRAJ["sweep"]["orders"])

@@ -5,31 +5,36 @@
 STAB = config["stabilize"]
 
 
-rule estimate_head_motion:
-    input:
-        utterance=rules.ingest_utterance.output.utterance,
-        masks=rules.derive_masks.output.masks,
-    output:
-        motion=directory(Motion.pattern(RESULTS)),
-    params:
-        stabilize=STAB,
-        code=code_digest("estimate_head_motion.py"),
-    threads: 1
-    resources:
-        mem_mb=600,
-    log:
-        f"{RESULTS}/logs/stabilize/motion/{{uid}}.log",
-    benchmark:
-        benchmark_of("estimate_head_motion", "uid")
-    conda:
-        ENV
-    script:
-        "../scripts/estimate_head_motion.py"
+for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("estimate_head_motion", [Motion.pattern(RESULTS)])):
+
+    rule:
+        name:
+            rule_name
+        input:
+            utterances=per_utterance(IngestedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard]),
+            masks=rules.derive_masks.output.masks,
+        output:
+            motion=[directory(d) for d in per_utterance(Motion.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
+        params:
+            ids=UTTERANCE_SHARDS[shard],
+            stabilize=STAB,
+            code=code_digest("estimate_head_motion.py"),
+        threads: 1
+        resources:
+            mem_mb=600,
+        log:
+            f"{RESULTS}/logs/stabilize/motion/{shard}.log",
+        benchmark:
+            shard_benchmark("estimate_head_motion", shard)
+        conda:
+            ENV
+        script:
+            "../scripts/estimate_head_motion.py"
 
 
 rule choose_crop:
     input:
-        motion=expand(rules.estimate_head_motion.output.motion, uid=UTTERANCES),
+        motion=expand(Motion.pattern(RESULTS), uid=UTTERANCES),
         masks=rules.derive_masks.output.masks,
     output:
         crop=f"{RESULTS}/stabilize/crop.json",
@@ -44,34 +49,39 @@ rule choose_crop:
         "../scripts/choose_crop.py"
 
 
-rule stabilize_utterance:
-    input:
-        utterance=rules.ingest_utterance.output.utterance,
-        motion=rules.estimate_head_motion.output.motion,
-        masks=rules.derive_masks.output.masks,
-        crop=rules.choose_crop.output.crop,
-    output:
-        stable=directory(StabilisedUtterance.pattern(RESULTS)),
-    params:
-        stabilize=STAB,
-        code=code_digest("stabilize_utterance.py"),
-    threads: 1
-    resources:
-        mem_mb=600,
-    log:
-        f"{RESULTS}/logs/stabilize/utterances/{{uid}}.log",
-    benchmark:
-        benchmark_of("stabilize_utterance", "uid")
-    conda:
-        ENV
-    script:
-        "../scripts/stabilize_utterance.py"
+for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("stabilize_utterance", [StabilisedUtterance.pattern(RESULTS)])):
+
+    rule:
+        name:
+            rule_name
+        input:
+            utterances=per_utterance(IngestedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard]),
+            motion=per_utterance(Motion.pattern(RESULTS), UTTERANCE_SHARDS[shard]),
+            masks=rules.derive_masks.output.masks,
+            crop=rules.choose_crop.output.crop,
+        output:
+            stable=[directory(d) for d in per_utterance(StabilisedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
+        params:
+            ids=UTTERANCE_SHARDS[shard],
+            stabilize=STAB,
+            code=code_digest("stabilize_utterance.py"),
+        threads: 1
+        resources:
+            mem_mb=600,
+        log:
+            f"{RESULTS}/logs/stabilize/utterances/{shard}.log",
+        benchmark:
+            shard_benchmark("stabilize_utterance", shard)
+        conda:
+            ENV
+        script:
+            "../scripts/stabilize_utterance.py"
 
 
 rule summarize_stabilization:
     input:
-        motion=expand(rules.estimate_head_motion.output.motion, uid=UTTERANCES),
-        stable=expand(rules.stabilize_utterance.output.stable, uid=UTTERANCES),
+        motion=expand(Motion.pattern(RESULTS), uid=UTTERANCES),
+        stable=expand(StabilisedUtterance.pattern(RESULTS), uid=UTTERANCES),
         utterances=utterance_dirs,
         crop=rules.choose_crop.output.crop,
         reference=rules.choose_reference.output.reference,
@@ -102,7 +112,8 @@ rule stabilize:
 
 dvc_stage(
     "stabilize",
-    rules=["estimate_head_motion", "choose_crop", "stabilize_utterance", "summarize_stabilization"],
+    rules=[*SHARDED_STEPS["estimate_head_motion"]["rules"], "choose_crop", *SHARDED_STEPS["stabilize_utterance"]["rules"],
+           "summarize_stabilization"],
     params=["stabilize"],
     after=["corpus", "masks"],
 )

@@ -10,7 +10,7 @@ SWEEP_LAMBDAS = [f"{v:g}" for v in TRAJ["sweep"]["lambdas"]]
 SWEEP_POINTS = expand(SWEEP_POINT, lam=SWEEP_LAMBDAS, order=TRAJ["sweep"]["orders"])
 
 TRAJ_INPUTS = dict(region=rules.extract_region.output.region, analysis=rules.merge_analysis.output.analysis,
-                   aligned=expand(rules.align_utterance.output.aligned, uid=UTTERANCES))
+                   aligned=expand(Alignment.pattern(RESULTS), uid=UTTERANCES))
 
 
 rule trajectory_sweep_point:

@@ -14,7 +14,7 @@ if TURING["responses"] and not TURING_RESPONSES:
 
 rule encode_real_clip:
     input:
-        utterance=rules.ingest_utterance.output.utterance,
+        utterance=IngestedUtterance.pattern(RESULTS),
     output:
         video=f"{TURING_DIR}/real/{{uid}}.mp4",
     params:

@@ -1,10 +1,11 @@
-"""Rule align_utterance: words and phones of one utterance, and its per-frame phone stream."""
+"""Rule align_utterance_<shard>: words and phones of the shard's utterances, and their per-frame phone streams."""
 
 from speechmorph.phonetic.stage import align_utterance, load_aligner
 from speechmorph.logs import start_job
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
-record = align_utterance(sm.input.utterance, out_dir=sm.output.aligned, aligner=load_aligner(sm.params.extra),
-                         on_error=sm.params.on_error)
-log.info("%s: %s", sm.wildcards.uid, record.get("reason") or f"aligned ({record['source']}) in {record['align_s']} s")
+aligner = load_aligner(sm.params.extra)
+for uid, utterance, out_dir in zip(sm.params.ids, sm.input.utterances, sm.output.aligned):
+    record = align_utterance(utterance, out_dir=out_dir, aligner=aligner, on_error=sm.params.on_error)
+    log.info("%s: %s", uid, record.get("reason") or f"aligned ({record['source']}) in {record['align_s']} s")

@@ -1,4 +1,4 @@
-"""Rule generate_synthetic_utterance: one synthetic utterance and its ground truth."""
+"""Rule generate_synthetic_utterance_<shard>: the shard's synthetic utterances and their ground truth."""
 
 from pathlib import Path
 
@@ -6,8 +6,9 @@ from speechmorph.logs import start_job
 from speechmorph.synthetic import generate
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-start_job(sm)
+log = start_job(sm)
 face = generate.make_face(sm.params.synthetic, sm.params.seed)
-generate.generate_utterance(sm.wildcards.uid, cfg=sm.params.synthetic, fps=sm.params.fps, seed=sm.params.seed,
-                            face=face,
-                            source_dir=Path(sm.output.video).parent, truth_dir=Path(sm.output.truth).parent)
+for uid, video, truth in zip(sm.params.ids, sm.output.video, sm.output.truth):
+    generate.generate_utterance(uid, cfg=sm.params.synthetic, fps=sm.params.fps, seed=sm.params.seed, face=face,
+                                source_dir=Path(video).parent, truth_dir=Path(truth).parent)
+    log.info("%s: generated", uid)

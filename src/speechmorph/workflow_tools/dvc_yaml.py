@@ -4,7 +4,8 @@ Each stage runs its Snakemake target (``snakemake <stage>``) with mtime left out
 of the rerun triggers (DVC restores files with new mtimes). Outs are marked
 ``persist``: DVC leaves them in place when it reruns a stage, and Snakemake
 redoes only the jobs whose inputs, params or code changed. Its outs are the
-output folders of the stage's rules (the path up to the first wildcard), its
+output folders of the stage's rules (the path up to the first wildcard; for the shard
+rules of a per-utterance step, that of the step's per-utterance pattern), its
 metrics the JSON files they write under ``results/<corpus>/metrics/`` (CSV files
 there are its plots, drawn by ``dvc plots show``), its deps
 the Snakefile, common.smk, the params schema, its rules file, the rule scripts,
@@ -87,12 +88,16 @@ def stages(workflow, root: Path = REPO) -> dict:
     from snakemake.io import is_flagged
 
     declared = workflow.globals["DVC_STAGES"]
+    sharded = workflow.globals["SHARDED_STEPS"]
+    step_of = {r: step for step, decl in sharded.items() for r in decl["rules"]}
     metrics_dir = workflow.globals["RESULTS"] + "/metrics/"
     result: dict = {}
     outs_of: dict[str, list[str]] = {}
     for name, decl in declared.items():
         rules = [workflow.get_rule(r) for r in decl["rules"] if workflow.is_rule(r)]
-        outputs = [str(f) for r in rules for f in r.output if not is_flagged(f, "temp")]   # temp(): deleted
+        outputs = list(dict.fromkeys(                                  # a shard's: its step's patterns
+            p for r in rules for p in (sharded[step_of[r.name]]["outputs"] if r.name in step_of else
+                                       [str(f) for f in r.output if not is_flagged(f, "temp")])))  # temp(): deleted
         metrics = sorted(p for p in outputs if p.startswith(metrics_dir) and p.endswith(".json"))
         plots = sorted(p for p in outputs if p.startswith(metrics_dir) and p.endswith(".csv"))
         outs = _collapse([_out_root(p) for p in outputs if p not in metrics + plots])
