@@ -85,11 +85,11 @@ def main() -> None:
     results = REPO / "results" / config["corpus"]["name"]
     logs = REPO / "results" / f"benchmark_logs_{config['corpus']['name']}"
     logs.mkdir(parents=True, exist_ok=True)
-    snakemake = [sys.executable, "-m", "snakemake", "--cores", args.cores, *[a for c in overlays for a in ("--configfile", c)]]
+    options = ["--cores", args.cores] + (["--configfile", *overlays] if overlays else [])
     rows = []
     for stage in STAGES:
         before = disk_mb(results) if results.exists() else 0.0
-        cost = run_measured(snakemake + [stage], REPO, logs / f"{stage}.log")
+        cost = run_measured([sys.executable, "-m", "snakemake", stage, *options], REPO, logs / f"{stage}.log")
         rows.append({"stage": stage, **cost, "disk_mb": disk_mb(results) - before})
         print(f"{stage}: {cost['wall_s']:.0f} s", file=sys.stderr, flush=True)
     videos = source_videos(config, results)

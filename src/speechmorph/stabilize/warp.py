@@ -14,10 +14,19 @@ def to_reference(frame: np.ndarray, h: np.ndarray) -> np.ndarray:
 
 
 def paste(image: np.ndarray, source: np.ndarray, alpha: np.ndarray) -> np.ndarray:
-    """Blend ``source`` into ``image`` through the feathered mask ``alpha`` (H, W) in [0, 1]; uint8 out."""
-    a = alpha[..., None].astype(np.float32)
-    out = image.astype(np.float32) * (1 - a) + source.astype(np.float32) * a
-    return np.clip(np.round(out), 0, 255).astype(np.uint8)
+    """Blend ``source`` into ``image`` through the feathered mask ``alpha`` (H, W) in [0, 1]; uint8 out.
+
+    Only the bounding box of ``alpha > 0`` is blended: outside it the blend is ``image`` itself.
+    """
+    ys, xs = np.nonzero(alpha > 0)
+    out = image.copy()
+    if len(ys) == 0:
+        return out
+    box = (slice(ys.min(), ys.max() + 1), slice(xs.min(), xs.max() + 1))
+    a = alpha[box][..., None].astype(np.float32)
+    blend = image[box].astype(np.float32) * (1 - a) + source[box].astype(np.float32) * a
+    out[box] = np.clip(np.round(blend), 0, 255).astype(np.uint8)
+    return out
 
 
 def crop(image: np.ndarray, margin: int) -> np.ndarray:
