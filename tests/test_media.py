@@ -52,3 +52,31 @@ def test_bad_files_name_the_file(tmp_path, content, reason):
 def test_missing_file(tmp_path):
     with pytest.raises(InputError, match="file does not exist"):
         media.decode_clip(tmp_path / "none.mpg")
+
+
+def _mpeg2_with_b_frames(path, frames: np.ndarray) -> None:
+    import av
+
+    with av.open(str(path), "w") as out:
+        stream = out.add_stream("mpeg2video", rate=25)
+        stream.width, stream.height, stream.pix_fmt = frames.shape[2], frames.shape[1], "yuv420p"
+        stream.codec_context.max_b_frames, stream.codec_context.gop_size = 2, 10
+        for f in frames:
+            out.mux(stream.encode(av.VideoFrame.from_ndarray(f, format="rgb24")))
+        out.mux(stream.encode(None))
+
+
+def test_frames_at_equals_decoding_in_turn(tmp_path):
+    """The frame cache (keyframes every 12 frames) decodes only the GOPs of the wanted frames;
+    a stream with B-frames (packets out of display order) is decoded in turn; both give the
+    frames that decoding in turn gives."""
+    frames = make_clip(tmp_path / "cache.mkv", n_frames=40, audio=False)
+    want = [0, 5, 12, 13, 30, 39, 40, 100]
+    got = media.frames_at(tmp_path / "cache.mkv", want)
+    assert sorted(got) == [0, 5, 12, 13, 30, 39] and all(np.array_equal(got[i], frames[i]) for i in got)
+    _mpeg2_with_b_frames(tmp_path / "b.mkv", frames)
+    decoded = media.read_frames(tmp_path / "b.mkv")
+    got = media.frames_at(tmp_path / "b.mkv", [3, 17, 39])
+    assert sorted(got) == [3, 17, 39] and all(np.array_equal(got[i], decoded[i]) for i in got)
+    with pytest.raises(InputError, match="has no frame 40"):
+        media.frame_at(tmp_path / "cache.mkv", 40)

@@ -160,11 +160,46 @@ def write_video(path: str | Path, frames: Iterable[np.ndarray], *, fps: float, s
 
 
 def frame_at(path: str | Path, index: int) -> np.ndarray:
-    """Frame ``index`` (0-based) of a video file, (H, W, 3) uint8 RGB, decoding up to it."""
-    for i, frame in enumerate(iter_frames(path)):
-        if i == index:
-            return frame
-    raise InputError(path, f"has no frame {index}")
+    """Frame ``index`` (0-based) of a video file, (H, W, 3) uint8 RGB (see :func:`frames_at`)."""
+    found = frames_at(path, [index])
+    if index not in found:
+        raise InputError(path, f"has no frame {index}")
+    return found[index]
+
+
+def frames_at(path: str | Path, indices: Iterable[int]) -> dict[int, np.ndarray]:
+    """The frames ``indices`` (0-based, display order) of a video file that exist, {index: (H, W, 3)
+    uint8 RGB}. Where packets come in display order (the FFV1 frame cache: a keyframe every 12
+    frames, no reordering), only the packets from the keyframe before each wanted frame up to
+    it are decoded; otherwise the video is decoded up to the last wanted frame."""
+    want = set(indices)
+    path = Path(path)
+    out: dict[int, np.ndarray] = {}
+    with _open(path) as container:
+        stream = container.streams.video[0]
+        packets = [p for p in container.demux(stream) if p.size]
+        pts = [p.pts for p in packets]
+        if None in pts or any(a >= b for a, b in zip(pts, pts[1:])):        # reordered: decode in turn
+            for i, frame in enumerate(iter_frames(path)):
+                if i in want:
+                    out[i] = frame
+                if i >= max(want, default=-1):
+                    break
+            return out
+        index_of = {t: i for i, t in enumerate(pts)}
+        keyframes = [i for i, p in enumerate(packets) if p.is_keyframe]
+        needed = set()
+        for i in want:
+            if 0 <= i < len(packets):
+                needed.update(range(max(k for k in keyframes if k <= i), i + 1))
+        decoder = stream.codec_context
+        for frame in (f for j in sorted(needed) for f in decoder.decode(packets[j])):
+            if index_of[frame.pts] in want:
+                out[index_of[frame.pts]] = frame.to_ndarray(format="rgb24")
+        for frame in decoder.decode(None):
+            if index_of[frame.pts] in want:
+                out[index_of[frame.pts]] = frame.to_ndarray(format="rgb24")
+    return out
 
 
 def iter_frames(path: str | Path) -> Iterator[np.ndarray]:

@@ -13,7 +13,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from ..media import frame_at, iter_frames
+from ..media import frame_at, frames_at
 
 SCALE = 0.25
 
@@ -46,12 +46,9 @@ def choose_reference(candidates: list[tuple[str, Path, list[int]]], per_utteranc
         if not sil:
             continue
         pick = set(np.asarray(sil)[np.round(np.linspace(0, len(sil) - 1, min(per_utterance, len(sil)))).astype(int)].tolist())
-        for i, frame in enumerate(iter_frames(path)):
-            if i in pick:
-                keys.append((uid, i, path))
-                smalls.append(_small_grey(frame))
-            if i >= max(pick):
-                break
+        for i, frame in sorted(frames_at(path, pick).items()):
+            keys.append((uid, i, path))
+            smalls.append(_small_grey(frame))
     if not smalls:
         raise ValueError("no silence frame in the corpus: cannot choose a neutral reference frame")
     stack = np.stack(smalls)
