@@ -25,6 +25,18 @@ def test_real_grid_clip_aligns_close_to_its_align_file(grid_root, aligner):
     assert all(a.end <= b.start + 1e-9 for a, b in zip(phones, phones[1:]))
 
 
+def test_an_alignment_does_not_depend_on_the_utterances_aligned_before(grid_root):
+    """One aligner for many utterances (a shard of the align step, the renders from audio) gives
+    each the alignment a fresh aligner gives (pocketsphinx's noise removal would otherwise carry
+    its noise floor over: bbaz6p after bbaf3s came out 20 ms off)."""
+    clips = {u: media.to_mono_16k(grid_root / "video" / f"{u}.mpg") for u in ("bbaf3s", "bbaz6p")}
+    first, then = ("bin blue at f three soon".split(), "bin blue at z six please".split())
+    alone = ForcedAligner().align(clips["bbaz6p"], then)
+    reused = ForcedAligner()
+    reused.align(clips["bbaf3s"], first)
+    assert reused.align(clips["bbaz6p"], then) == alone
+
+
 def test_out_of_vocabulary_words_are_all_listed_before_alignment(aligner):
     rows = [{"id": "u1", "transcript": "bin blue zorblax"}, {"id": "u2", "transcript": "Zorblax again, quuxle!"}]
     with pytest.raises(InputError) as err:

@@ -67,7 +67,8 @@ class ForcedAligner:
         """
         pcm = np.clip(np.round(audio * 32767), -32768, 32767).astype("<i2").tobytes()
         try:
-            self.decoder.set_align_text(" ".join(words))
+            self.decoder.reinit_feat()        # the noise floor it tracks starts afresh: no utterance
+            self.decoder.set_align_text(" ".join(words))      # depends on those aligned before it
             self._decode(pcm)
             self.decoder.set_alignment()
             self._decode(pcm)
