@@ -48,7 +48,7 @@ except InputError as err:
 UTTERANCE_SHARDS = utterance_shards(UTTERANCES, CORPUS["shard_size"])
 
 #: The per-utterance steps: step name -> its shard rules' names and the per-utterance output
-#: patterns (with ``{uid}``), for dvc.yaml, the timing table and the profiles.
+#: patterns (with ``{uid}``), for dvc.yaml and the timing table.
 SHARDED_STEPS = {}
 
 

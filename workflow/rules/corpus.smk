@@ -67,7 +67,7 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("ingest_utterance", [
         name:
             rule_name
         input:
-            sources=[f for uid in UTTERANCE_SHARDS[shard] for f in ingest_sources(uid)],
+            sources=list(dict.fromkeys(f for uid in UTTERANCE_SHARDS[shard] for f in ingest_sources(uid))),
         output:
             utterances=[directory(d) for d in per_utterance(IngestedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
         params:
