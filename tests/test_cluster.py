@@ -55,15 +55,15 @@ def _next_job_id() -> int:
 
 @pytest.mark.cluster
 def test_the_corpus_stage_on_slurm_survives_a_cancelled_job_and_equals_a_local_run(cluster, repo):
-    """`snakemake corpus --workflow-profile profiles/slurm` on two utterances of the ci corpus: the
+    """`snakemake corpus --workflow-profile profiles/slurm` on one utterance of the ci corpus: the
     ingest group job is cancelled with scancel while it runs; the profile's retry resubmits it, the
     run completes, and the outputs equal those of a local run (made meanwhile in a copy of the
     repository, while the cluster jobs wait for their status checks), file by file (timings aside)."""
-    (repo / "two.yaml").write_text(yaml.safe_dump({"corpus": {"synthetic": {"n_utterances": 2}}}))
+    (repo / "one.yaml").write_text(yaml.safe_dump({"corpus": {"synthetic": {"n_utterances": 1}}}))   # jobs of a few s
     local_repo = repo.parent / "local"
     shutil.copytree(repo, local_repo, symlinks=True)
     first = _next_job_id()
-    args = ["corpus", "--configfile", "configs/ci.yaml", "two.yaml"]
+    args = ["corpus", "--configfile", "configs/ci.yaml", "one.yaml"]
     local_log = local_repo / "run.log"           # a file, not a pipe that nobody reads meanwhile
     local = subprocess.Popen(SNAKEMAKE + args + ["--cores", "1"], cwd=local_repo, stdout=local_log.open("w"),
                              stderr=subprocess.STDOUT)

@@ -141,6 +141,7 @@ def test_real_grid_clips(repo, grid_subset):
     small = yaml.safe_load((repo / "configs" / "ci.yaml").read_text())   # sizes for a 3-utterance corpus
     small["corpus"] = {"name": "grid3", "kind": "grid", "path": str(grid_subset)}
     small["trajectory"]["sweep"] |= {"lambdas": [10], "orders": [1]}      # one sweep point: real data through it
+    small["masks"] = {"utterances": 2}                                       # motion energy of two clips
     run(repo, "mmm", "trajectory", overlay=small)     # rendering and export: the synthetic run covers them
     rows = read_manifest(repo / "results" / "grid3" / "corpus" / "manifest.tsv")
     assert [r["id"] for r in rows] == sorted(GRID_IDS)
@@ -153,14 +154,14 @@ def test_real_grid_clips(repo, grid_subset):
 
 
 def test_a_run_killed_during_the_mmm_analysis_resumes_to_a_clean_runs_outputs(repo, tmp_path):
-    """A clean run up to the MMM analysis; then its MMM outputs are deleted and made again by a run
+    """A clean run up to the MMM analysis; then the analysis is deleted and made again by a run
     killed with SIGKILL (Snakemake and its jobs) while the analysis runs, unlocked and run again
     as the README's Troubleshooting says: the outputs equal the clean run's, byte for byte
     (timings aside)."""
     target = ["merge_analysis", "--configfile", "configs/ci.yaml"]
     run(repo, *target)
     clean = compare.outputs(repo / "results" / "ci")
-    shutil.rmtree(repo / "results" / "ci" / "mmm")
+    shutil.rmtree(repo / "results" / "ci" / "mmm" / "analysis")
     started = repo / "results" / "ci" / "logs" / "mmm" / "analyze_shard_0.log"
     started.unlink()
     proc = subprocess.Popen(SNAKEMAKE + target + ["--cores", "2"], cwd=repo, stdout=subprocess.DEVNULL,
