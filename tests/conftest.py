@@ -140,9 +140,9 @@ def dvc(repo: Path, *args: str) -> str:
     return proc.stdout
 
 
-LONGEST = ("test_synthetic_corpus_end_to_end", "test_real_grid_clips",             # ~40-90 s each: with two
-           "test_a_run_killed_during_the_mmm_analysis_resumes_to_a_clean_runs_outputs",  # workers, the first
-           "test_the_corpus_stage_on_slurm_survives_a_cancelled_job_and_equals_a_local_run")  # and third together
+LONGEST = ("test_real_grid_clips", "test_synthetic_corpus_end_to_end",             # ~40-110 s each: with two
+           "test_the_corpus_stage_on_slurm_survives_a_cancelled_job_and_equals_a_local_run")  # workers, the first
+                                                                                          # and third together
 
 
 def pytest_collection_modifyitems(items):

@@ -44,8 +44,9 @@ def _render_inputs(folder: Path) -> None:
 
 def test_synthetic_corpus_end_to_end(repo, tmp_path):
     """The whole pipeline as `make all` runs it (snakemake all, then dvc commit), with the ci
-    corpus as the default in params.yaml; then DVC agrees with the run, and a code change shows
-    in exactly the stages whose scripts import it."""
+    corpus as the default in params.yaml; then DVC agrees with the run, a code change shows
+    in exactly the stages whose scripts import it, and a run killed during the MMM analysis
+    resumes to the same outputs."""
     overlay = yaml.safe_load((repo / "configs" / "ci.yaml").read_text())
     _render_inputs(tmp_path / "inputs")
     overlay["render"] = {"inputs": str(tmp_path / "inputs")}
@@ -58,9 +59,11 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
     dvc(repo, "commit", "--force", "-q")
     assert json.loads(dvc(repo, "status", "--json")) == {}
     assert "Running stage" not in dvc(repo, "repro")
-    with open(repo / "src" / "speechmorph" / "stabilize" / "homography.py", "a") as fh:
-        fh.write("# a comment\n")
+    homography = repo / "src" / "speechmorph" / "stabilize" / "homography.py"
+    code = homography.read_text()
+    homography.write_text(code + "# a comment\n")
     assert set(json.loads(dvc(repo, "status", "--json"))) == {"masks", "stabilize"}
+    homography.write_text(code)
     out = repo / "results" / "ci"
     rows = read_manifest(out / "corpus" / "manifest.tsv")
     assert [r["id"] for r in rows] == ["syn0000", "syn0001", "syn0002"]
@@ -135,6 +138,7 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
         speech, rate = media.read_wav(next((out / "render" / "say").glob("say_*.wav")))   # the one said
         assert abs(len(media.read_frames(tmp_path / "hello.mp4")) - speech.shape[1] / rate * 25) <= 1
         assert "Nothing to be done" in run(repo, "all", "--dry-run").stdout       # nothing retrained
+    _a_run_killed_during_the_mmm_analysis_resumes_to_the_same_outputs(repo)
 
 
 def test_real_grid_clips(repo, grid_subset):
@@ -153,18 +157,15 @@ def test_real_grid_clips(repo, grid_subset):
     assert json.loads((repo / "results" / "grid3" / "metrics" / "trajectory.json").read_text())["heldout_utterances"] == 1
 
 
-def test_a_run_killed_during_the_mmm_analysis_resumes_to_a_clean_runs_outputs(repo, tmp_path):
-    """A clean run up to the MMM analysis; then the analysis is deleted and made again by a run
-    killed with SIGKILL (Snakemake and its jobs) while the analysis runs, unlocked and run again
-    as the README's Troubleshooting says: the outputs equal the clean run's, byte for byte
-    (timings aside)."""
-    target = ["merge_analysis", "--configfile", "configs/ci.yaml"]
-    run(repo, *target)
+def _a_run_killed_during_the_mmm_analysis_resumes_to_the_same_outputs(repo: Path) -> None:
+    """After a clean run: the MMM analysis is deleted and made again by a run killed with SIGKILL
+    (Snakemake and its jobs) while the analysis runs, unlocked and run again as the README's
+    Troubleshooting says: the outputs equal the clean run's, byte for byte (timings aside)."""
     clean = compare.outputs(repo / "results" / "ci")
     shutil.rmtree(repo / "results" / "ci" / "mmm" / "analysis")
     started = repo / "results" / "ci" / "logs" / "mmm" / "analyze_shard_0.log"
     started.unlink()
-    proc = subprocess.Popen(SNAKEMAKE + target + ["--cores", "2"], cwd=repo, stdout=subprocess.DEVNULL,
+    proc = subprocess.Popen(SNAKEMAKE + ["merge_analysis", "--cores", "2"], cwd=repo, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, start_new_session=True)
     try:
         deadline = time.monotonic() + 600
@@ -175,8 +176,8 @@ def test_a_run_killed_during_the_mmm_analysis_resumes_to_a_clean_runs_outputs(re
         os.killpg(proc.pid, signal.SIGKILL)
         proc.wait()
     assert not (repo / "results" / "ci" / "mmm" / "analysis").exists()
-    run(repo, "--unlock", *target)
-    run(repo, *target)
+    run(repo, "--unlock", "merge_analysis")
+    run(repo, "merge_analysis")
     resumed = compare.outputs(repo / "results" / "ci")
     assert "mmm/analysis/alpha.npy" in clean and compare.differences(clean, resumed) == []
 
