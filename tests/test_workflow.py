@@ -202,33 +202,25 @@ def _folder_corpus(root: Path) -> None:
     make_clip(root / "orphan.mkv")
 
 
-def test_skip_mode_reports_bad_utterances(repo, tmp_path):
+def test_skip_mode_reports_bad_utterances_and_a_changed_clip_redoes_only_its_shard(repo, tmp_path):
+    """Bad clips are listed with their reasons; ingest runs one job per shard of corpus.shard_size
+    utterances (sorted ids: good and mute, then orphan), and a changed source file of one clip
+    reruns its shard and the corpus-wide manifest, not the other shard."""
     _folder_corpus(tmp_path / "clips")
-    overlay = {"corpus": {"name": "clips", "kind": "folder", "path": str(tmp_path / "clips"), "on_error": "skip"}}
-    run(repo, "corpus", overlay=overlay)
+    overlay = {"corpus": {"name": "clips", "kind": "folder", "path": str(tmp_path / "clips"), "on_error": "skip",
+                          "shard_size": 2}}
+    first = run(repo, "corpus", overlay=overlay)
     out = repo / "results" / "clips" / "corpus"
     assert [r["id"] for r in read_manifest(out / "manifest.tsv")] == ["good"]
     skipped = {s["id"]: s for s in json.loads((out / "validation.json").read_text())["skipped"]}
     assert skipped["mute"]["reason"] == "no audio stream" and skipped["mute"]["path"].endswith("mute.mkv")
     assert skipped["orphan"]["reason"].startswith("missing transcript")
     assert "orphan" in (out / "validation.md").read_text()
-
-
-def test_a_changed_clip_redoes_only_its_shard(repo, tmp_path):
-    """Ingest runs one job per shard of corpus.shard_size utterances (sorted ids); a changed
-    source file of one clip reruns its shard and the corpus-wide manifest, not the other shard."""
-    clips = tmp_path / "clips"
-    clips.mkdir()
-    for uid in ("c", "a", "b"):
-        make_clip(clips / f"{uid}.mkv", n_frames=4)
-        (clips / f"{uid}.txt").write_text("hello world")
-    overlay = {"corpus": {"name": "clips", "kind": "folder", "path": str(clips), "shard_size": 2}}
-    first = run(repo, "corpus", overlay=overlay)
     assert "ingest_utterance_s00" in first.stderr and "ingest_utterance_s01" in first.stderr
-    assert "a: 4 frames" in (repo / "results" / "clips" / "logs" / "corpus" / "ingest" / "s00.log").read_text()
-    (clips / "c.txt").write_text("hello there")
+    assert "good: 10 frames" in (repo / "results" / "clips" / "logs" / "corpus" / "ingest" / "s00.log").read_text()
+    (tmp_path / "clips" / "good.txt").write_text("hello there")
     plan = run(repo, "corpus", "--dry-run", "--quiet", "rules", overlay=overlay).stdout
-    assert dict(re.findall(r"^(\w+)\s+(\d+)$", plan, re.M)) == {"corpus": "1", "ingest_utterance_s01": "1",
+    assert dict(re.findall(r"^(\w+)\s+(\d+)$", plan, re.M)) == {"corpus": "1", "ingest_utterance_s00": "1",
                                                               "write_manifest": "1", "total": "3"}
 
 
