@@ -98,6 +98,7 @@ def test_results_travel_through_a_dvc_remote(repo, tmp_path):
     `dvc pull`s them, and then `dvc status` has nothing to do."""
     params = merged(yaml.safe_load((repo / "params.yaml").read_text()),
                     yaml.safe_load((repo / "configs" / "ci.yaml").read_text()))
+    params["corpus"]["synthetic"]["n_utterances"] = 1           # the corpus stage of one utterance
     (repo / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     shutil.copytree(REPO / "src", repo / "src", ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
     (repo / "dvc.yaml").write_text(dvc_yaml.render_workflow(repo / "Snakefile"))
