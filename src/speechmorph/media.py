@@ -193,10 +193,8 @@ def frames_at(path: str | Path, indices: Iterable[int]) -> dict[int, np.ndarray]
             if 0 <= i < len(packets):
                 needed.update(range(max(k for k in keyframes if k <= i), i + 1))
         decoder = stream.codec_context
-        for frame in (f for j in sorted(needed) for f in decoder.decode(packets[j])):
-            if index_of[frame.pts] in want:
-                out[index_of[frame.pts]] = frame.to_ndarray(format="rgb24")
-        for frame in decoder.decode(None):
+        decoded = (f for j in [*sorted(needed), None] for f in decoder.decode(None if j is None else packets[j]))
+        for frame in decoded:                                          # None: the decoder's last frames
             if index_of[frame.pts] in want:
                 out[index_of[frame.pts]] = frame.to_ndarray(format="rgb24")
     return out

@@ -138,7 +138,7 @@ def benchmark_of(rule, *wildcards):
 
 def shard_benchmark(step, shard):
     """The benchmark file of one shard job of a per-utterance step (the scheme of :func:`benchmark_of`)."""
-    return expand(benchmark_of(step, "shard"), shard=shard)[0]
+    return benchmark_of(step, "shard").format(shard=shard)
 
 
 def utterance_dirs(wildcards=None):

@@ -90,14 +90,18 @@ def stages(workflow, root: Path = REPO) -> dict:
     declared = workflow.globals["DVC_STAGES"]
     sharded = workflow.globals["SHARDED_STEPS"]
     step_of = {r: step for step, decl in sharded.items() for r in decl["rules"]}
+
+    def outputs_of(rule) -> list[str]:
+        """A rule's outputs; for a shard rule, its step's per-utterance patterns; temp() ones left out."""
+        if rule.name in step_of:
+            return sharded[step_of[rule.name]]["outputs"]
+        return [str(f) for f in rule.output if not is_flagged(f, "temp")]
     metrics_dir = workflow.globals["RESULTS"] + "/metrics/"
     result: dict = {}
     outs_of: dict[str, list[str]] = {}
     for name, decl in declared.items():
         rules = [workflow.get_rule(r) for r in decl["rules"] if workflow.is_rule(r)]
-        outputs = list(dict.fromkeys(                                  # a shard's: its step's patterns
-            p for r in rules for p in (sharded[step_of[r.name]]["outputs"] if r.name in step_of else
-                                       [str(f) for f in r.output if not is_flagged(f, "temp")])))  # temp(): deleted
+        outputs = list(dict.fromkeys(p for r in rules for p in outputs_of(r)))
         metrics = sorted(p for p in outputs if p.startswith(metrics_dir) and p.endswith(".json"))
         plots = sorted(p for p in outputs if p.startswith(metrics_dir) and p.endswith(".csv"))
         outs = _collapse([_out_root(p) for p in outputs if p not in metrics + plots])
