@@ -23,8 +23,10 @@ all: $(STAMP) $(NODE_STAMP) $(ESPEAK_STAMP)
 	$(BIN)/snakemake all --cores $(CORES) --workflow-profile profiles/default
 	$(BIN)/dvc commit --force --quiet
 
+# Three pytest workers on two cores: the SLURM, DVC-remote and browser tests spend much of their
+# time waiting (for the cluster's polling, a server, the browser), and a third worker fills it.
 test: $(STAMP) $(NODE_STAMP) $(BROWSER_STAMP) $(ESPEAK_STAMP)
-	$(BIN)/python -m pytest -q -n 2 --dist worksteal --durations=8
+	$(BIN)/python -m pytest -q -n 3 --dist worksteal --durations=8
 
 venv: $(STAMP)
 

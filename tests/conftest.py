@@ -140,9 +140,8 @@ def dvc(repo: Path, *args: str) -> str:
     return proc.stdout
 
 
-LONGEST = ("test_real_grid_clips", "test_synthetic_corpus_end_to_end",             # ~40-110 s each: with two
-           "test_the_corpus_stage_on_slurm_survives_a_cancelled_job_and_equals_a_local_run")  # workers, the first
-                                                                                          # and third together
+LONGEST = ("test_real_grid_clips", "test_synthetic_corpus_end_to_end",             # ~45-120 s each: one per
+           "test_the_corpus_stage_on_slurm_survives_a_cancelled_job_and_equals_a_local_run")  # worker of make test's 3
 
 
 def pytest_collection_modifyitems(items):
