@@ -128,8 +128,6 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
                 "figure_7-2_trajectories.png", "figure_8-1_noise.png", "figure_8-2_compositing.png",
                 "render_heldout_frames.png", "lipsync_openings.png"):
         assert (out / "report" / fig).stat().st_size > 10_000
-    again = run(repo, "all", "--dry-run")
-    assert "Nothing to be done" in again.stdout + again.stderr
     if shutil.which("espeak-ng"):             # make test installs it; the text front end end to end
         from speechmorph import cli
 
@@ -137,7 +135,8 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
                          "--cores", "2"]) == 0
         speech, rate = media.read_wav(next((out / "render" / "say").glob("say_*.wav")))   # the one said
         assert abs(len(media.read_frames(tmp_path / "hello.mp4")) - speech.shape[1] / rate * 25) <= 1
-        assert "Nothing to be done" in run(repo, "all", "--dry-run").stdout       # nothing retrained
+    again = run(repo, "all", "--dry-run")     # the run is complete (and `say` retrained nothing)
+    assert "Nothing to be done" in again.stdout + again.stderr
     _a_run_killed_during_the_mmm_analysis_resumes_to_the_same_outputs(repo)
 
 
