@@ -245,6 +245,7 @@ stages:
     - src/speechmorph/mmm/region.py
     - src/speechmorph/mmm/stage.py
     - src/speechmorph/mmm/warping.py
+    - src/speechmorph/npy_rows.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/mmm_figures.py
     - src/speechmorph/split.py
@@ -408,6 +409,7 @@ stages:
     - src/speechmorph/mmm/region.py
     - src/speechmorph/mmm/stage.py
     - src/speechmorph/mmm/warping.py
+    - src/speechmorph/npy_rows.py
     - src/speechmorph/phonetic/__init__.py
     - src/speechmorph/phonetic/aligner.py
     - src/speechmorph/phonetic/pronunciations.py
@@ -566,6 +568,7 @@ stages:
     - src/speechmorph/mmm/region.py
     - src/speechmorph/mmm/stage.py
     - src/speechmorph/mmm/warping.py
+    - src/speechmorph/npy_rows.py
     - src/speechmorph/phonetic/__init__.py
     - src/speechmorph/phonetic/aligner.py
     - src/speechmorph/phonetic/pronunciations.py

@@ -16,6 +16,10 @@ analysed α, β themselves (the MMM's reconstruction: what no trajectory can bea
 without noise; the default without the session normalisation. On the synthetic corpus (where
 ``corpus/truth`` exists) each line also gives the held-out articulation RMS against the truth
 (:mod:`speechmorph.trajectory.articulation`, every held-out utterance).
+
+A second table composites the default's render of each held-out utterance onto other footage
+(its own frames, reversed in time, one frame held; the background sequence renders from audio
+use; its first frame held) and gives the landmark figures of each.
 """
 
 from __future__ import annotations
@@ -40,6 +44,7 @@ from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
 from speechmorph.artifacts import (Alignment, Analysis, Flows, IngestedUtterance, Motion, Pca, Region,  # noqa: E402
                                    SyntheticTruth)
 from speechmorph.render import composite  # noqa: E402
+from speechmorph.render.novel import ping_pong  # noqa: E402
 from speechmorph.render.stage import MouthModel, compare, positive_beta, ring_of  # noqa: E402
 from speechmorph.trajectory import articulation, articulator, data  # noqa: E402
 
@@ -58,36 +63,74 @@ def parameters(art, u, how: dict):
     return art.parameters(u.phones, u.id)
 
 
+def composited_lips(u, syn: np.ndarray, footage: tuple, mouth: MouthModel, real_lm: dict, detector) -> tuple:
+    """Synthetic regions ``syn`` (T, h, w, 3) colour-matched and composited onto ``footage``
+    (frames (>= T, H, W, 3), homographies) as the render stage does; returns the regions as
+    shown and the landmark comparison with the real clip of ``u``."""
+    backgrounds, homs = footage
+    corner = composite.corner_of(mouth.box)
+    own = np.stack([composite.background_region(backgrounds[t], corner=corner, h=homs[t],
+                                                shape=mouth.masks["mouth"].shape)
+                    for t in range(len(syn))])
+    gain, offset = composite.colour_transform(syn, own, ring_of(mouth.masks["mouth"]))
+    shown = np.clip(syn * gain + offset, 0, 1).astype(np.float32)
+    lm = detector.clip(composite.composite(backgrounds[t], shown[t], mouth.masks["mouth_soft"], corner=corner, h=homs[t])
+                       for t in range(len(syn)))
+    canonical = measures.canonical_rigid(real_lm[u.id])
+    return shown, measures.compare(measures.normalise(real_lm[u.id], canonical),
+                                   measures.normalise(measures.fit_length(lm, len(real_lm[u.id])), canonical))
+
+
+def synthesised(mouth: MouthModel, alpha: np.ndarray, beta: np.ndarray, top_k: int, noise: bool) -> np.ndarray:
+    """MMM regions (T, h, w, 3) of α, β (T, N), with the render's noise (seed 0) when ``noise``."""
+    syn = np.stack([mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), top_k) for t in range(len(alpha))])
+    return mouth.noise.add_sequence(syn, np.random.default_rng(0)) if noise else syn
+
+
+def own_footage(r: Path, uid: str) -> tuple[np.ndarray, np.ndarray]:
+    return media.read_frames(IngestedUtterance.of(r, uid=uid).frames), np.load(Motion.of(r, uid=uid).homographies)
+
+
 def measure(r: Path, art, test, how: dict, mouth: MouthModel, real_lm: dict, detector, top_k: int) -> dict:
     frames, index = Region.of(r).frames(), Region.of(r).index()
-    corner = composite.corner_of(mouth.box)
     out = []
     for u in test:
-        rows = np.flatnonzero(index["utterance"] == u.id)
-        real = np.asarray(frames[rows], np.float32) / 255
-        alpha, beta = parameters(art, u, how)
-        syn = np.stack([mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), top_k) for t in range(len(rows))])
-        if how.get("noise", True):
-            syn = mouth.noise.add_sequence(syn, np.random.default_rng(0))
-        backgrounds = media.read_frames(IngestedUtterance.of(r, uid=u.id).frames)
-        homs = np.load(Motion.of(r, uid=u.id).homographies)
-        own = np.stack([composite.background_region(backgrounds[t], corner=corner, h=homs[t],
-                                                    shape=mouth.masks["mouth"].shape)
-                        for t in range(len(rows))])
-        gain, offset = composite.colour_transform(syn, own, ring_of(mouth.masks["mouth"]))
-        shown = np.clip(syn * gain + offset, 0, 1).astype(np.float32)
+        real = np.asarray(frames[np.flatnonzero(index["utterance"] == u.id)], np.float32) / 255
+        syn = synthesised(mouth, *parameters(art, u, how), top_k, how.get("noise", True))
+        shown, lips = composited_lips(u, syn, own_footage(r, u.id), mouth, real_lm, detector)
         image = compare(real, shown, mouth.masks["mouth"])
-        lm = detector.clip(composite.composite(backgrounds[t], shown[t], mouth.masks["mouth_soft"], corner=corner,
-                                               h=homs[t])
-                           for t in range(len(rows)))
-        canonical = measures.canonical_rigid(real_lm[u.id])
-        lips = measures.compare(measures.normalise(real_lm[u.id], canonical),
-                                measures.normalise(measures.fit_length(lm, len(real_lm[u.id])), canonical))
         out.append([np.mean(image["psnr_db"]), np.mean(image["ssim"]), lips["opening_r"], lips["lmd"],
                     lips["amplitude_ratio"], lips["best_lag"]])
     m = np.array(out)
     return {"psnr_db": m[:, 0].mean(), "ssim": m[:, 1].mean(), "opening_r": m[:, 2].mean(), "lmd": m[:, 3].mean(),
             "amplitude_ratio": m[:, 4].mean(), "best_lag_median": float(np.median(m[:, 5]))}
+
+
+def footage_table(r: Path, art, test, mouth: MouthModel, real_lm: dict, detector, top_k: int) -> None:
+    """The default render of each held-out utterance (from its alignment) composited onto other
+    footage: what the footage around the mouth does to the landmark figures."""
+    background = json.loads((r / "render" / "background.json").read_text())["id"]
+    bg_frames, bg_homs = own_footage(r, background)
+    print(f"\nfootage around the synthetic mouth (default; background {background})")
+    print(f"{'footage':48s} {'open r':>7s} {'LMD':>5s} {'ampl.':>6s}")
+    rows: dict[str, list] = {}
+    for u in test:
+        frames, homs = own_footage(r, u.id)
+        n = len(u.phones)
+        held, back, order = np.zeros(n, int), np.arange(n)[::-1], ping_pong(len(bg_frames), n)
+        cases = {"own frames, own session (the held-out render)": ((frames, homs), u.id),
+                 "own frames, the background's session": ((frames, homs), background),
+                 "own frames reversed in time": ((frames[back], homs[back]), u.id),
+                 "own first frame held": ((frames[held], homs[held]), u.id),
+                 "the background sequence (as renders from audio)": ((bg_frames[order], bg_homs[order]), background),
+                 "the background's first frame held": ((bg_frames[held], bg_homs[held]), background)}
+        for name, (footage, session) in cases.items():
+            syn = synthesised(mouth, *art.parameters(u.phones, session), top_k, True)
+            lips = composited_lips(u, syn, footage, mouth, real_lm, detector)[1]
+            rows.setdefault(name, []).append([lips["opening_r"], lips["lmd"], lips["amplitude_ratio"]])
+    for name, values in rows.items():
+        m = np.mean(values, 0)
+        print(f"{name:48s} {m[0]:7.3f} {m[1]:5.2f} {m[2]:6.2f}", flush=True)
 
 
 def main() -> None:
@@ -126,6 +169,9 @@ def main() -> None:
             synth = {u.id: {name: dict(zip(("alpha", "beta"), parameters(art, u, how)))} for u in heldout}
             line += f"  {articulation.heldout_errors(train, heldout, synth, truth)[name]:16.4f}"
         print(line, flush=True)
+        if name == "default":
+            default = art
+    footage_table(r, default, test, mouth, real_lm, detector, params["synthesis"]["top_k_beta"])
 
 
 if __name__ == "__main__":

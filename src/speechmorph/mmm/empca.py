@@ -91,11 +91,13 @@ def fit(chunks: Chunks, *, components: int, iterations: int, seed: int) -> PCA:
     return PCA(mean32, comps.astype(np.float32), variances[order])
 
 
-def exact(rows: np.ndarray, components: int) -> PCA:
-    """Classical PCA of (S, d) rows by SVD (for validation on a subset)."""
-    rows = np.asarray(rows, np.float64)
+def exact(rows: np.ndarray, components: int, *, overwrite: bool = False) -> PCA:
+    """Classical PCA of (S, d) rows by SVD (for validation on a subset); ``overwrite``: a float64
+    ``rows`` is centred in place instead of in a copy."""
+    rows = np.asarray(rows, np.float64) if overwrite else np.array(rows, np.float64)
     mean = rows.mean(0)
-    _, s, vt = np.linalg.svd(rows - mean, full_matrices=False)
+    rows -= mean
+    _, s, vt = np.linalg.svd(rows, full_matrices=False)
     return PCA(mean.astype(np.float32), vt[:components].astype(np.float32), s[:components] ** 2 / len(rows))
 
 

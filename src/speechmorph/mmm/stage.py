@@ -32,6 +32,7 @@ from ..artifacts import Analysis, Flows, Pca, Prototypes, Region
 from ..atomic import atomic_dir, atomic_file, write_json
 from ..flow import FlowEstimator
 from ..logs import Progress
+from ..npy_rows import NpyRows
 from . import empca, flows, graph, prototypes, region
 from .model import MMM
 
@@ -64,9 +65,13 @@ def _training_chunks(frames: np.ndarray, keep: np.ndarray) -> empca.Chunks:
 
 
 def fit_pca(region_dir: Path, out_dir: Path, *, cfg: dict, seed: int) -> dict:
-    """EM-PCA on the training frames, every frame projected, and the validation on a subset."""
-    frames = Region(region_dir).frames()
-    index = Region(region_dir).index()
+    """EM-PCA on the training frames, every frame projected, and the validation on a subset
+    (the frames read block by block: see :mod:`..npy_rows`)."""
+    with NpyRows.open(Region(region_dir).frames_path) as frames:
+        return _fit_pca(frames, Region(region_dir).index(), out_dir, cfg=cfg, seed=seed)
+
+
+def _fit_pca(frames: NpyRows, index: dict, out_dir: Path, *, cfg: dict, seed: int) -> dict:
     train = ~index["holdout"] & index["valid"]
     if cfg["components"] >= train.sum():
         raise ValueError(f"pca.components: {cfg['components']} components, but the corpus has {int(train.sum())} "
@@ -82,7 +87,10 @@ def fit_pca(region_dir: Path, out_dir: Path, *, cfg: dict, seed: int) -> dict:
     sub = np.asarray(frames[subset]).reshape(len(subset), -1)
     k = min(cfg["components"], len(subset) - 1)
     em_sub = empca.fit(empca.chunks_of(sub, CHUNK_FRAMES), components=k, iterations=cfg["em_iterations"], seed=seed)
-    exact = empca.exact(sub.astype(np.float32) / 255, k)
+    scaled = sub.astype(np.float32)
+    scaled /= 255
+    scaled, sub = scaled.astype(np.float64), None          # one copy of the subset alive in the SVD
+    exact = empca.exact(scaled, k, overwrite=True)
     angles = empca.principal_angles_deg(em_sub.components, exact.components)
     validation = {"frames": int(len(subset)), "components": k, "iterations": cfg["em_iterations"],
                   "principal_angles_deg": [round(float(a), 4) for a in angles],
@@ -142,25 +150,21 @@ def choose_prototypes(region_dir: Path, pca_dir: Path, reference: dict, *, out_d
 
 def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, *, out_dir: Path, cfg: dict) -> dict:
     """Corpus graph, Dijkstra tree from I_1, concatenated correspondences of every frame."""
-    frames = Region(region_dir).frames()
     z = Pca(pca_dir).whitened()
     rows = Prototypes(prototypes_dir).rows()
     t0 = time.perf_counter()
     tree = graph.shortest_path_tree(z, cfg["neighbours"], int(rows[0]))
     graph_s = time.perf_counter() - t0
     est = FlowEstimator(cfg["flow_backend"])
-    with atomic_dir(out_dir) as tmp:
+    with atomic_dir(out_dir) as tmp, NpyRows.open(Region(region_dir).frames_path) as frames:
         written = Flows(tmp)
-        out = np.lib.format.open_memmap(written.correspondences_path, mode="w+", dtype=np.float32,
-                                        shape=(len(frames), 2) + frames.shape[1:3])
-        t1 = time.perf_counter()
-        flows.correspondences(frames, tree, est, out=out, progress=Progress(log, "concatenated flows", len(frames)))
-        flow_s = time.perf_counter() - t1
+        with NpyRows.create(written.correspondences_path, (len(frames), 2) + frames.shape[1:3], np.float32) as out:
+            t1 = time.perf_counter()
+            flows.correspondences(frames, tree, est, out=out, progress=Progress(log, "concatenated flows", len(frames)))
+            flow_s = time.perf_counter() - t1
+            model_flows = out[rows]
         images = np.asarray(frames[rows], np.float32) / 255
-        model_flows = np.asarray(out[rows])
         direct = flows.direct(frames, root=int(rows[0]), rows=rows, est=est)
-        out.flush()
-        del out
         np.savez(written.model_path, images=images, flows=model_flows, direct_flows=direct, rows=rows)
         np.savez(written.tree_path, parent=tree.parent, distance=tree.distance, depth=tree.depth, order=tree.order)
         info = {"frames": int(len(frames)), "neighbours": cfg["neighbours"], "bridges": tree.bridges,
