@@ -3,7 +3,7 @@ each also as a multiple of decoding the corpus' videos once (a baseline measured
 
     .venv/bin/python benchmarks/pipeline.py --configfile configs/grid_s1.yaml     # runs it
     .venv/bin/python benchmarks/pipeline.py --configfile configs/grid_s1.yaml --cores 1
-    .venv/bin/python benchmarks/pipeline.py --synthetic 100                          # scaling
+    .venv/bin/python benchmarks/pipeline.py --synthetic 100 --json scaling_100.json  # scaling
 
 Runs ``snakemake <stage>`` for each pipeline stage in order (the DVC stages, each a
 Snakemake target; a stage whose outputs are current runs nothing), then decodes every
@@ -18,6 +18,7 @@ at least that of one ``snakemake all``, which may overlap stages.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import subprocess
 import sys
@@ -74,10 +75,12 @@ def main() -> None:
     ap.add_argument("--configfile", action="append", default=[], help="overlays on params.yaml, as for snakemake")
     ap.add_argument("--synthetic", type=int, metavar="N", help="the synthetic corpus with N utterances")
     ap.add_argument("--cores", default="2")
+    ap.add_argument("--json", type=Path, help="also write the measurements here (for benchmarks/scaling.py)")
     args = ap.parse_args()
     overlays = list(args.configfile)
     if args.synthetic:
-        overlay = REPO / f".benchmark_synthetic_{args.synthetic}.yaml"
+        overlay = REPO / "results" / f"benchmark_logs_synthetic_{args.synthetic}" / "corpus.yaml"
+        overlay.parent.mkdir(parents=True, exist_ok=True)
         overlay.write_text(yaml.safe_dump({"corpus": {"name": f"synthetic_{args.synthetic}", "kind": "synthetic",
                                                       "synthetic": {"n_utterances": args.synthetic}}}))
         overlays.append(str(overlay))
@@ -96,6 +99,9 @@ def main() -> None:
     decode = run_measured([sys.executable, "-c", DECODE, *map(str, videos)], REPO, logs / "decode.log")
     frames = int((logs / "decode.log").read_text().split()[-1])
     print(table(rows, decode, frames, len(videos), config["corpus"]["name"], args.cores))
+    if args.json:
+        args.json.write_text(json.dumps({"corpus": config["corpus"]["name"], "videos": len(videos), "frames": frames,
+                                         "cores": args.cores, "stages": rows, "decode": decode}, indent=1) + "\n")
 
 
 def table(rows: list[dict], decode: dict, frames: int, videos: int, corpus: str, cores: str) -> str:
