@@ -330,6 +330,7 @@ stages:
     - src/speechmorph/trajectory/stage.py
     - src/speechmorph/trajectory/synthesis.py
     - src/speechmorph/trajectory/training.py
+    - src/speechmorph/trajectory/window.py
     - results/synthetic/mmm/region
     - results/synthetic/mmm/pca
     - results/synthetic/mmm/prototypes
@@ -435,6 +436,7 @@ stages:
     - src/speechmorph/trajectory/space.py
     - src/speechmorph/trajectory/synthesis.py
     - src/speechmorph/trajectory/training.py
+    - src/speechmorph/trajectory/window.py
     - results/synthetic/mmm/region
     - results/synthetic/mmm/pca
     - results/synthetic/mmm/prototypes
@@ -592,6 +594,7 @@ stages:
     - src/speechmorph/trajectory/space.py
     - src/speechmorph/trajectory/synthesis.py
     - src/speechmorph/trajectory/training.py
+    - src/speechmorph/trajectory/window.py
     - src/speechmorph/turing/__init__.py
     - src/speechmorph/turing/analysis.py
     - src/speechmorph/turing/export.py

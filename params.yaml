@@ -90,6 +90,10 @@ articulation:               # how phones drive the mouth (beyond the thesis: REA
   shape_dims: 6             # principal components of the mouth's flow field the phone models live in
   appearance_dims: 6        # and the first EM-PCA coefficients of the region (0: shape only)
   session_normalise: true   # each utterance relative to its own mean (GRID's recording sessions differ)
+  model: context            # context: context-dependent Gaussians (states, min_frames) with 7.6 | window: a
+                            # ridge regression from the phones of the frames t - w .. t + w (trajectory/window.py)
+  window_frames: 3          # w of model: window
+  window_ridge: 1.0         # ridge of model: window
   states: 3                 # sub-phone states per phone segment of the context-dependent labels
   min_frames: 30            # a context-dependent label needs this many training frames (else it backs off)
   global_variance: 2.0      # strength s: deviations scaled by 1 + s (g - 1), g = analysed / synthesised std

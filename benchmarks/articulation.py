@@ -13,7 +13,9 @@ ratio and best lag (:mod:`speechmorph.lipsync.measures`). Variants: the default;
 compensation at strength 0, 1, 2; the space with a perfect trajectory (``oracle``: the
 utterance's own analysed coordinates, so only the space and the choice of β lose); the
 analysed α, β themselves (the MMM's reconstruction: what no trajectory can beat); the default
-without noise; the default without the session normalisation. On the synthetic corpus (where
+without noise; the default without the session normalisation; the default with the window
+regression of ``articulation.model: window`` (:mod:`speechmorph.trajectory.window`) instead of
+the context models, with and without the variance compensation. On the synthetic corpus (where
 ``corpus/truth`` exists) each line also gives the held-out articulation RMS against the truth
 (:mod:`speechmorph.trajectory.articulation`, every held-out utterance).
 
@@ -52,7 +54,9 @@ REPO = Path(__file__).resolve().parents[1]
 VARIANTS = {"default": {}, "variance compensation 0": {"global_variance": 0.0},
             "variance compensation 1": {"global_variance": 1.0}, "variance compensation 2": {"global_variance": 2.0},
             "oracle trajectory": {"oracle": True}, "analysed alpha, beta (MMM reconstruction)": {"analysed": True},
-            "default without noise": {"noise": False}, "no session normalisation": {"session_normalise": False}}
+            "default without noise": {"noise": False}, "no session normalisation": {"session_normalise": False},
+            "window regression, compensation 2": {"model": "window"},
+            "window regression, compensation 0": {"model": "window", "global_variance": 0.0}}
 
 
 def parameters(art, u, how: dict):
@@ -164,7 +168,7 @@ def main() -> None:
                               iterations=traj["iterations"], every=train + heldout)
         m = measure(r, art, test, how, mouth, real_lm, detector, params["synthesis"]["top_k_beta"])
         line = (f"{name:44s} {m['psnr_db']:8.2f} {m['ssim']:6.3f} {m['opening_r']:7.3f} {m['lmd']:5.2f} "
-                f"{m['amplitude_ratio']:6.2f} {m['best_lag_median']:+4.0f}")
+                f"{m['amplitude_ratio']:6.2f} {m['best_lag_median'] + 0.0:+4.0f}")
         if truth:
             synth = {u.id: {name: dict(zip(("alpha", "beta"), parameters(art, u, how)))} for u in heldout}
             line += f"  {articulation.heldout_errors(train, heldout, synth, truth)[name]:16.4f}"

@@ -77,9 +77,8 @@ def test_default_articulator_learns_shape_and_appearance_and_survives_a_round_tr
     rng = np.random.default_rng(2)
     flows = _flows(rng)
     utts = _utterances(rng, flows)
-    cfg = {"shape_dims": 2, "appearance_dims": 1, "session_normalise": True, "states": 2, "min_frames": 5,
-           "global_variance": 1.0,
-           "beta_neighbours": 3, "beta_smooth_frames": 0.0}
+    cfg = {"shape_dims": 2, "appearance_dims": 1, "session_normalise": True, "model": "context", "states": 2,
+           "min_frames": 5, "global_variance": 1.0, "beta_neighbours": 3, "beta_smooth_frames": 0.0}
     art = articulator.fit(utts, flows, cfg=cfg, lam=10.0, order=2, learning_rate=1e-5, iterations=2)
     z = art.space.normalised(art.space.coordinates(utts[0].alpha, utts[0].coeffs))
     assert np.abs(z.mean(0)).max() < 1e-9                           # the session's mean removed
@@ -100,6 +99,14 @@ def test_default_articulator_learns_shape_and_appearance_and_survives_a_round_tr
     again = articulator.load(tmp_path / "a.npz")
     a2, b2 = again.parameters(utts[0].phones, "u0")
     assert np.allclose(a2, alpha) and np.allclose(b2, beta, atol=1e-6)
+    window = articulator.fit(utts, flows, cfg=cfg | {"model": "window", "window_frames": 2, "window_ridge": 1e-3},
+                             lam=10.0, order=2, learning_rate=1e-5, iterations=2)
+    wa, wb = window.parameters(utts[0].phones, "u0")
+    assert window.models is None and np.linalg.norm((wa - utts[0].alpha) @ f, axis=1).mean() < flow_err
+    assert wb[7, 2] > 0.9 and wb[1, 0] > 0.9
+    articulator.save(tmp_path / "w.npz", window)
+    wa2, wb2 = articulator.load(tmp_path / "w.npz").parameters(utts[0].phones, "u0")
+    assert np.allclose(wa2, wa) and np.allclose(wb2, wb, atol=1e-6)
 
 
 def test_temporal_noise_reduces_to_the_thesis_noise_and_recovers_known_statistics():

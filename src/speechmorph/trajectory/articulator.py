@@ -31,6 +31,7 @@ import numpy as np
 from scipy.ndimage import gaussian_filter1d
 
 from . import context, joint, training
+from . import window as window_regression
 
 @dataclass
 class ThesisArticulator:
@@ -50,11 +51,12 @@ class ThesisArticulator:
 @dataclass
 class ShapeArticulator:
     """See the module text. ``bank_x`` (M, d) (in units of ``space.scale``) and ``bank_beta``
-    (M, N): the training frames."""
+    (M, N): the training frames. The trajectory comes from the context labels of ``labeller``
+    and ``models`` (Gaussians, 7.6), or from ``window`` when given (then ``models`` is None)."""
 
     space: joint.JointSpace
     labeller: context.ContextLabeller
-    models: training.PhoneModels
+    models: training.PhoneModels | None
     lam: float
     order: int
     gv_gain: np.ndarray
@@ -62,9 +64,13 @@ class ShapeArticulator:
     bank_beta: np.ndarray
     neighbours: int
     beta_smooth_frames: float
+    window: window_regression.WindowRegression | None = None
 
     def smooth_trajectory(self, phones) -> np.ndarray:
-        """z (T, d) of 7.6 for the context labels, before the variance compensation."""
+        """z (T, d) before the variance compensation: 7.6 for the context labels, or the window
+        regression's."""
+        if self.window is not None:
+            return self.window.trajectory(phones)
         return self.models.trajectory(self.labeller.labels(phones), self.lam, self.order)
 
     def trajectory(self, phones) -> np.ndarray:
@@ -102,8 +108,14 @@ def gv_gain(models: training.PhoneModels, labelled: list[tuple[list[str], np.nda
             order: int) -> np.ndarray:
     """sqrt(Σ within-utterance variance of the targets / Σ that of their syntheses) per dimension,
     over (labels, u) training pairs."""
-    target = sum(z.var(0) * len(z) for _, z in labelled)
-    synth = sum(models.trajectory(p, lam, order).var(0) * len(z) for p, z in labelled)
+    return variance_ratio([z for _, z in labelled], [models.trajectory(p, lam, order) for p, _ in labelled])
+
+
+def variance_ratio(targets: list[np.ndarray], syntheses: list[np.ndarray]) -> np.ndarray:
+    """sqrt(Σ within-utterance variance of the targets / Σ that of the syntheses) per dimension,
+    each utterance's (T, d) variances weighted by its frames."""
+    target = sum(z.var(0) * len(z) for z in targets)
+    synth = sum(y.var(0) * len(z) for z, y in zip(targets, syntheses))
     return np.sqrt(target / np.maximum(synth, 1e-12))
 
 
@@ -115,24 +127,33 @@ def fit(utterances, flows: np.ndarray, *, cfg: dict, lam: float, order: int, lea
     space = joint.fit(flows, utterances, every or utterances, shape_dims=cfg["shape_dims"],
                       appearance_dims=cfg["appearance_dims"],
                       per_utterance=cfg["session_normalise"])
-    labeller = context.ContextLabeller(cfg["states"], cfg["min_frames"]).fit([u.phones for u in utterances])
     xs = [space.coordinates(u.alpha, u.coeffs) for u in utterances]
-    pairs = [(labeller.labels(u.phones), space.normalised(x)) for u, x in zip(utterances, xs)]
-    start = training.fit_sample(pairs)
-    models, _ = training.train(start, pairs, lam=lam, order=order, learning_rate=learning_rate, iterations=iterations)
-    gain = 1 + cfg["global_variance"] * (gv_gain(models, pairs, lam=lam, order=order) - 1)
+    labeller = context.ContextLabeller(cfg["states"], cfg["min_frames"]).fit([u.phones for u in utterances])
+    models = window = None
+    if cfg["model"] == "window":
+        pairs = [(u.phones, space.normalised(x)) for u, x in zip(utterances, xs)]
+        window = window_regression.fit(pairs, half_width=cfg["window_frames"], ridge=cfg["window_ridge"])
+        ratio = variance_ratio([z for _, z in pairs], [window.trajectory(p) for p, _ in pairs])
+    else:
+        pairs = [(labeller.labels(u.phones), space.normalised(x)) for u, x in zip(utterances, xs)]
+        start = training.fit_sample(pairs)
+        models, _ = training.train(start, pairs, lam=lam, order=order, learning_rate=learning_rate,
+                                   iterations=iterations)
+        ratio = gv_gain(models, pairs, lam=lam, order=order)
+    gain = 1 + cfg["global_variance"] * (ratio - 1)
     return ShapeArticulator(space, labeller, models, lam, order, gain, np.concatenate(xs) / space.scale,
                             np.concatenate([u.beta for u in utterances]), cfg["beta_neighbours"],
-                            cfg["beta_smooth_frames"])
+                            cfg["beta_smooth_frames"], window)
 
 
 def save(path, art: ShapeArticulator) -> None:
     """Write a :class:`ShapeArticulator` as .npz (``method`` = "default")."""
+    model = art.window.to_arrays("window_") if art.window is not None else art.models.to_arrays("models_")
     np.savez(path, method="default", lam=art.lam, order=art.order, gv_gain=art.gv_gain, bank_x=art.bank_x,
              bank_beta=art.bank_beta.astype(np.float32), neighbours=art.neighbours,
              beta_smooth_frames=art.beta_smooth_frames, states=art.labeller.states,
              min_frames=art.labeller.min_frames, kept=np.array(sorted(art.labeller.kept)),
-             **art.space.save("space_"), **art.models.to_arrays("models_"))
+             **art.space.save("space_"), **model)
 
 
 def load(path) -> ThesisArticulator | ShapeArticulator:
@@ -145,6 +166,10 @@ def load(path) -> ThesisArticulator | ShapeArticulator:
         (alpha, lam, order), (beta, _, _) = load_models(path, "alpha"), load_models(path, "beta")
         return ThesisArticulator(alpha, beta, lam, order)
     labeller = context.ContextLabeller(int(z["states"]), int(z["min_frames"]), {str(k) for k in z["kept"]})
-    return ShapeArticulator(joint.JointSpace.load(z, "space_"), labeller, training.PhoneModels.from_arrays(z, "models_"),
-                            float(z["lam"]), int(z["order"]), z["gv_gain"], z["bank_x"],
-                            z["bank_beta"].astype(np.float64), int(z["neighbours"]), float(z["beta_smooth_frames"]))
+    if "window_weights" in z.files:
+        models, window = None, window_regression.WindowRegression.from_arrays(z, "window_")
+    else:
+        models, window = training.PhoneModels.from_arrays(z, "models_"), None
+    return ShapeArticulator(joint.JointSpace.load(z, "space_"), labeller, models, float(z["lam"]), int(z["order"]),
+                            z["gv_gain"], z["bank_x"], z["bank_beta"].astype(np.float64), int(z["neighbours"]),
+                            float(z["beta_smooth_frames"]), window)

@@ -1,0 +1,68 @@
+"""Phones to a trajectory by sliding-window regression (beyond the thesis; an alternative to the
+context-dependent Gaussians of :mod:`.context` with 7.6).
+
+The trajectory at frame t is a linear function of the phones of frames t - w .. t + w (a
+one-hot code of each, the utterance's first and last phone repeated past its ends), fitted by
+ridge regression on the training frames:
+
+    z(t) = [onehot(p_{t-w}), ..., onehot(p_{t+w}), 1] B,   B = (X'X + ridge I)^-1 X'Z
+
+Unlike per-phone Gaussians smoothed by 7.6, the window sees how far the frame is from the
+neighbouring phones and learns the lag and overshoot of coarticulation from the data (the
+sliding-window idea of Taylor et al. 2017, here linear). Phones unseen in training contribute
+nothing (their code is all zeros).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class WindowRegression:
+    """``phones`` (P,) the training vocabulary, ``half_width`` w (frames), ``weights``
+    ((2w + 1) P + 1, d)."""
+
+    phones: list[str]
+    half_width: int
+    weights: np.ndarray
+
+    def features(self, phones) -> np.ndarray:
+        """X (T, (2w + 1) P + 1) of a frame phone stream (T,)."""
+        return features(phones, self.phones, self.half_width)
+
+    def trajectory(self, phones) -> np.ndarray:
+        """z (T, d) of a frame phone stream (T,)."""
+        return self.features(phones) @ self.weights
+
+    def to_arrays(self, prefix: str) -> dict:
+        return {f"{prefix}phones": np.array(self.phones), f"{prefix}half_width": self.half_width,
+                f"{prefix}weights": self.weights}
+
+    @classmethod
+    def from_arrays(cls, arrays, prefix: str) -> "WindowRegression":
+        return cls([str(p) for p in arrays[f"{prefix}phones"]], int(arrays[f"{prefix}half_width"]),
+                   np.asarray(arrays[f"{prefix}weights"]))
+
+
+def features(phones, vocabulary: list[str], half_width: int) -> np.ndarray:
+    """One-hot codes of the phones at offsets -w .. w of every frame, and a constant 1."""
+    index = {p: i for i, p in enumerate(vocabulary)}
+    t, w = len(phones), half_width
+    code = np.zeros((t + 2 * w, len(vocabulary)))
+    padded = [phones[0]] * w + list(phones) + [phones[-1]] * w
+    for row, p in enumerate(padded):
+        if p in index:
+            code[row, index[p]] = 1.0
+    return np.hstack([code[k: k + t] for k in range(2 * w + 1)] + [np.ones((t, 1))])
+
+
+def fit(pairs: list[tuple[list[str], np.ndarray]], *, half_width: int, ridge: float) -> WindowRegression:
+    """The regression from (frame phones (T,), trajectory (T, d)) training pairs."""
+    vocabulary = sorted({p for phones, _ in pairs for p in phones})
+    x = np.vstack([features(phones, vocabulary, half_width) for phones, _ in pairs])
+    z = np.vstack([traj for _, traj in pairs])
+    weights = np.linalg.solve(x.T @ x + ridge * np.eye(x.shape[1]), x.T @ z)
+    return WindowRegression(vocabulary, half_width, weights)
