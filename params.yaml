@@ -90,8 +90,8 @@ articulation:               # how phones drive the mouth (beyond the thesis: REA
   shape_dims: 6             # principal components of the mouth's flow field the phone models live in
   appearance_dims: 6        # and the first EM-PCA coefficients of the region (0: shape only)
   session_normalise: true   # each utterance relative to its own mean (GRID's recording sessions differ)
-  model: context            # context: context-dependent Gaussians (states, min_frames) with 7.6 | window: a
-                            # ridge regression from the phones of the frames t - w .. t + w (trajectory/window.py)
+  model: context            # context: Gaussians of the context-dependent labels (states, min_frames) with 7.6 |
+                            # window: a ridge regression from the labels of frames t - w .. t + w (trajectory/window.py)
   window_frames: 3          # w of model: window
   window_ridge: 1.0         # ridge of model: window
   states: 3                 # sub-phone states per phone segment of the context-dependent labels

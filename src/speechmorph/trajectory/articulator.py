@@ -52,7 +52,7 @@ class ThesisArticulator:
 class ShapeArticulator:
     """See the module text. ``bank_x`` (M, d) (in units of ``space.scale``) and ``bank_beta``
     (M, N): the training frames. The trajectory comes from the context labels of ``labeller``
-    and ``models`` (Gaussians, 7.6), or from ``window`` when given (then ``models`` is None)."""
+    through ``models`` (Gaussians, 7.6), or through ``window`` when given (then ``models`` is None)."""
 
     space: joint.JointSpace
     labeller: context.ContextLabeller
@@ -67,10 +67,10 @@ class ShapeArticulator:
     window: window_regression.WindowRegression | None = None
 
     def smooth_trajectory(self, phones) -> np.ndarray:
-        """z (T, d) before the variance compensation: 7.6 for the context labels, or the window
-        regression's."""
+        """z (T, d) of the context labels before the variance compensation: 7.6, or the window
+        regression."""
         if self.window is not None:
-            return self.window.trajectory(phones)
+            return self.window.trajectory(self.labeller.labels(phones))
         return self.models.trajectory(self.labeller.labels(phones), self.lam, self.order)
 
     def trajectory(self, phones) -> np.ndarray:
@@ -129,13 +129,12 @@ def fit(utterances, flows: np.ndarray, *, cfg: dict, lam: float, order: int, lea
                       per_utterance=cfg["session_normalise"])
     xs = [space.coordinates(u.alpha, u.coeffs) for u in utterances]
     labeller = context.ContextLabeller(cfg["states"], cfg["min_frames"]).fit([u.phones for u in utterances])
+    pairs = [(labeller.labels(u.phones), space.normalised(x)) for u, x in zip(utterances, xs)]
     models = window = None
     if cfg["model"] == "window":
-        pairs = [(u.phones, space.normalised(x)) for u, x in zip(utterances, xs)]
         window = window_regression.fit(pairs, half_width=cfg["window_frames"], ridge=cfg["window_ridge"])
         ratio = variance_ratio([z for _, z in pairs], [window.trajectory(p) for p, _ in pairs])
     else:
-        pairs = [(labeller.labels(u.phones), space.normalised(x)) for u, x in zip(utterances, xs)]
         start = training.fit_sample(pairs)
         models, _ = training.train(start, pairs, lam=lam, order=order, learning_rate=learning_rate,
                                    iterations=iterations)

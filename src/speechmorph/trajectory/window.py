@@ -1,16 +1,17 @@
-"""Phones to a trajectory by sliding-window regression (beyond the thesis; an alternative to the
-context-dependent Gaussians of :mod:`.context` with 7.6).
+"""Frame labels to a trajectory by sliding-window regression (beyond the thesis; an alternative to
+7.6 over per-label Gaussians).
 
-The trajectory at frame t is a linear function of the phones of frames t - w .. t + w (a
-one-hot code of each, the utterance's first and last phone repeated past its ends), fitted by
+The trajectory at frame t is a linear function of the labels of frames t - w .. t + w (a
+one-hot code of each, the utterance's first and last label repeated past its ends), fitted by
 ridge regression on the training frames:
 
-    z(t) = [onehot(p_{t-w}), ..., onehot(p_{t+w}), 1] B,   B = (X'X + ridge I)^-1 X'Z
+    z(t) = [onehot(l_{t-w}), ..., onehot(l_{t+w}), 1] B,   B = (X'X + ridge I)^-1 X'Z
 
-Unlike per-phone Gaussians smoothed by 7.6, the window sees how far the frame is from the
-neighbouring phones and learns the lag and overshoot of coarticulation from the data (the
-sliding-window idea of Taylor et al. 2017, here linear). Phones unseen in training contribute
-nothing (their code is all zeros).
+Unlike per-label Gaussians smoothed by 7.6, the window sees how far the frame is from the
+neighbouring labels and learns the lag and overshoot of coarticulation from the data (the
+sliding-window idea of Taylor et al. 2017, here linear). The labels are plain phones or the
+context-dependent labels of :mod:`.context` (the default method uses those). Labels unseen in
+training contribute nothing (their code is all zeros).
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ import numpy as np
 
 @dataclass
 class WindowRegression:
-    """``phones`` (P,) the training vocabulary, ``half_width`` w (frames), ``weights``
+    """``phones`` (P,) the training vocabulary of labels, ``half_width`` w (frames), ``weights``
     ((2w + 1) P + 1, d)."""
 
     phones: list[str]
@@ -30,11 +31,11 @@ class WindowRegression:
     weights: np.ndarray
 
     def features(self, phones) -> np.ndarray:
-        """X (T, (2w + 1) P + 1) of a frame phone stream (T,)."""
+        """X (T, (2w + 1) P + 1) of a frame label stream (T,)."""
         return features(phones, self.phones, self.half_width)
 
     def trajectory(self, phones) -> np.ndarray:
-        """z (T, d) of a frame phone stream (T,)."""
+        """z (T, d) of a frame label stream (T,)."""
         return self.features(phones) @ self.weights
 
     def to_arrays(self, prefix: str) -> dict:
@@ -48,7 +49,7 @@ class WindowRegression:
 
 
 def features(phones, vocabulary: list[str], half_width: int) -> np.ndarray:
-    """One-hot codes of the phones at offsets -w .. w of every frame, and a constant 1."""
+    """One-hot codes of the labels at offsets -w .. w of every frame, and a constant 1."""
     index = {p: i for i, p in enumerate(vocabulary)}
     t, w = len(phones), half_width
     code = np.zeros((t + 2 * w, len(vocabulary)))
@@ -60,7 +61,7 @@ def features(phones, vocabulary: list[str], half_width: int) -> np.ndarray:
 
 
 def fit(pairs: list[tuple[list[str], np.ndarray]], *, half_width: int, ridge: float) -> WindowRegression:
-    """The regression from (frame phones (T,), trajectory (T, d)) training pairs."""
+    """The regression from (frame labels (T,), trajectory (T, d)) training pairs."""
     vocabulary = sorted({p for phones, _ in pairs for p in phones})
     x = np.vstack([features(phones, vocabulary, half_width) for phones, _ in pairs])
     z = np.vstack([traj for _, traj in pairs])
