@@ -23,37 +23,37 @@ import numpy as np
 
 @dataclass
 class WindowRegression:
-    """``phones`` (P,) the training vocabulary of labels, ``half_width`` w (frames), ``weights``
+    """``labels`` (P,) the training vocabulary, ``half_width`` w (frames), ``weights``
     ((2w + 1) P + 1, d)."""
 
-    phones: list[str]
+    labels: list[str]
     half_width: int
     weights: np.ndarray
 
-    def features(self, phones) -> np.ndarray:
+    def features(self, labels) -> np.ndarray:
         """X (T, (2w + 1) P + 1) of a frame label stream (T,)."""
-        return features(phones, self.phones, self.half_width)
+        return features(labels, self.labels, self.half_width)
 
-    def trajectory(self, phones) -> np.ndarray:
+    def trajectory(self, labels) -> np.ndarray:
         """z (T, d) of a frame label stream (T,)."""
-        return self.features(phones) @ self.weights
+        return self.features(labels) @ self.weights
 
     def to_arrays(self, prefix: str) -> dict:
-        return {f"{prefix}phones": np.array(self.phones), f"{prefix}half_width": self.half_width,
+        return {f"{prefix}labels": np.array(self.labels), f"{prefix}half_width": self.half_width,
                 f"{prefix}weights": self.weights}
 
     @classmethod
     def from_arrays(cls, arrays, prefix: str) -> "WindowRegression":
-        return cls([str(p) for p in arrays[f"{prefix}phones"]], int(arrays[f"{prefix}half_width"]),
+        return cls([str(p) for p in arrays[f"{prefix}labels"]], int(arrays[f"{prefix}half_width"]),
                    np.asarray(arrays[f"{prefix}weights"]))
 
 
-def features(phones, vocabulary: list[str], half_width: int) -> np.ndarray:
+def features(labels, vocabulary: list[str], half_width: int) -> np.ndarray:
     """One-hot codes of the labels at offsets -w .. w of every frame, and a constant 1."""
     index = {p: i for i, p in enumerate(vocabulary)}
-    t, w = len(phones), half_width
+    t, w = len(labels), half_width
     code = np.zeros((t + 2 * w, len(vocabulary)))
-    padded = [phones[0]] * w + list(phones) + [phones[-1]] * w
+    padded = [labels[0]] * w + list(labels) + [labels[-1]] * w
     for row, p in enumerate(padded):
         if p in index:
             code[row, index[p]] = 1.0
@@ -61,9 +61,13 @@ def features(phones, vocabulary: list[str], half_width: int) -> np.ndarray:
 
 
 def fit(pairs: list[tuple[list[str], np.ndarray]], *, half_width: int, ridge: float) -> WindowRegression:
-    """The regression from (frame labels (T,), trajectory (T, d)) training pairs."""
-    vocabulary = sorted({p for phones, _ in pairs for p in phones})
-    x = np.vstack([features(phones, vocabulary, half_width) for phones, _ in pairs])
-    z = np.vstack([traj for _, traj in pairs])
-    weights = np.linalg.solve(x.T @ x + ridge * np.eye(x.shape[1]), x.T @ z)
+    """The regression from (frame labels (T,), trajectory (T, d)) training pairs; X'X and X'Z are
+    summed utterance by utterance (X of the whole corpus is not held: GRID's 282 context labels
+    make it ~2,000 columns of 20,000 frames)."""
+    vocabulary = sorted({p for labels, _ in pairs for p in labels})
+    gram, cross = 0.0, 0.0
+    for labels, traj in pairs:
+        x = features(labels, vocabulary, half_width)
+        gram, cross = gram + x.T @ x, cross + x.T @ traj
+    weights = np.linalg.solve(gram + ridge * np.eye(len(gram)), cross)
     return WindowRegression(vocabulary, half_width, weights)
