@@ -90,17 +90,18 @@ articulation:               # how phones drive the mouth (beyond the thesis: REA
   shape_dims: 6             # principal components of the mouth's flow field the phone models live in
   appearance_dims: 6        # and the first EM-PCA coefficients of the region (0: shape only)
   session_normalise: true   # each utterance relative to its own mean (GRID's recording sessions differ)
-  model: context            # context: Gaussians of the context-dependent labels (states, min_frames) with 7.6 |
+  model: window             # context: Gaussians of the context-dependent labels (states, min_frames) with 7.6 |
                             # window: a ridge regression from the labels of frames t - w .. t + w (trajectory/window.py)
   window_frames: 3          # w of model: window
   window_ridge: 1.0         # ridge of model: window
   states: 3                 # sub-phone states per phone segment of the context-dependent labels
   min_frames: 30            # a context-dependent label needs this many training frames (else it backs off)
-  global_variance: 2.0      # strength s: deviations scaled by 1 + s (g - 1), g = analysed / synthesised std
+  global_variance: 0.0      # strength s: deviations scaled by 1 + s (g - 1), g = analysed / synthesised std
                             # (0: none; 1: Toda & Tokuda's compensation; 2: also makes up for the MMM's
-                            # own under-articulation, measured in README "Articulation")
+                            # own under-articulation). It trades articulation error (least at 0) for
+                            # amplitude (nearest the real at 2): configs/grid_s1.yaml sets 2; README "Articulation"
   beta_neighbours: 8        # beta: the mean of this many training frames nearest to the synthesised shape
-  beta_smooth_frames: 1.5   # beta: Gaussian smoothing over time (frames; 0: none)
+  beta_smooth_frames: 0.0   # beta: Gaussian smoothing over time (frames; 0: none)
 
 render:                     # chapter 8
   noise_images: 200         # frames whose original - synthetic difference makes the noise model (8.1)

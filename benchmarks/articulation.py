@@ -1,9 +1,11 @@
 """Where the default articulation method loses against the real video: variants measured on the
 held-out re-synthesis, without encoding; prints one line per variant.
 
-    .venv/bin/python benchmarks/articulation.py [--results results/grid_s1] [--utterances 10]
+    .venv/bin/python benchmarks/articulation.py [--configfile configs/grid_s1.yaml] [--utterances 10]
+        [--variant NAME ...] [--no-footage]
 
-Needs a finished run under ``--results`` (analysis, alignment, PCA, lip-sync landmarks of the
+Needs a finished run under ``--results`` (default: ``results/<corpus.name>`` of params.yaml with
+the ``--configfile`` overlays, whose ``articulation`` block is the default measured here) (analysis, alignment, PCA, lip-sync landmarks of the
 real clips, the noise model). For each variant, the default articulator is fitted on the
 training utterances at the optimum of the run's sweep, every held-out utterance (the first
 ``--utterances``) is synthesised, noise added, colour-matched and composited onto its own
@@ -14,8 +16,9 @@ compensation at strength 0, 1, 2; the space with a perfect trajectory (``oracle`
 utterance's own analysed coordinates, so only the space and the choice of β lose); the
 analysed α, β themselves (the MMM's reconstruction: what no trajectory can beat); the default
 without noise; the default without the session normalisation; the default with the window
-regression of ``articulation.model: window`` (:mod:`speechmorph.trajectory.window`) instead of
-the context models, with and without the variance compensation. On the synthetic corpus (where
+regression's β smoothed over time as the context models' was; the context-dependent Gaussians
+with 7.6 (``articulation.model: context``, the default before the window regression of
+:mod:`speechmorph.trajectory.window`), with and without the variance compensation. On the synthetic corpus (where
 ``corpus/truth`` exists) each line also gives the held-out articulation RMS against the truth
 (:mod:`speechmorph.trajectory.articulation`, every held-out utterance).
 
@@ -37,9 +40,7 @@ from pathlib import Path  # noqa: E402
 
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
-import yaml  # noqa: E402
-
-from speechmorph import media  # noqa: E402
+from speechmorph import config, media  # noqa: E402
 from speechmorph.lipsync import measures  # noqa: E402
 from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
 from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
@@ -49,14 +50,18 @@ from speechmorph.render import composite  # noqa: E402
 from speechmorph.render.novel import ping_pong  # noqa: E402
 from speechmorph.render.stage import MouthModel, compare, positive_beta, ring_of  # noqa: E402
 from speechmorph.trajectory import articulation, articulator, data  # noqa: E402
+from speechmorph.trajectory.stage import read_sweep_rows  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 VARIANTS = {"default": {}, "variance compensation 0": {"global_variance": 0.0},
             "variance compensation 1": {"global_variance": 1.0}, "variance compensation 2": {"global_variance": 2.0},
             "oracle trajectory": {"oracle": True}, "analysed alpha, beta (MMM reconstruction)": {"analysed": True},
             "default without noise": {"noise": False}, "no session normalisation": {"session_normalise": False},
-            "window regression, compensation 2": {"model": "window"},
-            "window regression, compensation 0": {"model": "window", "global_variance": 0.0}}
+            "beta smoothed over 1.5 frames": {"beta_smooth_frames": 1.5},
+            "context models + 7.6, compensation 2": {"model": "context", "global_variance": 2.0,
+                                                     "beta_smooth_frames": 1.5},
+            "context models + 7.6, compensation 0": {"model": "context", "global_variance": 0.0,
+                                                     "beta_smooth_frames": 1.5}}
 
 
 def parameters(art, u, how: dict):
@@ -137,14 +142,26 @@ def footage_table(r: Path, art, test, mouth: MouthModel, real_lm: dict, detector
         print(f"{name:48s} {m[0]:7.3f} {m[1]:5.2f} {m[2]:6.2f}", flush=True)
 
 
+def context_setting(r: Path) -> tuple[float, int]:
+    """(λ, order) of the sweep's lowest cross-validated error of the context-label Gaussians
+    (``shape_untrained``): the context models' setting when the run's default is the window
+    regression, whose own error does not depend on (λ, order)."""
+    rows = read_sweep_rows(r / "metrics" / "trajectory_sweep.csv")
+    best = min(rows, key=lambda row: float(row["shape_untrained"]))
+    return float(best["lambda"]), int(best["order"])
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--results", type=Path, default=REPO / "results" / "grid_s1")
+    ap.add_argument("--configfile", action="append", default=[], help="overlays on params.yaml, as for snakemake")
+    ap.add_argument("--results", type=Path, default=None, help="the run's folder (default: results/<corpus.name>)")
     ap.add_argument("--utterances", type=int, default=10)
+    ap.add_argument("--variant", action="append", choices=list(VARIANTS), help="a variant to measure (repeat; default: all)")
+    ap.add_argument("--no-footage", action="store_true", help="skip the footage table")
     args = ap.parse_args()
     cv2.setNumThreads(1)
-    params = yaml.safe_load((REPO / "params.yaml").read_text())
-    r = args.results
+    params = config.load([REPO / "params.yaml", *args.configfile], root=REPO)
+    r = args.results or REPO / "results" / params["corpus"]["name"]
     utts = data.load(Region.of(r), Analysis.of(r), Alignment.every(r), pca_dir=Pca.of(r))
     train, heldout, _ = data.split_usable(utts)
     test = sorted(heldout, key=lambda u: u.id)[: args.utterances]
@@ -154,16 +171,22 @@ def main() -> None:
     real_lm = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz")
     detector = LandmarkDetector()
     traj = params["trajectory"]
-    print(f"{len(test)} held-out utterances of {r.name}, default method at lambda {best['lambda']:g}, "
-          f"order {best['order']}")
+    model = params["articulation"]["model"]
+    print(f"{len(test)} held-out utterances of {r.name}; default: articulation.model {model}, compensation "
+          f"{params['articulation']['global_variance']:g}" + (f", lambda {best['lambda']:g}, order {best['order']}"
+                                                              if model == "context" else
+                                                              "; context models at lambda %g, order %d" % context_setting(r)))
     known = SyntheticTruth.of(r)
     truth = ({u.id: known.of_utterance(u.id)["articulation"] for u in train + heldout}
              if known.path.is_dir() else None)
     print(f"{'variant':44s} {'PSNR dB':>8s} {'SSIM':>6s} {'open r':>7s} {'LMD':>5s} {'ampl.':>6s} {'lag':>4s}"
           + ("  articulation RMS" if truth else ""))
-    for name, how in VARIANTS.items():
+    chosen = {n: VARIANTS[n] for n in args.variant} if args.variant else VARIANTS
+    for name, how in chosen.items():
         cfg = params["articulation"] | {k: v for k, v in how.items() if k in params["articulation"]}
-        art = articulator.fit(train, flows, cfg=cfg, lam=best["lambda"], order=best["order"],
+        lam, order = context_setting(r) if cfg["model"] != params["articulation"]["model"] else (best["lambda"],
+                                                                                                 best["order"])
+        art = articulator.fit(train, flows, cfg=cfg, lam=lam, order=order,
                               learning_rate=traj["learning_rate"],
                               iterations=traj["iterations"], every=train + heldout)
         m = measure(r, art, test, how, mouth, real_lm, detector, params["synthesis"]["top_k_beta"])
@@ -175,7 +198,10 @@ def main() -> None:
         print(line, flush=True)
         if name == "default":
             default = art
-    footage_table(r, default, test, mouth, real_lm, detector, params["synthesis"]["top_k_beta"])
+    if not args.no_footage:
+        if "default" not in chosen:
+            raise SystemExit("the footage table renders the default: name it in --variant or pass --no-footage")
+        footage_table(r, default, test, mouth, real_lm, detector, params["synthesis"]["top_k_beta"])
 
 
 if __name__ == "__main__":

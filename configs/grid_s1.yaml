@@ -6,3 +6,5 @@ corpus:
   kind: grid
   path: ../shared/corpora/grid_s1
   fps: 25
+articulation:
+  global_variance: 2.0      # GRID's mouths open to the real amplitude at 2 (README "Articulation")

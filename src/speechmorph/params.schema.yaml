@@ -228,13 +228,13 @@ properties:
       appearance_dims: {type: integer, minimum: 0, default: 6, description: "The region's first EM-PCA coefficients that join the shape in the default's space (at most pca.components)."}
       session_normalise: {type: boolean, default: true, description: "Model each utterance relative to its own mean (its recording session) and render relative to the background's session; false: relative to the mean of all training utterances."}
       states: {type: integer, minimum: 1, default: 3, description: "Sub-phone states per phone segment in the context-dependent labels."}
-      model: {enum: [context, window], default: context, description: "The default's trajectory model over its context-dependent labels (states, min_frames): Gaussians with 7.6, or a ridge regression from the labels of the frames around each frame (window_frames, window_ridge; src/speechmorph/trajectory/window.py)."}
+      model: {enum: [context, window], default: window, description: "The default's trajectory model over its context-dependent labels (states, min_frames): Gaussians with 7.6, or a ridge regression from the labels of the frames around each frame (window_frames, window_ridge; src/speechmorph/trajectory/window.py)."}
       window_frames: {type: integer, minimum: 0, default: 3, description: "Half-width w (frames) of the window regression's phone window t - w .. t + w."}
       window_ridge: {type: number, exclusiveMinimum: 0, default: 1.0, description: "Ridge penalty of the window regression."}
       min_frames: {type: integer, minimum: 1, default: 30, description: "Training frames a context-dependent label needs; rarer labels back off to less specific ones."}
-      global_variance: {type: number, minimum: 0, default: 2.0, description: "Strength s of the global-variance compensation (Toda & Tokuda 2007): deviations scaled by 1 + s (g - 1), g the ratio of analysed to synthesised standard deviations; 0: none, 1: the plain compensation."}
+      global_variance: {type: number, minimum: 0, default: 0.0, description: "Strength s of the global-variance compensation (Toda & Tokuda 2007): deviations scaled by 1 + s (g - 1), g the ratio of analysed to synthesised standard deviations; 0: none, 1: the plain compensation, 2: also the MMM's own under-articulation (configs/grid_s1.yaml). Larger s opens the mouth wider and raises the articulation error."}
       beta_neighbours: {type: integer, minimum: 1, default: 8, description: "beta is the mean beta of this many training frames nearest to the synthesised shape."}
-      beta_smooth_frames: {type: number, minimum: 0, default: 1.5, description: "Gaussian smoothing of beta over time (frames)."}
+      beta_smooth_frames: {type: number, minimum: 0, default: 0.0, description: "Gaussian smoothing of beta over time (frames)."}
 
   render:
     type: object

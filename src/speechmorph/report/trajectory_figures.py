@@ -58,8 +58,9 @@ def plot_trajectories(ex, out: str | Path, corpus: str) -> None:
     if "shape_analysed" in ex.files:
         ax = axes[2]
         ax.plot(t, ex["shape_analysed"], "-", color="tab:blue", label="analysed")
-        ax.plot(t, ex["shape_trained"], "--", color="tab:orange",
-                label=f"default: synthesised (lambda {float(ex['default_lam']):g}, order {int(ex['default_order'])})")
+        model = (str(ex["default_model"]) if "default_model" in ex.files
+                 else f"lambda {float(ex['default_lam']):g}, order {int(ex['default_order'])}")
+        ax.plot(t, ex["shape_trained"], "--", color="tab:orange", label=f"default: synthesised ({model})")
         ax.plot(t, ex["shape_trained_gv"], "-", color="tab:red", lw=1.2, label="default: rendered (with GV)")
         ax.set_ylabel("shape u_1 (whitened)")
         ax.legend(fontsize=7)

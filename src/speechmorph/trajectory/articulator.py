@@ -66,6 +66,12 @@ class ShapeArticulator:
     beta_smooth_frames: float
     window: window_regression.WindowRegression | None = None
 
+    def describe(self) -> str:
+        """What makes the trajectory, for tables and figures."""
+        if self.window is not None:
+            return f"window regression over the context labels (w = {self.window.half_width})"
+        return f"context Gaussians, 7.6 at λ = {self.lam:g}, order {self.order}"
+
     def smooth_trajectory(self, phones) -> np.ndarray:
         """z (T, d) of the context labels before the variance compensation: 7.6, or the window
         regression."""

@@ -115,8 +115,8 @@ def optimum(rows: list[dict]) -> dict:
 THESIS_COLUMNS = [(f"{sym} {m}", f"{kind}_{m}") for kind, sym in (("alpha", "α"), ("beta", "β"))
                   for m in ("untrained", "trained", "dominance", "constant")]
 SHAPE_COLUMNS = [("constant", "shape_constant"), ("plain phones", "shape_phones"),
-                 ("context untrained", "shape_untrained"), ("context trained", "shape_trained"),
-                 ("trained + GV", "shape_trained_gv")]
+                 ("context untrained", "shape_untrained"), ("default's model", "shape_trained"),
+                 ("model + GV", "shape_trained_gv")]
 
 
 def sweep_markdown(rows: list[dict], best: dict, columns: list[tuple[str, str]]) -> str:
@@ -133,7 +133,8 @@ def markdown(rows: list[dict], best: dict) -> str:
     """The sweep table as Markdown, the optimum marked (and the default method's part when present)."""
     text = sweep_markdown(rows, best, THESIS_COLUMNS)
     if "default" in best:
-        text += ("\nDefault method (context-dependent models in the session-normalised shape + appearance space; "
+        text += ("\nDefault method (its model of articulation.model over the context-dependent labels, in the "
+                 "session-normalised shape + appearance space; "
                  "RMS per frame in its whitened units):\n\n" + sweep_markdown(rows, best["default"], SHAPE_COLUMNS))
     return text
 

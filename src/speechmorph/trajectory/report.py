@@ -31,9 +31,10 @@ def space_statistics(utts: list[Utterance], art: ShapeArticulator) -> dict:
     return out
 
 
-def rows(stats: dict, sweep: list[dict], *, thesis: dict, default: dict) -> list[dict]:
+def rows(stats: dict, sweep: list[dict], *, thesis: dict, default: dict, model: str) -> list[dict]:
     """Table rows: (configuration, space, phone R², CV RMS, constant RMS, reduction) at the optima
-    ``thesis`` and ``default`` ({lambda, order}) of the sweep rows (CSV rows as dicts)."""
+    ``thesis`` and ``default`` ({lambda, order}) of the sweep rows (CSV rows as dicts); ``model``
+    names the default's trajectory model (:meth:`.ShapeArticulator.describe`)."""
     def at(best):
         return next(r for r in sweep if float(r["lambda"]) == float(best["lambda"])
                     and int(r["order"]) == int(best["order"]))
@@ -45,7 +46,7 @@ def rows(stats: dict, sweep: list[dict], *, thesis: dict, default: dict) -> list
                     "constant_rms": float(t[f"{kind}_constant"])})
     for key, name in (("shape_phones", "session-normalised shape + appearance, plain-phone Gaussians"),
                       ("shape_untrained", "+ context-dependent sub-phone labels (untrained)"),
-                      ("shape_trained", "+ trained (7.13-7.14): the default's models"),
+                      ("shape_trained", f"the default's model: {model}"),
                       ("shape_trained_gv", "+ global-variance compensation (what is rendered)")):
         out.append({"configuration": name, "space": "default", "phone_r2": stats["default"]["phone_r2"],
                     "cv_rms": float(d[key]), "constant_rms": float(d["shape_constant"])})

@@ -81,7 +81,8 @@ def train_final(region: Path, analysis: Path, aligned: list[Path], pca: Path, fl
                                          lam=chosen["default"]["lambda"], order=chosen["default"]["order"],
                                          learning_rate=cfg["learning_rate"], iterations=cfg["iterations"])
     stats = report.space_statistics(train, default["articulator"])
-    table = report.rows(stats, sweep_rows, thesis=chosen["thesis"], default=chosen["default"])
+    table = report.rows(stats, sweep_rows, thesis=chosen["thesis"], default=chosen["default"],
+                        model=default["articulator"].describe())
     pinned = cfg["lambda"] is not None or cfg["order"] is not None
     metrics = {"lambda": lam, "order": order, "default_lambda": chosen["default"]["lambda"],
                "default_order": chosen["default"]["order"],
@@ -107,7 +108,8 @@ def _examples(test: list, result: dict, default: dict, chosen: dict) -> dict:
     dims = {k: int(np.argmax(example.params(k).var(0))) for k in ("alpha", "beta")}
     return dict(id=example.id, phones=np.array(example.phones), lam=chosen["thesis"]["lambda"],
                 order=chosen["thesis"]["order"], default_lam=chosen["default"]["lambda"],
-                default_order=chosen["default"]["order"], **{f"{k}_dim": dims[k] for k in dims},
+                default_order=chosen["default"]["order"], default_model=default["articulator"].describe(),
+                **{f"{k}_dim": dims[k] for k in dims},
                 **{f"{k}_{m}": (example.params(k) if m == "analysed" else s[m][k])[:, dims[k]]
                    for k in dims for m in ("analysed", "untrained", "trained", "dominance", "constant")},
                 **{f"shape_{m}": v[:, 0] for m, v in shape.items()},
