@@ -4,10 +4,12 @@ held-out re-synthesis, without encoding; prints one line per variant.
     .venv/bin/python benchmarks/articulation.py [--configfile configs/grid_s1.yaml] [--utterances 10]
         [--variant NAME ...] [--no-footage]
 
-Needs a finished run under ``--results`` (default: ``results/<corpus.name>`` of params.yaml with
-the ``--configfile`` overlays, whose ``articulation`` block is the default measured here) (analysis, alignment, PCA, lip-sync landmarks of the
-real clips, the noise model). For each variant, the default articulator is fitted on the
-training utterances at the optimum of the run's sweep, every held-out utterance (the first
+Needs a finished run under ``--results`` (default: ``results/<corpus.name>`` of params.yaml
+with the ``--configfile`` overlays, whose ``articulation`` block is the default measured here):
+analysis, alignment, PCA, lip-sync landmarks of the real clips, the noise model. For each
+variant, the default articulator is fitted on the training utterances at the optimum of the
+run's sweep (the context models of a run whose default is the window regression at their own:
+:func:`context_setting`), every held-out utterance (the first
 ``--utterances``) is synthesised, noise added, colour-matched and composited onto its own
 frames as the render stage does, and measured: mouth-region PSNR and SSIM against the real
 frames, and by dlib landmarks against the real clip the opening correlation, LMD, amplitude
@@ -156,7 +158,8 @@ def main() -> None:
     ap.add_argument("--configfile", action="append", default=[], help="overlays on params.yaml, as for snakemake")
     ap.add_argument("--results", type=Path, default=None, help="the run's folder (default: results/<corpus.name>)")
     ap.add_argument("--utterances", type=int, default=10)
-    ap.add_argument("--variant", action="append", choices=list(VARIANTS), help="a variant to measure (repeat; default: all)")
+    ap.add_argument("--variant", action="append", choices=list(VARIANTS),
+                    help="a variant to measure (repeat; default: all)")
     ap.add_argument("--no-footage", action="store_true", help="skip the footage table")
     args = ap.parse_args()
     cv2.setNumThreads(1)
@@ -172,10 +175,9 @@ def main() -> None:
     detector = LandmarkDetector()
     traj = params["trajectory"]
     model = params["articulation"]["model"]
+    setting = (best["lambda"], best["order"]) if model == "context" else context_setting(r)
     print(f"{len(test)} held-out utterances of {r.name}; default: articulation.model {model}, compensation "
-          f"{params['articulation']['global_variance']:g}" + (f", lambda {best['lambda']:g}, order {best['order']}"
-                                                              if model == "context" else
-                                                              "; context models at lambda %g, order %d" % context_setting(r)))
+          f"{params['articulation']['global_variance']:g}; context models at lambda {setting[0]:g}, order {setting[1]}")
     known = SyntheticTruth.of(r)
     truth = ({u.id: known.of_utterance(u.id)["articulation"] for u in train + heldout}
              if known.path.is_dir() else None)
@@ -184,9 +186,7 @@ def main() -> None:
     chosen = {n: VARIANTS[n] for n in args.variant} if args.variant else VARIANTS
     for name, how in chosen.items():
         cfg = params["articulation"] | {k: v for k, v in how.items() if k in params["articulation"]}
-        lam, order = context_setting(r) if cfg["model"] != params["articulation"]["model"] else (best["lambda"],
-                                                                                                 best["order"])
-        art = articulator.fit(train, flows, cfg=cfg, lam=lam, order=order,
+        art = articulator.fit(train, flows, cfg=cfg, lam=setting[0], order=setting[1],   # the window ignores them
                               learning_rate=traj["learning_rate"],
                               iterations=traj["iterations"], every=train + heldout)
         m = measure(r, art, test, how, mouth, real_lm, detector, params["synthesis"]["top_k_beta"])

@@ -1,4 +1,4 @@
-"""The default articulation method: context-dependent phone models in a session-normalised
+"""The default articulation method: a model of context-dependent phone labels in a session-normalised
 space of mouth shape and appearance, with global-variance compensation and β chosen by the
 synthesised coordinates.
 
@@ -6,8 +6,9 @@ From a frame phone stream (T,) and the session (the utterance whose footage it i
 
 1. frame labels by :class:`.context.ContextLabeller` (left/right context and sub-phone state,
    backed off where training data is thin);
-2. the trajectory z (T, d) by 7.6 with the (trained) Gaussians of those labels in the
-   session-normalised space of :mod:`.joint`;
+2. the trajectory z (T, d) in the session-normalised space of :mod:`.joint`: by the window
+   regression of :mod:`.window` over the labels of frames t - w .. t + w (``model: window``, the
+   default), or by 7.6 with the trained Gaussians of the labels (``model: context``);
 3. global-variance compensation (Toda & Tokuda 2007, in its simplest form): per dimension,
    deviations from the utterance's mean are scaled by ``gv_gain`` = 1 + s (g - 1), g =
    sqrt(within-utterance variance of the analysed training trajectories / that of their
@@ -17,7 +18,8 @@ From a frame phone stream (T,) and the session (the utterance whose footage it i
 4. x = the session's mean + z * scale; α (T, N) = the minimum-norm α of its shape part;
 5. β (T, N): the mean β of the ``neighbours`` training frames nearest to x(t) (in units of
    ``scale``; frames of the same session and mouth state come first), smoothed over time by a
-   Gaussian of ``beta_smooth_frames`` (a mean of simplex points stays on the simplex).
+   Gaussian of ``beta_smooth_frames`` when it is above 0 (a mean of simplex points stays on the
+   simplex).
 
 The thesis-exact method (Gaussians of the plain phones on α and on β, 7.6, nothing else) is
 :class:`ThesisArticulator`; both offer ``parameters(phones, session) -> (alpha, beta)``.

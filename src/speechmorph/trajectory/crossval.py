@@ -133,7 +133,7 @@ def markdown(rows: list[dict], best: dict) -> str:
     """The sweep table as Markdown, the optimum marked (and the default method's part when present)."""
     text = sweep_markdown(rows, best, THESIS_COLUMNS)
     if "default" in best:
-        text += ("\nDefault method (its model of articulation.model over the context-dependent labels, in the "
+        text += ("\nDefault method (the model that articulation.model names, over the context-dependent labels, in the "
                  "session-normalised shape + appearance space; "
                  "RMS per frame in its whitened units):\n\n" + sweep_markdown(rows, best["default"], SHAPE_COLUMNS))
     return text
