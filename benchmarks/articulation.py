@@ -17,10 +17,11 @@ ratio and best lag (:mod:`speechmorph.lipsync.measures`). Variants: the default;
 compensation at strength 0, 1, 2; the space with a perfect trajectory (``oracle``: the
 utterance's own analysed coordinates, so only the space and the choice of β lose); the
 analysed α, β themselves (the MMM's reconstruction: what no trajectory can beat); the default
-without noise; the default without the session normalisation; the default with the window
-regression's β smoothed over time as the context models' was; the context-dependent Gaussians
-with 7.6 (``articulation.model: context``, the default before the window regression of
-:mod:`speechmorph.trajectory.window`), with and without the variance compensation. On the synthetic corpus (where
+without noise; the default without the session normalisation; the default with β smoothed
+over 1.5 frames (as the context models had it); the context-dependent Gaussians with 7.6
+(``articulation.model: context``, the default before the window regression of
+:mod:`speechmorph.trajectory.window`), with and without the variance compensation. On the
+synthetic corpus (where
 ``corpus/truth`` exists) each line also gives the held-out articulation RMS against the truth
 (:mod:`speechmorph.trajectory.articulation`, every held-out utterance).
 
@@ -48,9 +49,8 @@ from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
 from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
 from speechmorph.artifacts import (Alignment, Analysis, Flows, IngestedUtterance, Motion, Pca, Region,  # noqa: E402
                                    SyntheticTruth)
-from speechmorph.render import composite  # noqa: E402
 from speechmorph.render.novel import ping_pong  # noqa: E402
-from speechmorph.render.stage import MouthModel, compare, positive_beta, ring_of  # noqa: E402
+from speechmorph.render.stage import MouthModel, colour_matched, compare, composited, positive_beta  # noqa: E402
 from speechmorph.trajectory import articulation, articulator, data  # noqa: E402
 from speechmorph.trajectory.stage import read_sweep_rows  # noqa: E402
 
@@ -79,14 +79,8 @@ def composited_lips(u, syn: np.ndarray, footage: tuple, mouth: MouthModel, real_
     (frames (>= T, H, W, 3), homographies) as the render stage does; returns the regions as
     shown and the landmark comparison with the real clip of ``u``."""
     backgrounds, homs = footage
-    corner = composite.corner_of(mouth.box)
-    own = np.stack([composite.background_region(backgrounds[t], corner=corner, h=homs[t],
-                                                shape=mouth.masks["mouth"].shape)
-                    for t in range(len(syn))])
-    gain, offset = composite.colour_transform(syn, own, ring_of(mouth.masks["mouth"]))
-    shown = np.clip(syn * gain + offset, 0, 1).astype(np.float32)
-    lm = detector.clip(composite.composite(backgrounds[t], shown[t], mouth.masks["mouth_soft"], corner=corner, h=homs[t])
-                       for t in range(len(syn)))
+    shown = colour_matched(syn, backgrounds, homs, mouth)
+    lm = detector.clip(composited(shown, backgrounds, homs, mouth))
     canonical = measures.canonical_rigid(real_lm[u.id])
     return shown, measures.compare(measures.normalise(real_lm[u.id], canonical),
                                    measures.normalise(measures.fit_length(lm, len(real_lm[u.id])), canonical))

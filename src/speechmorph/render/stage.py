@@ -118,20 +118,33 @@ def render(phones: list[str], articulator, mouth: MouthModel, backgrounds: np.nd
     t0 = time.perf_counter()
     alpha, beta = articulator.parameters(phones, session)
     rng = np.random.default_rng(seed)
-    masks, box = mouth.masks, mouth.box
-    corner = composite.corner_of(box)
-    shape = masks["mouth"].shape
     mouths = mouth.noise.add_sequence((mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), top_k)
                                        for t in range(len(phones))), rng)
-    own = np.stack([composite.background_region(backgrounds[t], corner=corner, h=homographies[t], shape=shape)
-                    for t in range(len(phones))])
-    gain, offset = composite.colour_transform(mouths, own, ring_of(masks["mouth"]))
-    shown = np.clip(mouths * gain + offset, 0, 1).astype(np.float32)
-    frames = (composite.composite(backgrounds[t], shown[t], masks["mouth_soft"], corner=corner, h=homographies[t])
-              for t in range(len(phones)))
+    shown = colour_matched(mouths, backgrounds, homographies, mouth)
+    frames = composited(shown, backgrounds, homographies, mouth)
     samples, rate = audio if audio is not None else (None, None)
     n = write_mp4(out, frames, fps=fps, size=backgrounds[0].shape[:2], audio=samples, audio_rate=rate)
     return {"regions": shown, "frames": n, "seconds": time.perf_counter() - t0}
+
+
+def colour_matched(mouths: np.ndarray, backgrounds: np.ndarray, homographies: np.ndarray,
+                   mouth: MouthModel) -> np.ndarray:
+    """Synthetic regions (T, h, w, 3) float in [0, 1] matched in colour to the first T
+    ``backgrounds``' own regions (one per-channel gain and offset for the clip, fitted on the
+    skin around the mouth), clipped to [0, 1]: float32."""
+    corner, shape = composite.corner_of(mouth.box), mouth.masks["mouth"].shape
+    own = np.stack([composite.background_region(backgrounds[t], corner=corner, h=homographies[t], shape=shape)
+                    for t in range(len(mouths))])
+    gain, offset = composite.colour_transform(mouths, own, ring_of(mouth.masks["mouth"]))
+    return np.clip(mouths * gain + offset, 0, 1).astype(np.float32)
+
+
+def composited(shown: np.ndarray, backgrounds: np.ndarray, homographies: np.ndarray, mouth: MouthModel):
+    """The frames (H, W, 3) uint8, one per region of ``shown`` (T, h, w, 3), with the region
+    blended into its background through the feathered mouth mask (a generator)."""
+    corner = composite.corner_of(mouth.box)
+    return (composite.composite(backgrounds[t], shown[t], mouth.masks["mouth_soft"], corner=corner, h=homographies[t])
+            for t in range(len(shown)))
 
 
 def compare(real: np.ndarray, synthetic: np.ndarray, mouth: np.ndarray) -> dict:
