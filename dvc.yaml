@@ -177,6 +177,7 @@ stages:
     - src/speechmorph/mmm/__init__.py
     - src/speechmorph/mmm/prototypes.py
     - src/speechmorph/mmm/region.py
+    - src/speechmorph/region_box.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/stabilization_figure.py
     - src/speechmorph/stabilize/__init__.py
@@ -198,6 +199,8 @@ stages:
     - results/synthetic/metrics/masks.json
     params:
     - stabilize
+    - mmm.region
+    - mmm.region_grow
     outs:
     - results/synthetic/stabilize/motion:
         persist: true
@@ -246,6 +249,7 @@ stages:
     - src/speechmorph/mmm/stage.py
     - src/speechmorph/mmm/warping.py
     - src/speechmorph/npy_rows.py
+    - src/speechmorph/region_box.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/mmm_figures.py
     - src/speechmorph/split.py
@@ -415,6 +419,7 @@ stages:
     - src/speechmorph/phonetic/aligner.py
     - src/speechmorph/phonetic/pronunciations.py
     - src/speechmorph/phonetic/stage.py
+    - src/speechmorph/region_box.py
     - src/speechmorph/render/__init__.py
     - src/speechmorph/render/composite.py
     - src/speechmorph/render/encode.py
@@ -575,6 +580,7 @@ stages:
     - src/speechmorph/phonetic/aligner.py
     - src/speechmorph/phonetic/pronunciations.py
     - src/speechmorph/phonetic/stage.py
+    - src/speechmorph/region_box.py
     - src/speechmorph/render/__init__.py
     - src/speechmorph/render/composite.py
     - src/speechmorph/render/encode.py

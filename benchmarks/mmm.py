@@ -7,7 +7,9 @@ core (numba, BLAS and OpenCV single-threaded):
 
 - synthesis (6.7) with the top-K β, frames per second, from the analysed (α, β) of
   corpus frames;
-- analysis (6.9 + the QP 6.11) frames per second, from frames and their correspondences;
+- analysis (6.9 + the QP 6.11) frames per second, from frames and their flows straight from I_1
+  (the concatenated correspondences the stage analyses are a temporary file, gone after the run;
+  the analysis costs the same whatever the flow);
 - the baseline measured in the same run: a bilinear backward warp of one region image
   with OpenCV (``cv2.remap``), and the ratios against it;
 - the wall time and peak memory of the flows stage, from Snakemake's benchmark file.
@@ -29,7 +31,9 @@ from pathlib import Path  # noqa: E402
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
-from speechmorph.artifacts import Analysis, Flows, Region  # noqa: E402
+from speechmorph.artifacts import Analysis, Flows, Prototypes, Region  # noqa: E402
+from speechmorph.flow import FlowEstimator  # noqa: E402
+from speechmorph.mmm.flows import direct  # noqa: E402
 from speechmorph.mmm.stage import load_model  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
@@ -51,11 +55,11 @@ def main() -> None:
     cv2.setNumThreads(1)
     r = args.results
     model = load_model(Flows.of(r).path)
-    frames, corr = Region.of(r).frames(), Flows.of(r).correspondences()
+    frames = Region.of(r).frames()
     alpha, beta = Analysis.of(r).alpha(), Analysis.of(r).beta()
     rows = np.linspace(0, len(frames) - 1, min(args.frames, len(frames))).round().astype(int)
     images = [np.asarray(frames[r], np.float32) / 255 for r in rows]
-    flows = [np.array(corr[r]) for r in rows]                            # read into memory before timing
+    flows = list(direct(frames, root=int(Prototypes.of(r).rows()[0]), rows=rows, est=FlowEstimator("dis")))
     h, w = images[0].shape[:2]
     print(f"MMM of {args.results.name}: {model.count} prototypes, region {w}x{h}, {len(rows)} frames")
 

@@ -16,7 +16,7 @@ CODE = [p for d in ("src", "workflow", "benchmarks") for p in (REPO / d).rglob("
         if p.suffix in (".py", ".smk") and "egg-info" not in str(p)]
 
 
-@pytest.mark.parametrize("name", ["frames.mkv", "record.json", "homographies.npy", "frames.npy", "index.tsv",
+@pytest.mark.parametrize("name", ["region.mkv", "record.json", "homographies.npy", "frames.npy", "index.tsv",
                                   "region.json", "masks.npz", "frame_phones.tsv", "audio_16k.wav", "alpha.npy"])
 def test_stage_file_names_are_defined_once(name):
     hits = [f"{p.relative_to(REPO)}:{i}" for p in CODE for i, line in enumerate(p.read_text().splitlines(), 1)
@@ -33,7 +33,7 @@ def test_rule_scripts_are_thin():
 def test_artifacts_know_their_paths_and_records(tmp_path):
     assert IngestedUtterance.pattern("results/x") == "results/x/corpus/utterances/{uid}"
     u = IngestedUtterance.of(tmp_path, uid="a1")
-    assert u.path == tmp_path / "corpus" / "utterances" / "a1" and u.frames.name == "frames.mkv"
+    assert u.path == tmp_path / "corpus" / "utterances" / "a1" and u.audio_16k.name == "audio_16k.wav"
     assert Region.of(tmp_path).index_path == tmp_path / "mmm" / "region" / "index.tsv"
     for uid, status in (("a1", "ok"), ("b2", "skipped")):
         d = Motion.of(tmp_path, uid=uid).path

@@ -1,13 +1,14 @@
 """Ingesting utterances: outputs, every kind of bad input with its message, skip mode, the manifest."""
 
+import hashlib
 import json
 import re
 import shutil
 
-import numpy as np
 import pytest
 
 from speechmorph import media
+from speechmorph.artifacts import IngestedUtterance
 from speechmorph.corpus import ingest, manifest, sources
 from speechmorph.errors import InputError
 
@@ -25,9 +26,13 @@ def test_ingest_real_grid_utterance(grid_subset, tmp_path):
     assert record["transcript"] == "bin blue at f three soon"
     assert record["audio_rate"] == 44100 and record["audio_channels"] == 2
     assert sorted(p.name for p in out.iterdir()) == [
-        "alignment.TextGrid", "audio_16k.wav", "audio_orig.wav", "frames.mkv", "record.json"]
-    cached = media.read_frames(out / "frames.mkv")
-    assert np.array_equal(cached, media.decode_clip(grid_subset / "video" / "bbaf3s.mpg").frames)
+        "alignment.TextGrid", "audio_16k.wav", "audio_orig.wav", "record.json"]
+    video = grid_subset / "video" / "bbaf3s.mpg"
+    assert record["source_sha256"] == hashlib.sha256(video.read_bytes()).hexdigest()
+    assert IngestedUtterance(out).frames == video.absolute()
+    moved = tmp_path / "elsewhere"                       # the folder and the corpus moved together
+    shutil.copytree(tmp_path, moved, symlinks=True)
+    assert IngestedUtterance(moved / "out" / "bbaf3s").frames == moved / video.relative_to(tmp_path)
     audio, rate = media.read_wav(out / "audio_16k.wav")
     assert rate == 16000 and audio.shape[0] == 1 and abs(audio.shape[1] / 16000 - 2.978) < 0.01
     assert json.loads((out / "record.json").read_text()) == record

@@ -3,19 +3,20 @@
 import numpy as np
 import pytest
 
-from speechmorph.mmm import evaluation, region, stage
+from speechmorph import region_box
+from speechmorph.mmm import evaluation, stage
 from speechmorph.split import holdout_ids
 
 
 def test_region_box_grows_around_the_mask_in_cropped_coordinates():
     mask = np.zeros((100, 120), bool)
     mask[60:70, 40:60] = True                               # 20 wide, 10 high
-    box = region.box_of(mask, 0.5, margin=5)
+    box = region_box.box_of(mask, 0.5, margin=5)
     assert box == {"x": 25, "y": 50, "width": 40, "height": 20, "margin_px": 5}
     ref = np.arange(100 * 120).reshape(100, 120)
-    assert np.array_equal(region.cut_reference(ref, box), ref[55:75, 30:70])
+    assert np.array_equal(region_box.cut_reference(ref, box), ref[55:75, 30:70])
     with pytest.raises(ValueError, match="empty"):
-        region.box_of(np.zeros((10, 10), bool), 0.2, 0)
+        region_box.box_of(np.zeros((10, 10), bool), 0.2, 0)
 
 
 def test_holdout_takes_every_nth_sorted_utterance():

@@ -6,6 +6,7 @@ import cv2
 import numpy as np
 import pytest
 
+from speechmorph.artifacts import StabilisedUtterance, path_from
 from speechmorph.media import iter_frames, read_frames
 from speechmorph.stabilize import homography, stage, warp
 from speechmorph.flow import FlowEstimator
@@ -81,18 +82,22 @@ def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path):
     masks = dict(moved, reference=reference, eyes_soft=moved["eyes"].astype(np.float32))
     ingest = tmp_path / "ingest"
     ingest.mkdir()
-    (ingest / "record.json").write_text(json.dumps({"id": c["ids"][3], "status": "ok", "fps": 25.0}))
-    (ingest / "frames.mkv").symlink_to(c["frames"][3])
+    (ingest / "record.json").write_text(json.dumps({"id": c["ids"][3], "status": "ok", "fps": 25.0,
+                                                    "video": path_from(ingest, c["frames"][3])}))
     record = stage.estimate_motion(ingest, masks, cfg=STAB, out_dir=tmp_path / "motion")
     est = np.load(tmp_path / "motion" / "homographies.npy")
     true = np.load(c["truth"][3])["homographies"] @ np.linalg.inv(ref_pose)
     err = np.array([homography.corner_error(a, b, (h, w)).mean() for a, b in zip(est, true)])
     assert err.mean() < 0.25 and err.max() < 1.0          # measured on the default corpus: mean 0.17, max 0.58
     assert record["max_head_shift_px"] > 0.5                # there was motion to recover
-    out = stage.stabilize_utterance(ingest, tmp_path / "motion", masks, out_dir=tmp_path / "stable", margin=4,
-                                    backend="dis", every=5)
-    stable = read_frames(tmp_path / "stable" / "frames.mkv")
-    assert stable.shape[1:3] == (h - 8, w - 8) and len(stable) == record["frames"]
+    box = {"x": 10, "y": 30, "width": 40, "height": 24, "margin_px": 4}
+    out = stage.stabilize_utterance(ingest, tmp_path / "motion", masks, cfg=STAB, out_dir=tmp_path / "stable",
+                                    margin=4, box=box)
+    stable = read_frames(StabilisedUtterance(tmp_path / "stable").region)
+    assert stable.shape[1:3] == (24, 40) and len(stable) == record["frames"] and out["box"] == box
+    homs = np.load(tmp_path / "motion" / "homographies.npy")
+    whole = stage.stabilised(warp.to_reference(read_frames(c["frames"][3])[7], homs[7]), masks, 4)
+    assert whole.shape[:2] == (h - 8, w - 8) and np.array_equal(stable[7], whole[30:54, 10:50])
     assert np.median(out["residual_after_px"]) < 0.25 * np.median(record["residual_before_px"])
 
 

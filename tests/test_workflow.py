@@ -78,7 +78,7 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
         phones = (out / "align" / "utterances" / uid / "frame_phones.tsv").read_text().splitlines()
         assert len(phones) == 1 + next(r["frames"] for r in rows if r["id"] == uid)
         stable = out / "stabilize" / "utterances" / uid
-        assert (stable / "frames.mkv").is_file() and (stable / "homographies.npy").is_file()
+        assert (stable / "region.mkv").is_file() and (stable / "homographies.npy").is_file()
     align = json.loads((out / "metrics" / "align.json").read_text())
     assert align["aligned"] == 3 and align["word_boundary_error"]["n"] > 0
     masks = json.loads((out / "metrics" / "masks.json").read_text())

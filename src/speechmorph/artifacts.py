@@ -5,8 +5,8 @@ Every class wraps one path (a folder or a file) and knows
 - ``PATTERN``: where the output lives under a run's results folder (``results/<corpus>``),
   with Snakemake wildcards such as ``{uid}``; :meth:`Artifact.pattern` gives the full pattern
   that the rules files declare as ``output:`` and ``input:``;
-- its files, as properties returning paths (``IngestedUtterance(d).frames`` is the frame
-  cache ``d / FRAMES_VIDEO``); writing code wraps its temporary folder the same way;
+- its files, as properties returning paths (``Motion(d).homographies`` is
+  ``d / HOMOGRAPHIES``); writing code wraps its temporary folder the same way;
 - for per-utterance folders, its ``record.json``: :attr:`Recorded.record`, :attr:`Recorded.ok`,
   :attr:`Recorded.skip_reason`, and :meth:`Recorded.write_record`.
 
@@ -16,14 +16,15 @@ Stage functions, rule scripts and benchmarks open stage outputs only through the
 from __future__ import annotations
 
 import json
+import os
 import re
 from functools import cached_property
 from pathlib import Path
 
 import numpy as np
 
-#: The lossless frame cache of an ingested or stabilised utterance (FFV1 in Matroska).
-FRAMES_VIDEO = "frames.mkv"
+#: The stabilised frames of an utterance cut to the MMM region, lossless (FFV1 in Matroska).
+REGION_VIDEO = "region.mkv"
 #: The record of a per-utterance stage folder (``status``: ``ok`` or ``skipped`` with a ``reason``).
 RECORD = "record.json"
 #: Homographies (T, 3, 3) float64, reference -> frame.
@@ -103,14 +104,30 @@ class Recorded(Artifact):
         return record
 
 
+def path_from(folder, target) -> str:
+    """``target``'s path relative to ``folder``, lexically (symbolic links are not followed), so that
+    it stays valid from any working directory and when the two are moved together."""
+    return os.path.relpath(os.path.abspath(target), os.path.abspath(folder))
+
+
+def resolve_from(folder, relative: str) -> Path:
+    """The inverse of :func:`path_from`: ``relative`` (to ``folder``) as a normalised absolute path."""
+    return Path(os.path.normpath(os.path.join(os.path.abspath(folder), relative)))
+
+
 class IngestedUtterance(Recorded):
-    """An utterance decoded into the frame cache (corpus stage)."""
+    """An utterance checked by the corpus stage; its frames are read from the corpus' own video."""
 
     PATTERN = "corpus/utterances/{uid}"
-    frames = _file(FRAMES_VIDEO, "every video frame, lossless (FFV1, 8-bit RGB), no audio")
     audio_16k = _file("audio_16k.wav", "16 kHz mono 16-bit PCM, for the aligner")
     audio_orig = _file("audio_orig.wav", "the original audio (its rate and channels), for export")
     alignment = _file(ALIGNMENT_TEXTGRID, "the corpus' own alignment, when it ships one")
+
+    @property
+    def frames(self) -> Path:
+        """The source video, whose frames every stage decodes where it needs them (the record's
+        ``video``, a path relative to this folder; ``source_sha256`` is its content's digest)."""
+        return resolve_from(self.path, self.record["video"])
 
 
 class Alignment(Recorded):
@@ -131,10 +148,10 @@ class Motion(Recorded):
 
 
 class StabilisedUtterance(Recorded):
-    """Stabilised, cropped frames of one utterance (stabilize stage)."""
+    """Stabilised frames of one utterance cut to the MMM region (stabilize stage)."""
 
     PATTERN = "stabilize/utterances/{uid}"
-    frames = _file(FRAMES_VIDEO, "stabilised, cropped frames, reference eyes pasted")
+    region = _file(REGION_VIDEO, "stabilised frames (reference eyes pasted, cropped) cut to the record's box")
     homographies = _file(HOMOGRAPHIES, "(T, 3, 3) float64 the frames were warped by")
 
 
@@ -209,19 +226,27 @@ class Prototypes(Artifact):
 
 
 class Flows(Artifact):
-    """Corpus graph, Dijkstra tree and concatenated correspondences (mmm stage)."""
+    """Corpus graph, Dijkstra tree and the MMM's prototype flows (mmm stage)."""
 
     PATTERN = "mmm/flows"
     model_path = _file("model.npz", "images (N, H, W, 3), flows and direct_flows (N, 2, H, W) float32")
-    correspondences_path = _file("correspondences.npy", "(S, 2, H, W) float32, C^novel of every frame")
     tree_path = _file("tree.npz", "parent, distance, depth, order")
     graph_path = _file("graph.json", "bridges, path lengths, timing")
 
     def arrays(self) -> dict:
         return dict(np.load(self.model_path))
 
-    def correspondences(self) -> np.ndarray:
-        return np.load(self.correspondences_path, mmap_mode="r")
+
+class Correspondences(Artifact):
+    """The concatenated correspondences C^novel of every region frame from I_1, (S, 2, H, W) float32
+    (mmm stage): a temporary file, deleted once the analysis (and, on the synthetic corpus, the
+    evaluation against the true flows) has read it (1.3 GB on GRID; made again when needed)."""
+
+    PATTERN = "mmm/correspondences.npy"
+
+    def array(self) -> np.ndarray:
+        """The correspondences, memory-mapped."""
+        return np.load(self.path, mmap_mode="r")
 
 
 class Analysis(Artifact):

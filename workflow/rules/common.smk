@@ -6,7 +6,7 @@ from snakemake.exceptions import WorkflowError
 
 import speechmorph
 from speechmorph import config as params_schema
-from speechmorph.artifacts import (Alignment, Analysis, CorpusMasks, Flows, IngestedUtterance, Motion, Pca, Prototypes, Region,
+from speechmorph.artifacts import (Alignment, Analysis, CorpusMasks, Correspondences, Flows, IngestedUtterance, Motion, Pca, Prototypes, Region,
                                    SaidSentence, StabilisedUtterance, SyntheticTruth)
 from speechmorph.errors import InputError, ParamsError
 from speechmorph.split import holdout_ids

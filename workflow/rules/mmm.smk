@@ -81,6 +81,7 @@ rule compute_flows:
         prototypes=rules.choose_prototypes.output.prototypes,
     output:
         flows=directory(Flows.pattern(RESULTS)),
+        correspondences=temp(Correspondences.pattern(RESULTS)),
     params:
         flows=config["flows"],
         code=code_digest("compute_flows.py"),
@@ -101,6 +102,7 @@ rule analyze_shard:
     input:
         region=rules.extract_region.output.region,
         flows=rules.compute_flows.output.flows,
+        correspondences=rules.compute_flows.output.correspondences,
     output:
         shard=temp(f"{MMM_DIR}/analysis_shards/{{shard}}.npz"),
     params:
@@ -147,6 +149,8 @@ rule evaluate_mmm:
         analysis=rules.merge_analysis.output.analysis,
         reference=rules.choose_reference.output.reference,
         truth=truth_files(),
+        # measured against the true flows only: without a truth the evaluation leaves them alone
+        **({"correspondences": rules.compute_flows.output.correspondences} if truth_files() else {}),
     output:
         metrics=f"{RESULTS}/metrics/mmm.json",
         table=f"{MMM_DIR}/evaluation/reconstruction.csv",

@@ -1,6 +1,6 @@
 # Stabilize stage (thesis 5.2): optical flow from the reference frame inside the rigid
 # part of the head, a robust least-squares perspective warp per frame, warp and crop,
-# reference eyes pasted through the feathered eye mask.
+# reference eyes pasted through the feathered eye mask; kept: the MMM region of every frame.
 
 STAB = config["stabilize"]
 
@@ -64,6 +64,7 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("stabilize_utterance"
         params:
             ids=UTTERANCE_SHARDS[shard],
             stabilize=STAB,
+            region={k: config["mmm"][k] for k in ("region", "region_grow")},
             code=code_digest("stabilize_utterance.py"),
         threads: 1
         resources:
@@ -83,6 +84,7 @@ rule summarize_stabilization:
         motion=expand(Motion.pattern(RESULTS), uid=UTTERANCES),
         stable=expand(StabilisedUtterance.pattern(RESULTS), uid=UTTERANCES),
         utterances=utterance_dirs,
+        masks=rules.derive_masks.output.masks,
         crop=rules.choose_crop.output.crop,
         reference=rules.choose_reference.output.reference,
         truth=truth_files(),
@@ -114,6 +116,6 @@ dvc_stage(
     "stabilize",
     rules=[*SHARDED_STEPS["estimate_head_motion"]["rules"], "choose_crop", *SHARDED_STEPS["stabilize_utterance"]["rules"],
            "summarize_stabilization"],
-    params=["stabilize"],
+    params=["stabilize", "mmm.region", "mmm.region_grow"],
     after=["corpus", "masks"],
 )

@@ -5,5 +5,6 @@ from speechmorph.mmm.stage import compute_flows
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
-info = compute_flows(sm.input.region, sm.input.pca, sm.input.prototypes, out_dir=sm.output.flows, cfg=sm.params.flows)
+info = compute_flows(sm.input.region, sm.input.pca, sm.input.prototypes, out_dir=sm.output.flows,
+                     correspondences=sm.output.correspondences, cfg=sm.params.flows)
 log.info("flows: %s", info)

@@ -1,15 +1,15 @@
-"""Rule stabilize_utterance_<shard>: warp, eye paste and crop of the shard's utterances' frames."""
+"""Rule stabilize_utterance_<shard>: warp, eye paste, crop and region cut of the shard's utterances' frames."""
 
-import numpy as np
-
+from speechmorph.artifacts import CorpusMasks
 from speechmorph.atomic import read_json
 from speechmorph.logs import start_job
+from speechmorph.region_box import box_for
 from speechmorph.stabilize.stage import stabilize_utterance
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
-cfg, masks, margin = sm.params.stabilize, dict(np.load(sm.input.masks)), read_json(sm.input.crop)["margin_px"]
+masks, margin = CorpusMasks(sm.input.masks).arrays(), read_json(sm.input.crop)["margin_px"]
+box = box_for(masks, sm.params.region, margin)                  # the MMM region: the stabilised pixels kept
 for uid, utterance, motion, out_dir in zip(sm.params.ids, sm.input.utterances, sm.input.motion, sm.output.stable):
-    record = stabilize_utterance(utterance, motion, masks, out_dir=out_dir, margin=margin,
-                                 backend=cfg["flow_backend"], every=cfg["metric_every"])
+    record = stabilize_utterance(utterance, motion, masks, cfg=sm.params.stabilize, out_dir=out_dir, margin=margin, box=box)
     log.info("%s: %s", uid, record.get("reason") or f"{record['frames']} frames in {record['seconds']} s")

@@ -1,8 +1,10 @@
-"""Decode one utterance, check it, and write its entry in the frame cache.
+"""Decode one utterance, check it, and write its ingest folder.
 
+The frames are not copied: later stages decode them from the corpus' own video where they need
+them (the record's ``video``; decoding again gives the same frames bit for bit, and GRID's MPEG
+decodes 3.5x faster than the lossless FFV1 cache this replaced, which took 1.1 GB for 15 minutes).
 Per utterance the ingest folder ``<out>/`` holds
 
-- ``frames.mkv``: every video frame, lossless (FFV1, 8-bit RGB), no audio;
 - ``audio_16k.wav``: 16 kHz mono 16-bit PCM, for the aligner;
 - ``audio_orig.wav``: the original audio (its rate and channels), for export;
 - ``alignment.TextGrid``: the corpus' own alignment, when it ships one
@@ -15,12 +17,13 @@ and the reason. The folder appears only once complete.
 
 from __future__ import annotations
 
+import hashlib
 import logging
 from pathlib import Path
 
 from .. import media
 from ..alignment import Segment, read_grid_align, read_textgrid, words_of, write_textgrid
-from ..artifacts import IngestedUtterance
+from ..artifacts import IngestedUtterance, path_from
 from ..atomic import atomic_dir
 from ..errors import InputError
 from .sources import SourceUtterance
@@ -32,6 +35,15 @@ MAX_SHORTFALL_FRAMES = 2.0
 #: Audio and video durations may differ by at most this much (s).
 MAX_AV_MISMATCH_S = 0.25
 FPS_TOLERANCE = 0.01
+
+
+def sha256_of(path: Path) -> str:
+    """The SHA-256 digest of the file at ``path`` (hex)."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
 
 
 def _transcript_and_alignment(src: SourceUtterance) -> tuple[str, dict[str, list[Segment]] | None, float | None]:
@@ -78,8 +90,9 @@ def ingest(src: SourceUtterance, fps: float, out_dir: str | Path) -> dict:
     -------
     dict
         The record: ``id, status="ok", frames, fps, duration_s, height, width,
-        audio_rate, audio_channels, audio_duration_s, transcript, source_video,
-        has_alignment``.
+        audio_rate, audio_channels, audio_duration_s, transcript, source_video`` (as given),
+        ``video`` (the same, relative to ``out_dir``), ``source_sha256`` (so that the record
+        changes whenever the video does), ``has_alignment``.
 
     Raises
     ------
@@ -106,11 +119,12 @@ def ingest(src: SourceUtterance, fps: float, out_dir: str | Path) -> dict:
         "audio_duration_s": round(clip.audio_duration, 6),
         "transcript": text,
         "source_video": str(src.video),
+        "video": path_from(out_dir, src.video),
+        "source_sha256": sha256_of(src.video),
         "has_alignment": tiers is not None,
     }
     with atomic_dir(out_dir) as tmp:
         out = IngestedUtterance(tmp)
-        media.write_video(out.frames, clip.frames, fps=clip.fps, size=(height, width))
         media.write_wav(out.audio_16k, audio_16k, 16000)
         media.write_wav(out.audio_orig, clip.audio, clip.audio_rate)
         if tiers is not None:

@@ -34,7 +34,7 @@ def choose_reference(candidates: list[tuple[str, Path, list[int]]], per_utteranc
 
     Parameters
     ----------
-    candidates : (utterance id, frames.mkv path, silence frame indices) per utterance
+    candidates : (utterance id, video path, silence frame indices) per utterance
     per_utterance : how many silence frames to sample from each (evenly spaced)
 
     Returns

@@ -39,7 +39,7 @@ def load_image_mask(path: str | Path, shape: tuple[int, int]) -> np.ndarray:
 def derive(reference: np.ndarray, utterances: list[tuple[Path, Path]], max_utterances: int) -> dict[str, np.ndarray]:
     """Automatic masks on ``reference`` from the motion of up to ``max_utterances`` utterances (evenly spread).
 
-    ``utterances``: (frames.mkv, frame_phones.tsv) per usable utterance.
+    ``utterances``: (video, frame_phones.tsv) per usable utterance.
     """
     background = auto.background_mask(reference)
     head = auto.head_mask(background)

@@ -24,7 +24,7 @@ from typing import Callable
 import cv2
 import numpy as np
 
-from ..artifacts import Analysis, Flows, Pca, Prototypes, Region, SyntheticTruth
+from ..artifacts import Analysis, Correspondences, Flows, Pca, Prototypes, Region, SyntheticTruth
 from ..atomic import atomic_file, read_json, write_csv, write_json, write_text
 from ..image_metrics import psnr, ssim
 from ..logs import Progress
@@ -163,7 +163,8 @@ def evaluate(frames: np.ndarray, index: dict, whitened: np.ndarray, prototype_ro
     """The evaluation on every ``cfg['evaluate_every']``-th valid frame of the held-out utterances.
 
     ``frames`` (S, H, W, 3) uint8; ``index`` from :func:`.region.read_index`; ``whitened`` (S, D)
-    PCA coefficients; ``prototype_rows`` (N,), I_1 first; ``correspondences`` (S, 2, H, W); ``alpha``,
+    PCA coefficients; ``prototype_rows`` (N,), I_1 first; ``correspondences`` (S, 2, H, W) (read
+    only with a ``truth``); ``alpha``,
     ``beta`` (S, N) from the analysis; ``est`` the flow estimator for direct flows; ``truth``:
     the synthetic corpus' :class:`Truth`. Returns {"table", "solver", "flow_error",
     "examples"}.
@@ -225,9 +226,11 @@ def _truth_of(truth: SyntheticTruth, reference: dict, index: dict, first_row: in
 
 
 def evaluate_outputs(region_dir: Path, pca_dir: Path, prototypes_dir: Path, flows_dir: Path, analysis_dir: Path, *,
-                     reference: dict, truth: SyntheticTruth | None, flow_backend: str, cfg: dict, top_k: int) -> dict:
+                     reference: dict, truth: SyntheticTruth | None, correspondences: Path | None, flow_backend: str,
+                     cfg: dict, top_k: int) -> dict:
     """:func:`evaluate` on the outputs of the MMM stages; ``reference``: ``reference.json``; ``cfg``:
-    the ``mmm.analysis`` params. Returns {"table", "examples", "metrics"} (``metrics``: what
+    the ``mmm.analysis`` params; ``correspondences``: the concatenated ones, read only with a
+    ``truth`` to measure them against. Returns {"table", "examples", "metrics"} (``metrics``: what
     ``metrics/mmm.json`` holds)."""
     from ..flow import FlowEstimator
     from .stage import load_model
@@ -235,8 +238,9 @@ def evaluate_outputs(region_dir: Path, pca_dir: Path, prototypes_dir: Path, flow
     region, flows, analysis = Region(region_dir), Flows(flows_dir), Analysis(analysis_dir)
     index, box, rows = region.index(), region.box(), Prototypes(prototypes_dir).rows()
     known = None if truth is None else _truth_of(truth, reference, index, int(rows[0]), box, region.masks()["mouth"])
+    corr = None if truth is None else Correspondences(correspondences).array()
     result = evaluate(region.frames(), index, Pca(pca_dir).whitened(), rows, load_model(flows_dir),
-                      load_model(flows_dir, direct=True), flows.correspondences(), analysis.alpha(), analysis.beta(),
+                      load_model(flows_dir, direct=True), corr, analysis.alpha(), analysis.beta(),
                       FlowEstimator(flow_backend), cfg=cfg, top_k=top_k, truth=known)
     table = result["table"]
     metrics = {"region": {k: box[k] for k in ("x", "y", "width", "height")}, "frames": box["frames"],

@@ -1,9 +1,10 @@
 """The image region the MMM models, and the corpus frames cut to it.
 
-The region is a box in stabilised (cropped) frame coordinates: the bounding box of the
-mouth mask (``region: mouth``, the default; the thesis notes that the MMM "need only be
-performed on the region around the mouth") or of the head mask (``face``), grown by
-``grow`` times its size on every side and clipped to the frame.
+The region is a box in stabilised (cropped) frame coordinates (:mod:`speechmorph.region_box`):
+the bounding box of the mouth mask (``region: mouth``, the default; the thesis notes that the
+MMM "need only be performed on the region around the mouth") or of the head mask (``face``),
+grown by ``grow`` times its size on every side and clipped to the frame. The stabilize stage
+keeps its pixels of every frame; :func:`extract` gathers them.
 
 ``region.json`` holds the box (``x``, ``y``, ``width``, ``height``; px, stabilised
 coordinates; add the crop margin for reference-frame coordinates). ``frames.npy`` holds
@@ -32,40 +33,17 @@ log = logging.getLogger(__name__)
 MIN_TEXTURE_SHARE = 0.25
 
 
-def box_of(mask: np.ndarray, grow: float, margin: int) -> dict:
-    """Box around ``mask`` (reference-frame (H, W) bool), grown and moved into the coordinates of
-    frames cropped by ``margin`` px; even width and height."""
-    if not mask.any():
-        raise ValueError("region: the mask is empty")
-    ys, xs = np.nonzero(mask)
-    h, w = mask.shape[0] - 2 * margin, mask.shape[1] - 2 * margin
-    gx, gy = grow * (xs.max() - xs.min() + 1), grow * (ys.max() - ys.min() + 1)
-    x0 = max(0, int(np.floor(xs.min() - gx)) - margin)
-    y0 = max(0, int(np.floor(ys.min() - gy)) - margin)
-    x1 = min(w, int(np.ceil(xs.max() + 1 + gx)) - margin)
-    y1 = min(h, int(np.ceil(ys.max() + 1 + gy)) - margin)
-    x1 -= (x1 - x0) % 2
-    y1 -= (y1 - y0) % 2
-    return {"x": x0, "y": y0, "width": x1 - x0, "height": y1 - y0, "margin_px": margin}
-
-
-def cut(image: np.ndarray, box: dict) -> np.ndarray:
-    """``image`` (H, W, ...) in stabilised coordinates cut to ``box``."""
-    return image[box["y"]: box["y"] + box["height"], box["x"]: box["x"] + box["width"]]
-
-
-def cut_reference(image: np.ndarray, box: dict) -> np.ndarray:
-    """A reference-frame (uncropped) image cut to ``box``."""
-    m = box["margin_px"]
-    return cut(image[m: image.shape[0] - m, m: image.shape[1] - m] if m else image, box)
-
-
 def extract(stable_dirs: list[Path], box: dict, holdout: set[str], *, out_dir: Path) -> int:
     """Write ``frames.npy``, ``index.tsv`` and ``region.json`` (see the module text) from the
-    stabilised utterance folders (skipped ones are left out); returns the frame count S."""
+    stabilised utterance folders, whose frames are cut to ``box`` already (skipped ones are left
+    out); returns the frame count S."""
     ok = [d for d in map(StabilisedUtterance, stable_dirs) if d.ok]
     if not ok:
         raise ValueError("region: no stabilised utterance to take frames from")
+    for d in ok:
+        if d.record.get("box") != box:
+            raise ValueError(f"{d.record_path}: cut to the box {d.record.get('box')}, not the region's {box}: "
+                             "the stabilize stage is out of date")
     counts = [d.record["frames"] for d in ok]
     total = sum(counts)
     out = Region(out_dir)
@@ -76,15 +54,14 @@ def extract(stable_dirs: list[Path], box: dict, holdout: set[str], *, out_dir: P
         progress = Progress(log, f"region {box['width']}x{box['height']} cut from utterances", len(ok))
         for d, n in zip(ok, counts):
             start = len(rows)
-            for i, frame in enumerate(media.iter_frames(d.frames)):
+            for i, image in enumerate(media.iter_frames(d.region)):
                 if i >= n:
-                    raise ValueError(f"{d.frames}: more frames than its {d.record_path.name} says ({n})")
-                image = cut(frame, box)
+                    raise ValueError(f"{d.region}: more frames than its {d.record_path.name} says ({n})")
                 frames[start + i] = image
                 texture.append(float(image.mean(2).std()))
                 rows.append([len(rows), d.name, i, int(d.name in holdout)])
             if len(rows) != start + n:
-                raise ValueError(f"{d.frames}: {len(rows) - start} frames, {d.record_path.name} says {n}")
+                raise ValueError(f"{d.region}: {len(rows) - start} frames, {d.record_path.name} says {n}")
             progress.step()
         frames.flush()
         del frames

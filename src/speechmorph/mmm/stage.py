@@ -11,8 +11,9 @@ Outputs (folders under ``results/<corpus>/mmm/``):
 - ``prototypes/``: ``prototypes.npz`` (``rows`` (N,) into the region frames, I_1 first;
   ``centres`` (N, D) whitened k-means centres), ``prototypes.json`` (their utterance and
   frame, and the rule that chose I_1).
-- ``flows/``: ``correspondences.npy`` (S, 2, H, W) float32, C^novel of every frame from
-  I_1 by concatenation along the shortest-path tree; ``model.npz`` (``images`` (N, H, W, 3)
+- ``correspondences.npy`` (S, 2, H, W) float32, C^novel of every frame from I_1 by
+  concatenation along the shortest-path tree (a temporary file: see :class:`~speechmorph.artifacts.Correspondences`).
+- ``flows/``: ``model.npz`` (``images`` (N, H, W, 3)
   float32 and ``flows`` (N, 2, H, W) float32 of the MMM, ``direct_flows`` (N, 2, H, W)
   straight from I_1); ``tree.npz`` (``parent``, ``distance``, ``depth``, ``order``);
   ``graph.json`` (bridges, path lengths, timing).
@@ -28,9 +29,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..artifacts import Analysis, Flows, Pca, Prototypes, Region
+from ..artifacts import Analysis, Correspondences, Flows, Pca, Prototypes, Region
 from ..atomic import atomic_dir, atomic_file, write_json
 from ..flow import FlowEstimator
+from .. import region_box
 from ..logs import Progress
 from ..npy_rows import NpyRows
 from . import empca, flows, graph, prototypes, region
@@ -44,11 +46,10 @@ CHUNK_FRAMES = 256
 def extract_region(stable_dirs: list[Path], masks: dict, out_dir: Path, *, margin: int, cfg: dict,
                    holdout: set[str]) -> dict:
     """Cut every stabilised frame to the MMM region (``cfg`` = the ``mmm`` params block)."""
-    mask = masks["mouth"] if cfg["region"] == "mouth" else masks["head"]
-    box = region.box_of(mask, cfg["region_grow"], margin)
+    box = region_box.box_for(masks, cfg, margin)
     with atomic_dir(out_dir) as tmp:
         total = region.extract(stable_dirs, box, holdout, out_dir=tmp)
-        np.savez_compressed(Region(tmp).masks_path, **{k: region.cut_reference(v, box) for k, v in masks.items()
+        np.savez_compressed(Region(tmp).masks_path, **{k: region_box.cut_reference(v, box) for k, v in masks.items()
                                                   if k != "reference"})
     log.info("region %dx%d at (%d, %d): %d frames", box["width"], box["height"], box["x"], box["y"], total)
     return box
@@ -148,17 +149,20 @@ def choose_prototypes(region_dir: Path, pca_dir: Path, reference: dict, *, out_d
     return info
 
 
-def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, *, out_dir: Path, cfg: dict) -> dict:
-    """Corpus graph, Dijkstra tree from I_1, concatenated correspondences of every frame."""
+def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, *, out_dir: Path, correspondences: Path,
+                  cfg: dict) -> dict:
+    """Corpus graph, Dijkstra tree from I_1 and the prototype flows (``out_dir``), concatenated
+    correspondences of every frame (the file ``correspondences``)."""
     z = Pca(pca_dir).whitened()
     rows = Prototypes(prototypes_dir).rows()
     t0 = time.perf_counter()
     tree = graph.shortest_path_tree(z, cfg["neighbours"], int(rows[0]))
     graph_s = time.perf_counter() - t0
     est = FlowEstimator(cfg["flow_backend"])
-    with atomic_dir(out_dir) as tmp, NpyRows.open(Region(region_dir).frames_path) as frames:
+    with (atomic_dir(out_dir) as tmp, atomic_file(correspondences) as tmp_corr,
+          NpyRows.open(Region(region_dir).frames_path) as frames):
         written = Flows(tmp)
-        with NpyRows.create(written.correspondences_path, (len(frames), 2) + frames.shape[1:3], np.float32) as out:
+        with NpyRows.create(tmp_corr, (len(frames), 2) + frames.shape[1:3], np.float32) as out:
             t1 = time.perf_counter()
             flows.correspondences(frames, tree, est, out=out, progress=Progress(log, "concatenated flows", len(frames)))
             flow_s = time.perf_counter() - t1
@@ -190,10 +194,11 @@ def shard_rows(total: int, shards: int, shard: int) -> np.ndarray:
     return np.arange(bounds[shard], bounds[shard + 1])
 
 
-def analyze_shard(region_dir: Path, flows_dir: Path, out: Path, *, shard: int, shards: int, solver: str) -> dict:
+def analyze_shard(region_dir: Path, flows_dir: Path, correspondences: Path, out: Path, *, shard: int, shards: int,
+                  solver: str) -> dict:
     """α, β of one block of frames; ``out`` is an .npz (``rows``, ``alpha``, ``beta``, ``seconds``)."""
     frames = Region(region_dir).frames()
-    corr = Flows(flows_dir).correspondences()
+    corr = Correspondences(correspondences).array()
     model = load_model(flows_dir)
     rows = shard_rows(len(frames), shards, shard)
     alpha = np.zeros((len(rows), model.count))

@@ -6,8 +6,10 @@ correspondences are taken there only, and residual motion is measured there.
 Per utterance, ``motion/<id>/`` holds ``homographies.npy`` (T, 3, 3) float64
 (reference -> frame), ``own_reference.npy`` (the utterance's first non-blank frame warped onto
 the reference, grey uint8: what its frames are tracked against) and ``record.json``;
-``utterances/<id>/`` holds ``frames.mkv`` (stabilised, cropped, reference eyes
-pasted), ``homographies.npy`` and ``record.json``.
+``utterances/<id>/`` holds ``region.mkv`` (the stabilised frames -- warped, reference eyes
+pasted, cropped -- cut to the MMM region: the only stabilised pixels later stages read),
+``homographies.npy`` and ``record.json`` (with the region ``box``). Whole stabilised frames are
+made where they are needed (:func:`stabilised`, the summary's figure), not stored.
 
 Residual motion (median flow magnitude over the rigid region, px, on every n-th
 frame) is measured two ways: against the corpus reference (``residual_before_px``
@@ -31,6 +33,7 @@ import numpy as np
 from .. import media
 from ..artifacts import IngestedUtterance, Motion, Recorded, StabilisedUtterance, SyntheticTruth
 from ..atomic import atomic_dir
+from ..region_box import cut
 from . import homography, warp
 from ..flow import FlowEstimator, to_grey
 from .register import Registrar
@@ -146,9 +149,18 @@ def choose_crop(motion_records: list[dict], margin_px: int | None, frame_size: t
             "chosen": "measured" if margin <= cap else f"capped at {MAX_MARGIN_SHARE:.0%} of the frame"}
 
 
-def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, *, out_dir: Path, margin: int,
-                        backend: str, every: int) -> dict:
-    """Warp every frame onto the reference, paste the reference eyes, crop; write ``out_dir``."""
+def stabilised(warped: np.ndarray, masks: dict, margin: int) -> np.ndarray:
+    """A frame already warped onto the reference (H, W, 3) uint8 with the reference eyes pasted
+    (``masks["eyes_soft"]``) and ``margin`` px cropped on every side: (H - 2m, W - 2m, 3) uint8."""
+    return warp.crop(warp.paste(warped, masks["reference"], masks["eyes_soft"]), margin)
+
+
+def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, *, cfg: dict, out_dir: Path, margin: int,
+                        box: dict) -> dict:
+    """Warp every frame onto the reference, paste the reference eyes, crop, cut to the MMM region
+    ``box`` (stabilised coordinates, see :mod:`speechmorph.region_box`); write ``out_dir``.
+    ``cfg``: the ``stabilize`` params block (``flow_backend``; ``metric_every``: residual motion
+    is measured on every n-th frame)."""
     ingest, motion = IngestedUtterance(ingest_dir), Motion(motion_dir)
     if not ingest.ok:
         return _skipped(out_dir, ingest)
@@ -156,11 +168,10 @@ def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, *, out_
     homs = np.load(motion.homographies)
     own_ref = np.load(motion.own_reference)
     reference = masks["reference"]
-    eyes = masks["eyes_soft"]
     region = rigid_region(masks)
     window = Window.around(region)
     ref_grey = to_grey(reference)
-    est = FlowEstimator(backend)
+    est, every = FlowEstimator(cfg["flow_backend"]), cfg["metric_every"]
     after, within = [], []
     t0 = time.perf_counter()
 
@@ -171,14 +182,13 @@ def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, *, out_
                 grey = to_grey(warped)
                 for motion, to in ((after, ref_grey), (within, own_ref)):
                     motion.append(median_motion(window_flow(est, to, grey, region=region, window=window), region, window))
-            yield warp.crop(warp.paste(warped, reference, eyes), margin)
+            yield cut(stabilised(warped, masks, margin), box)
 
-    h, w = reference.shape[:2]
     with atomic_dir(out_dir) as tmp:
         out = StabilisedUtterance(tmp)
-        media.write_video(out.frames, frames(), fps=rec["fps"], size=(h - 2 * margin, w - 2 * margin))
+        media.write_video(out.region, frames(), fps=rec["fps"], size=(box["height"], box["width"]))
         np.save(out.homographies, homs)
-        record = {"id": rec["id"], "status": "ok", "frames": len(homs), "margin_px": margin,
+        record = {"id": rec["id"], "status": "ok", "frames": len(homs), "margin_px": margin, "box": box,
                   "seconds": round(time.perf_counter() - t0, 3), "residual_after_px": _rounded(after),
                   "within_after_px": _rounded(within)}
         out.write_record(record)
@@ -221,8 +231,11 @@ class MeanStd:
         return mean, np.sqrt(np.maximum(self.squares / self.n - mean ** 2, 0))
 
 
-def summarize(motion_dirs: list[Path], stable_dirs: list[Path], crop: dict, *, every: int) -> tuple[dict, dict]:
-    """Stabilisation metrics, and the images of the figure (a raw and a stabilised frame, mean, std)."""
+def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingest_dirs: list[Path], masks: dict, crop: dict,
+              *, every: int) -> tuple[dict, dict]:
+    """Stabilisation metrics, and the images of the figure: the per-pixel ``mean`` and ``std`` of every
+    ``every``-th stabilised frame, and ``worst_id``, the utterance of largest head motion. The
+    folders pairwise, in order."""
     motion = [Motion(d).record for d in motion_dirs]
     stable = [StabilisedUtterance(d).record for d in stable_dirs]
     ok = [(m, s, StabilisedUtterance(d)) for m, s, d in zip(motion, stable, stable_dirs) if s["status"] == "ok"]
@@ -250,22 +263,24 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], crop: dict, *, e
         "frames_per_second_one_core": {"motion": round(frames / motion_s, 2), "warp": round(frames / warp_s, 2),
                                        "total": round(frames / (motion_s + warp_s), 2)},
     }
+    ingests = {d.name: d for d in map(IngestedUtterance, ingest_dirs)}
     acc = MeanStd()
     for _, _, d in ok:
-        for i, frame in enumerate(media.iter_frames(d.frames)):
+        homs = np.load(d.homographies)
+        for i, frame in enumerate(media.iter_frames(ingests[d.name].frames)):
             if i % every == 0:
-                acc.add(frame)
+                acc.add(stabilised(warp.to_reference(frame, homs[i]), masks, crop["margin_px"]))
     mean, std = acc.result()
     worst_m, _, worst_d = max(ok, key=lambda t: t[0]["max_head_shift_px"])
     return metrics, {"worst_id": worst_d.name, "mean": mean, "std": std}
 
 
-def summarize_corpus(motion_dirs: list[Path], stable_dirs: list[Path], ingest_dirs: list[Path], crop: dict,
-                     reference: dict, truth: SyntheticTruth | None, *, every: int) -> tuple[dict, dict]:
+def summarize_corpus(motion_dirs: list[Path], stable_dirs: list[Path], ingest_dirs: list[Path], masks: dict,
+                     crop: dict, reference: dict, truth: SyntheticTruth | None, *, every: int) -> tuple[dict, dict]:
     """:func:`summarize`, with the homography corner error against the truth of the synthetic corpus,
     and the frames of the figure: the raw and stabilised frame of largest head motion (``raw``,
     ``stable``, ``worst_id``, ``frame``) besides ``mean`` and ``std``. The folders pairwise, in order."""
-    metrics, images = summarize(motion_dirs, stable_dirs, crop, every=every)
+    metrics, images = summarize(motion_dirs, stable_dirs, ingest_dirs, masks, crop, every=every)
     ingests = {d.name: d for d in map(IngestedUtterance, ingest_dirs)}
     if truth is not None:
         size = media.frame_at(next(iter(ingests.values())).frames, 0).shape[:2]
@@ -276,6 +291,5 @@ def summarize_corpus(motion_dirs: list[Path], stable_dirs: list[Path], ingest_di
     homs = np.load({d.name: d for d in map(Motion, motion_dirs)}[worst].homographies)
     images["frame"] = int(np.argmax([np.abs(h - np.eye(3)).sum() for h in homs]))
     images["raw"] = media.frame_at(ingests[worst].frames, images["frame"])
-    images["stable"] = media.frame_at({d.name: d for d in map(StabilisedUtterance, stable_dirs)}[worst].frames,
-                                   images["frame"])
+    images["stable"] = stabilised(warp.to_reference(images["raw"], homs[images["frame"]]), masks, crop["margin_px"])
     return metrics, images
