@@ -46,6 +46,19 @@ def test_out_of_vocabulary_words_are_all_listed_before_alignment(aligner):
     assert "'quuxle': u2" in msg and "'zorblax': u1, u2" in msg and "align.dictionary_extra" in msg
 
 
+def test_a_shard_checks_its_own_words_before_aligning(aligner, tmp_path):
+    from speechmorph.artifacts import Recorded
+    dirs = []
+    for uid, status, text in (("u1", "ok", "bin blue"), ("u2", "ok", "place zorblax now"), ("u3", "skipped", "")):
+        dirs.append(tmp_path / uid)
+        dirs[-1].mkdir()
+        Recorded(dirs[-1]).write_record({"id": uid, "status": status, "transcript": text})
+    with pytest.raises(InputError) as err:
+        stage.check_shard_vocabulary(dirs, aligner)
+    assert err.value.path == str(dirs[1] / "record.json") and "'zorblax': u2" in err.value.reason
+    stage.check_shard_vocabulary([dirs[0], dirs[2]], aligner)              # known words, a skipped one: no error
+
+
 def test_a_pronunciation_file_adds_words(tmp_path):
     extra = tmp_path / "extra.dict"
     extra.write_text("# made-up words\nzorblax Z AO1 R B L AE2 K S\nquuxle K W AH K S AH L\n")

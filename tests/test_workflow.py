@@ -223,6 +223,33 @@ def test_skip_mode_reports_bad_utterances_and_a_changed_clip_redoes_only_its_sha
                                                               "write_manifest": "1", "total": "3"}
 
 
+def _jobs_run(proc: subprocess.CompletedProcess) -> set[str]:
+    """The rules of the jobs a Snakemake run executed (from its log on stderr)."""
+    return set(re.findall(r"^(?:local)?(?:rule|checkpoint) (\w+):$", proc.stderr, re.M))
+
+
+def test_a_changed_utterance_reruns_its_shards_and_a_changed_mask_every_shard(repo):
+    """Shards of 2 of 4 utterances. A changed transcript of syn0001 reruns its shard of every
+    per-utterance step and the corpus-wide jobs after them, but no job of the other shard: the
+    masks and the crop, gates of the stabilize shards, come out with the same content. A
+    changed mask (another feathering) reruns the stabilize shards of every utterance."""
+    overlay = {"corpus": {"name": "cascade", "shard_size": 2, "synthetic": {"n_utterances": 4}}}
+    run(repo, "stabilize", overlay=overlay)
+    out = repo / "results" / "cascade"
+    masks = compare.content_digest(out / "masks" / "masks.npz")
+    transcript = out / "corpus" / "source" / "syn0001.txt"
+    transcript.write_text(transcript.read_text().upper())
+    ran = _jobs_run(run(repo, "stabilize", overlay=overlay))
+    assert {"ingest_utterance_s00", "align_utterance_s00", "estimate_head_motion_s00", "stabilize_utterance_s00",
+            "choose_reference", "derive_masks", "choose_crop", "summarize_stabilization"} <= ran, ran
+    assert not {r for r in ran if r.endswith("_s01")}, ran
+    assert compare.content_digest(out / "masks" / "masks.npz") == masks
+    feathered = {**overlay, "masks": {"feather_px": 3}}
+    ran = _jobs_run(run(repo, "stabilize", overlay=feathered))
+    assert {"estimate_head_motion_s00", "estimate_head_motion_s01", "stabilize_utterance_s00",
+            "stabilize_utterance_s01"} <= ran and "ingest_utterance_s01" not in ran, ran
+
+
 def test_fail_mode_stops_before_any_job_and_names_the_files(repo, tmp_path):
     _folder_corpus(tmp_path / "clips")
     proc = run(repo, "corpus", overlay={"corpus": {"name": "clips", "kind": "folder", "path": str(tmp_path / "clips")}},

@@ -27,8 +27,10 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("align_utterance", [A
         name:
             rule_name
         input:
+            # not the corpus-wide vocabulary.json: a change to one utterance then reruns only its
+            # shard (each shard checks its own utterances' words before aligning any)
             utterances=per_utterance(IngestedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard]),
-            vocabulary=rules.check_vocabulary.output.vocabulary,
+            extra=([EXTRA_PRONUNCIATIONS] if EXTRA_PRONUNCIATIONS else []),
         output:
             aligned=[directory(d) for d in per_utterance(Alignment.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
         params:
@@ -50,6 +52,7 @@ rule summarize_alignment:
     input:
         aligned=expand(Alignment.pattern(RESULTS), uid=UTTERANCES),
         utterances=utterance_dirs,
+        vocabulary=rules.check_vocabulary.output.vocabulary,
     output:
         metrics=f"{RESULTS}/metrics/align.json",
         histogram=report(

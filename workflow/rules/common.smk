@@ -15,6 +15,7 @@ from speechmorph.workflow_tools import corpus_ids
 from speechmorph.workflow_tools.novel_inputs import input_names
 from speechmorph.workflow_tools.shards import shard_rule, utterance_shards
 from speechmorph.workflow_tools.code_digest import digest as script_code_digest
+from speechmorph.workflow_tools.compare import content_digest
 
 import json
 import os
@@ -86,6 +87,18 @@ def code_digest(script):
     when that code changes, whatever the files' modification times.
     """
     return script_code_digest(REPO / "workflow" / "scripts" / script, PACKAGE_SRC)
+
+
+def corpus_wide(checkpoint, key):
+    """A corpus-wide output (output ``key`` of ``checkpoint``) that per-utterance shard jobs read,
+    as (input function, param function). The input is ancient(): that the checkpoint ran again
+    (a change to any utterance reruns it) does not by itself rerun every shard. The param is the
+    digest of the output's content: it reruns them when that content changed. Snakemake
+    evaluates both once the checkpoint has run."""
+    def output(wildcards):
+        return getattr(getattr(checkpoints, checkpoint).get().output, key)
+
+    return (lambda wildcards: ancient(output(wildcards))), (lambda wildcards: content_digest(output(wildcards)))
 
 
 def is_synthetic():

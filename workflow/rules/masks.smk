@@ -20,7 +20,8 @@ rule choose_reference:
         "../scripts/choose_reference.py"
 
 
-rule derive_masks:
+# a checkpoint: the per-utterance stabilize shards rerun only when the masks' content changed
+checkpoint derive_masks:
     input:
         reference=rules.choose_reference.output.reference,
         utterances=utterance_dirs,

@@ -3,6 +3,8 @@
 # reference eyes pasted through the feathered eye mask; kept: the MMM region of every frame.
 
 STAB = config["stabilize"]
+MASKS_INPUT, MASKS_DIGEST = corpus_wide("derive_masks", "masks")
+CROP_INPUT, CROP_DIGEST = corpus_wide("choose_crop", "crop")
 
 
 for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("estimate_head_motion", [Motion.pattern(RESULTS)])):
@@ -12,12 +14,13 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("estimate_head_motion
             rule_name
         input:
             utterances=per_utterance(IngestedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard]),
-            masks=rules.derive_masks.output.masks,
+            masks=MASKS_INPUT,
         output:
             motion=[directory(d) for d in per_utterance(Motion.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
         params:
             ids=UTTERANCE_SHARDS[shard],
             stabilize=STAB,
+            masks_digest=MASKS_DIGEST,
             code=code_digest("estimate_head_motion.py"),
         threads: 1
         resources:
@@ -32,7 +35,8 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("estimate_head_motion
             "../scripts/estimate_head_motion.py"
 
 
-rule choose_crop:
+# a checkpoint: the per-utterance stabilize shards rerun only when the crop changed
+checkpoint choose_crop:
     input:
         motion=expand(Motion.pattern(RESULTS), uid=UTTERANCES),
         masks=rules.derive_masks.output.masks,
@@ -57,13 +61,15 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("stabilize_utterance"
         input:
             utterances=per_utterance(IngestedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard]),
             motion=per_utterance(Motion.pattern(RESULTS), UTTERANCE_SHARDS[shard]),
-            masks=rules.derive_masks.output.masks,
-            crop=rules.choose_crop.output.crop,
+            masks=MASKS_INPUT,
+            crop=CROP_INPUT,
         output:
             stable=[directory(d) for d in per_utterance(StabilisedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
         params:
             ids=UTTERANCE_SHARDS[shard],
             stabilize=STAB,
+            masks_digest=MASKS_DIGEST,
+            crop_digest=CROP_DIGEST,
             region={k: config["mmm"][k] for k in ("region", "region_grow")},
             code=code_digest("stabilize_utterance.py"),
         threads: 1

@@ -44,6 +44,16 @@ def check_vocabulary(manifest_rows: list[dict], aligner: ForcedAligner, manifest
     return {"utterances": len(transcripts), "distinct_words": len(words), "words": words}
 
 
+def check_shard_vocabulary(ingest_dirs: list[str | Path], aligner: ForcedAligner) -> None:
+    """:func:`check_vocabulary` for the ingested utterances ``ingest_dirs`` (skipped ones aside),
+    before any of them is aligned; the error names the record of the first utterance that uses a
+    word without a pronunciation, and lists every such word of the shard."""
+    ingests = {d.name: d for d in map(IngestedUtterance, ingest_dirs) if d.ok}
+    missing = missing_words({uid: d.record["transcript"] for uid, d in ingests.items()}, aligner.knows)
+    if missing:
+        raise InputError(ingests[next(iter(missing.values()))[0]].record_path, oov_message(missing))
+
+
 def _write_frames(path: Path, labels: list[str], fps: float) -> None:
     lines = ["frame\ttime_s\tphone"] + [f"{i}\t{(i + 0.5) / fps:.4f}\t{p}" for i, p in enumerate(labels)]
     path.write_text("\n".join(lines) + "\n")

@@ -45,6 +45,12 @@ def fingerprint(path: Path) -> object:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
+def content_digest(path: str | Path) -> str:
+    """SHA-256 of :func:`fingerprint` (hex): equal for files that compare equal, timings aside
+    (an .npz written again with the same arrays has other bytes: its zip entries are dated)."""
+    return hashlib.sha256(json.dumps(fingerprint(Path(path)), sort_keys=True).encode()).hexdigest()
+
+
 def outputs(root: str | Path) -> dict[str, object]:
     """relative path -> :func:`fingerprint`, for every file under ``root`` but :data:`LEFT_OUT`."""
     root = Path(root)
