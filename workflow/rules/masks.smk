@@ -8,6 +8,7 @@ rule choose_reference:
     input:
         utterances=utterance_dirs,
         aligned=expand(Alignment.pattern(RESULTS), uid=UTTERANCES),
+        vocabulary=rules.check_vocabulary.output.vocabulary,   # the corpus-wide checks come first
     output:
         reference=f"{RESULTS}/masks/reference.json",
     params:
