@@ -1,4 +1,4 @@
-"""Video and audio I/O: the lossless frame cache, WAV files, decoding real GRID clips."""
+"""Video and audio I/O: lossless FFV1 videos, WAV files, decoding real GRID clips."""
 
 import numpy as np
 import pytest
@@ -9,7 +9,7 @@ from speechmorph.errors import InputError
 from conftest import make_clip
 
 
-def test_frame_cache_is_lossless(tmp_path):
+def test_ffv1_video_is_lossless(tmp_path):
     frames = make_clip(tmp_path / "c.mkv", n_frames=7, size=(30, 44))
     back = media.read_frames(tmp_path / "c.mkv")
     assert back.dtype == np.uint8 and back.shape == frames.shape
@@ -38,6 +38,10 @@ def test_real_grid_clip_decodes(grid_root):
     assert clip.fps == 25 and clip.audio_rate == 44100 and clip.audio.shape[0] == 2
     mono = media.to_mono_16k(grid_root / "video" / "bbaf3s.mpg")
     assert mono.ndim == 1 and abs(len(mono) / 16000 - clip.audio_duration) < 0.01
+    # the stages decode the corpus' videos where they need them: every decode gives the same frames
+    assert np.array_equal(media.read_frames(grid_root / "video" / "bbaf3s.mpg"), clip.frames)
+    some = media.frames_at(grid_root / "video" / "bbaf3s.mpg", [74, 3, 40])
+    assert all(np.array_equal(some[i], clip.frames[i]) for i in (3, 40, 74))
 
 
 @pytest.mark.parametrize("content, reason", [(b"", "file is empty"), (b"not a video" * 50, "unreadable video")])

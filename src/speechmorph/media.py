@@ -1,4 +1,4 @@
-"""Video and audio I/O through PyAV (FFmpeg): decoding corpora, the lossless frame cache, WAV.
+"""Video and audio I/O through PyAV (FFmpeg): decoding corpora, lossless FFV1 videos, WAV.
 
 Frames are uint8 RGB arrays shaped (T, H, W, 3). Audio is float32 shaped
 (channels, samples) in [-1, 1].
@@ -18,8 +18,8 @@ import numpy as np
 from .atomic import atomic_file
 from .errors import InputError
 
-#: Lossless codec of the frame cache: FFV1 on 8-bit RGB in Matroska (~75 MB per
-#: minute of 360x288 GRID video, measured; raw arrays would take 466 MB).
+#: Lossless codec of the stabilised regions: FFV1 on 8-bit RGB in Matroska (~75 MB per
+#: minute of whole 360x288 GRID frames, measured; raw arrays would take 466 MB).
 CACHE_CODEC = "ffv1"
 CACHE_PIX_FMT = "bgr0"
 
@@ -169,9 +169,10 @@ def frame_at(path: str | Path, index: int) -> np.ndarray:
 
 def frames_at(path: str | Path, indices: Iterable[int]) -> dict[int, np.ndarray]:
     """The frames ``indices`` (0-based, display order) of a video file that exist, {index: (H, W, 3)
-    uint8 RGB}. Where packets come in display order (the FFV1 frame cache: a keyframe every 12
-    frames, no reordering), only the packets from the keyframe before each wanted frame up to
-    it are decoded; otherwise the video is decoded up to the last wanted frame."""
+    uint8 RGB}. Where packets come in display order (FFV1 as :func:`write_video` writes it: a
+    keyframe every 12 frames, no reordering), only the packets from the keyframe before each
+    wanted frame up to it are decoded; otherwise (MPEG with B-frames, as GRID's) the video is
+    decoded up to the last wanted frame."""
     want = set(indices)
     path = Path(path)
     out: dict[int, np.ndarray] = {}

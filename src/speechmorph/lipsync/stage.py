@@ -92,7 +92,7 @@ def clip_paths(videos: list[Path]) -> dict[str, Path]:
 
 
 def real_clip_paths(ingest_dirs: list[Path]) -> dict[str, Path]:
-    """uid -> frame cache of the ingested utterances."""
+    """uid -> the video of each ingested utterance."""
     return {d.name: d.frames for d in map(IngestedUtterance, ingest_dirs)}
 
 
