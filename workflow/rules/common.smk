@@ -93,8 +93,8 @@ def corpus_wide(checkpoint, key):
     """A corpus-wide output (output ``key`` of ``checkpoint``) that per-utterance shard jobs read,
     as (input function, param function). The input is ancient(): that the checkpoint ran again
     (a change to any utterance reruns it) does not by itself rerun every shard. The param is the
-    digest of the output's content: it reruns them when that content changed. Snakemake
-    evaluates both once the checkpoint has run."""
+    digest of the output's content: it reruns them when that content changed (through the
+    params rerun trigger, on by default). Snakemake evaluates both once the checkpoint has run."""
     def output(wildcards):
         return getattr(getattr(checkpoints, checkpoint).get().output, key)
 
