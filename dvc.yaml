@@ -17,6 +17,7 @@ stages:
     - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/corpus/__init__.py
+    - src/speechmorph/corpus/fetch.py
     - src/speechmorph/corpus/ingest.py
     - src/speechmorph/corpus/manifest.py
     - src/speechmorph/corpus/sources.py

@@ -59,7 +59,8 @@ def main() -> None:
     alpha, beta = Analysis.of(r).alpha(), Analysis.of(r).beta()
     rows = np.linspace(0, len(frames) - 1, min(args.frames, len(frames))).round().astype(int)
     images = [np.asarray(frames[r], np.float32) / 255 for r in rows]
-    flows = list(direct(frames, root=int(Prototypes.of(r).rows()[0]), rows=rows, est=FlowEstimator("dis")))
+    backend = json.loads(Flows.of(r).graph_path.read_text())["flow_backend"]       # the flows stage's
+    flows = list(direct(frames, root=int(Prototypes.of(r).rows()[0]), rows=rows, est=FlowEstimator(backend)))
     h, w = images[0].shape[:2]
     print(f"MMM of {args.results.name}: {model.count} prototypes, region {w}x{h}, {len(rows)} frames")
 

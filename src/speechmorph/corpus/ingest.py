@@ -17,7 +17,6 @@ and the reason. The folder appears only once complete.
 
 from __future__ import annotations
 
-import hashlib
 import logging
 from pathlib import Path
 
@@ -26,6 +25,7 @@ from ..alignment import Segment, read_grid_align, read_textgrid, words_of, write
 from ..artifacts import IngestedUtterance, path_from
 from ..atomic import atomic_dir
 from ..errors import InputError
+from .fetch import sha256
 from .sources import SourceUtterance
 
 log = logging.getLogger(__name__)
@@ -35,15 +35,6 @@ MAX_SHORTFALL_FRAMES = 2.0
 #: Audio and video durations may differ by at most this much (s).
 MAX_AV_MISMATCH_S = 0.25
 FPS_TOLERANCE = 0.01
-
-
-def sha256_of(path: Path) -> str:
-    """The SHA-256 digest of the file at ``path`` (hex)."""
-    digest = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for block in iter(lambda: fh.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
 
 
 def _transcript_and_alignment(src: SourceUtterance) -> tuple[str, dict[str, list[Segment]] | None, float | None]:
@@ -120,7 +111,7 @@ def ingest(src: SourceUtterance, fps: float, out_dir: str | Path) -> dict:
         "transcript": text,
         "source_video": str(src.video),
         "video": path_from(out_dir, src.video),
-        "source_sha256": sha256_of(src.video),
+        "source_sha256": sha256(src.video),
         "has_alignment": tiers is not None,
     }
     with atomic_dir(out_dir) as tmp:

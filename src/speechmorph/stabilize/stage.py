@@ -231,11 +231,11 @@ class MeanStd:
         return mean, np.sqrt(np.maximum(self.squares / self.n - mean ** 2, 0))
 
 
-def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingest_dirs: list[Path], masks: dict, crop: dict,
-              *, every: int) -> tuple[dict, dict]:
+def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingests: dict[str, IngestedUtterance], masks: dict,
+              crop: dict, *, every: int) -> tuple[dict, dict]:
     """Stabilisation metrics, and the images of the figure: the per-pixel ``mean`` and ``std`` of every
     ``every``-th stabilised frame, and ``worst_id``, the utterance of largest head motion. The
-    folders pairwise, in order."""
+    folders pairwise, in order; ``ingests`` by utterance id."""
     motion = [Motion(d).record for d in motion_dirs]
     stable = [StabilisedUtterance(d).record for d in stable_dirs]
     ok = [(m, s, StabilisedUtterance(d)) for m, s, d in zip(motion, stable, stable_dirs) if s["status"] == "ok"]
@@ -263,7 +263,6 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingest_dirs: lis
         "frames_per_second_one_core": {"motion": round(frames / motion_s, 2), "warp": round(frames / warp_s, 2),
                                        "total": round(frames / (motion_s + warp_s), 2)},
     }
-    ingests = {d.name: d for d in map(IngestedUtterance, ingest_dirs)}
     acc = MeanStd()
     for _, _, d in ok:
         homs = np.load(d.homographies)
@@ -280,8 +279,8 @@ def summarize_corpus(motion_dirs: list[Path], stable_dirs: list[Path], ingest_di
     """:func:`summarize`, with the homography corner error against the truth of the synthetic corpus,
     and the frames of the figure: the raw and stabilised frame of largest head motion (``raw``,
     ``stable``, ``worst_id``, ``frame``) besides ``mean`` and ``std``. The folders pairwise, in order."""
-    metrics, images = summarize(motion_dirs, stable_dirs, ingest_dirs, masks, crop, every=every)
     ingests = {d.name: d for d in map(IngestedUtterance, ingest_dirs)}
+    metrics, images = summarize(motion_dirs, stable_dirs, ingests, masks, crop, every=every)
     if truth is not None:
         size = media.frame_at(next(iter(ingests.values())).frames, 0).shape[:2]
         err = truth_corner_errors(motion_dirs, truth, reference, size=size)
