@@ -129,6 +129,7 @@ stages:
     - src/speechmorph/mmm/__init__.py
     - src/speechmorph/mmm/prototypes.py
     - src/speechmorph/mmm/region.py
+    - src/speechmorph/parallel.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/masks_figure.py
     - src/speechmorph/stabilize/__init__.py
@@ -250,6 +251,7 @@ stages:
     - src/speechmorph/mmm/stage.py
     - src/speechmorph/mmm/warping.py
     - src/speechmorph/npy_rows.py
+    - src/speechmorph/parallel.py
     - src/speechmorph/region_box.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/mmm_figures.py
@@ -416,6 +418,7 @@ stages:
     - src/speechmorph/mmm/stage.py
     - src/speechmorph/mmm/warping.py
     - src/speechmorph/npy_rows.py
+    - src/speechmorph/parallel.py
     - src/speechmorph/phonetic/__init__.py
     - src/speechmorph/phonetic/aligner.py
     - src/speechmorph/phonetic/pronunciations.py
@@ -577,6 +580,7 @@ stages:
     - src/speechmorph/mmm/stage.py
     - src/speechmorph/mmm/warping.py
     - src/speechmorph/npy_rows.py
+    - src/speechmorph/parallel.py
     - src/speechmorph/phonetic/__init__.py
     - src/speechmorph/phonetic/aligner.py
     - src/speechmorph/phonetic/pronunciations.py

@@ -45,14 +45,15 @@ def log_failures(logger: logging.Logger) -> None:
 
 def start_job(job) -> logging.Logger:
     """What every rule script does first: log to the rule's log file (warnings and a failure's
-    traceback included) and keep OpenCV to the job's ``threads:`` (one by default, so that
-    per-core speeds in the metrics mean what they say).
+    traceback included) and keep OpenCV single-threaded, so that per-core speeds in the metrics
+    mean what they say. A rule with ``threads: n`` runs n worker threads of its own
+    (:mod:`speechmorph.parallel`), each calling OpenCV serially.
 
     ``job``: the ``snakemake`` object Snakemake injects into a rule script.
     """
     import cv2
 
-    cv2.setNumThreads(int(getattr(job, "threads", 1) or 1))
+    cv2.setNumThreads(1)
     logger = log_to(job.log[0] if job.log else None)
     log_failures(logger)
     return logger

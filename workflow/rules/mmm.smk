@@ -40,9 +40,9 @@ rule fit_pca:
         pca=config["pca"],
         seed=config["seed"],
         code=code_digest("fit_pca.py"),
-    threads: 1
+    threads: 2                  # the EM-PCA validation in a second thread
     resources:
-        mem_mb=1200,
+        mem_mb=1500,
     log:
         f"{RESULTS}/logs/mmm/fit_pca.log",
     benchmark:
@@ -85,7 +85,7 @@ rule compute_flows:
     params:
         flows=config["flows"],
         code=code_digest("compute_flows.py"),
-    threads: 1
+    threads: 2                  # edge flows in two threads (speechmorph/parallel.py)
     resources:
         mem_mb=2500,
     log:

@@ -6,5 +6,5 @@ from speechmorph.mmm.stage import compute_flows
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
 info = compute_flows(sm.input.region, sm.input.pca, sm.input.prototypes, out_dir=sm.output.flows,
-                     correspondences=sm.output.correspondences, cfg=sm.params.flows)
+                     correspondences=sm.output.correspondences, cfg=sm.params.flows, workers=sm.threads)
 log.info("flows: %s", info)

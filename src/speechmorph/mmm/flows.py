@@ -16,17 +16,25 @@ from __future__ import annotations
 import numpy as np
 
 from ..flow import FlowEstimator, to_grey
+from ..parallel import PerThread, ordered_map
 from .concatenate import concatenate
 from .graph import Tree
 
 
-def correspondences(frames: np.ndarray, tree: Tree, est: FlowEstimator, *, out: np.ndarray, progress=None) -> None:
-    """Fill ``out`` (S, 2, H, W) float32 (e.g. a memmap) with C^novel of every frame."""
+def correspondences(frames: np.ndarray, tree: Tree, backend: str, *, out: np.ndarray, workers: int = 1,
+                    progress=None) -> None:
+    """Fill ``out`` (S, 2, H, W) float32 (e.g. a memmap) with C^novel of every frame; the edge
+    flows (``backend`` of :class:`~speechmorph.flow.FlowEstimator`) are computed by ``workers``
+    threads, the concatenation in tree order by the caller's."""
+    estimators = PerThread(lambda: FlowEstimator(backend))
+
+    def edge_flow(node: int) -> np.ndarray:
+        return estimators.get()(to_grey(frames[tree.parent[node]]), to_grey(frames[node]))
+
     out[tree.root] = 0
-    for node in tree.order[1:]:
-        parent = tree.parent[node]
-        edge = est(to_grey(frames[parent]), to_grey(frames[node]))
-        out[node] = concatenate(np.asarray(out[parent]), edge)
+    nodes = tree.order[1:]
+    for node, edge in zip(nodes, ordered_map(edge_flow, nodes, workers)):
+        out[node] = concatenate(np.asarray(out[tree.parent[node]]), edge)
         if progress is not None:
             progress.step()
     out[tree.root] = 0

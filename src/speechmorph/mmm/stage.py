@@ -25,6 +25,7 @@ from __future__ import annotations
 import json
 import logging
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -65,23 +66,17 @@ def _training_chunks(frames: np.ndarray, keep: np.ndarray) -> empca.Chunks:
     return gen
 
 
-def fit_pca(region_dir: Path, out_dir: Path, *, cfg: dict, seed: int) -> dict:
+def fit_pca(region_dir: Path, out_dir: Path, *, cfg: dict, seed: int, workers: int = 1) -> dict:
     """EM-PCA on the training frames, every frame projected, and the validation on a subset
-    (the frames read block by block: see :mod:`..npy_rows`)."""
+    (the frames read block by block: see :mod:`..npy_rows`); with 2 ``workers`` the validation
+    runs in a second thread beside the fit (the same numbers)."""
     with NpyRows.open(Region(region_dir).frames_path) as frames:
-        return _fit_pca(frames, Region(region_dir).index(), out_dir, cfg=cfg, seed=seed)
+        return _fit_pca(frames, Region(region_dir).index(), out_dir, cfg=cfg, seed=seed, workers=workers)
 
 
-def _fit_pca(frames: NpyRows, index: dict, out_dir: Path, *, cfg: dict, seed: int) -> dict:
-    train = ~index["holdout"] & index["valid"]
-    if cfg["components"] >= train.sum():
-        raise ValueError(f"pca.components: {cfg['components']} components, but the corpus has {int(train.sum())} "
-                         f"valid training frames; set it below that")
-    t0 = time.perf_counter()
-    model = empca.fit(_training_chunks(frames, train), components=cfg["components"], iterations=cfg["em_iterations"],
-                      seed=seed)
-    fit_s = time.perf_counter() - t0
-    coeffs = np.concatenate([model.project(y) for y in empca.chunks_of(frames, CHUNK_FRAMES)()]).astype(np.float32)
+def _validate(frames: NpyRows, train: np.ndarray, *, cfg: dict, seed: int) -> dict:
+    """EM-PCA against exact PCA on ``cfg["validation_frames"]`` random training frames: the
+    principal angles between their subspaces and the ratios of their variances."""
     rng = np.random.default_rng(seed)
     pool = np.flatnonzero(train)
     subset = np.sort(rng.choice(pool, min(cfg["validation_frames"], len(pool)), replace=False))
@@ -93,14 +88,29 @@ def _fit_pca(frames: NpyRows, index: dict, out_dir: Path, *, cfg: dict, seed: in
     scaled, sub = scaled.astype(np.float64), None          # one copy of the subset alive in the SVD
     exact = empca.exact(scaled, k, overwrite=True)
     angles = empca.principal_angles_deg(em_sub.components, exact.components)
-    validation = {"frames": int(len(subset)), "components": k, "iterations": cfg["em_iterations"],
-                  "principal_angles_deg": [round(float(a), 4) for a in angles],
-                  "max_angle_deg": round(float(angles.max()), 4),
-                  "variance_ratio_em_over_exact": [round(float(a / b), 5) for a, b in
-                                                   zip(em_sub.variances, exact.variances)],
-                  "explained_variance_share": round(float(model.variances.sum() / _total_variance(frames, train,
-                                                                                                 model.mean)), 4),
-                  "fit_seconds": round(fit_s, 2), "training_frames": int(train.sum())}
+    return {"frames": int(len(subset)), "components": k, "iterations": cfg["em_iterations"],
+            "principal_angles_deg": [round(float(a), 4) for a in angles],
+            "max_angle_deg": round(float(angles.max()), 4),
+            "variance_ratio_em_over_exact": [round(float(a / b), 5) for a, b in
+                                             zip(em_sub.variances, exact.variances)]}
+
+
+def _fit_pca(frames: NpyRows, index: dict, out_dir: Path, *, cfg: dict, seed: int, workers: int) -> dict:
+    train = ~index["holdout"] & index["valid"]
+    if cfg["components"] >= train.sum():
+        raise ValueError(f"pca.components: {cfg['components']} components, but the corpus has {int(train.sum())} "
+                         f"valid training frames; set it below that")
+    with ThreadPoolExecutor(1) as pool:
+        check = pool.submit(_validate, frames, train, cfg=cfg, seed=seed) if workers > 1 else None
+        t0 = time.perf_counter()
+        model = empca.fit(_training_chunks(frames, train), components=cfg["components"],
+                          iterations=cfg["em_iterations"], seed=seed)
+        fit_s = time.perf_counter() - t0
+        coeffs = np.concatenate([model.project(y) for y in empca.chunks_of(frames, CHUNK_FRAMES)()]).astype(np.float32)
+        validation = check.result() if check else _validate(frames, train, cfg=cfg, seed=seed)
+    validation |= {"explained_variance_share": round(float(model.variances.sum() / _total_variance(frames, train,
+                                                                                                   model.mean)), 4),
+                   "fit_seconds": round(fit_s, 2), "training_frames": int(train.sum())}
     with atomic_dir(out_dir) as tmp:
         out = Pca(tmp)
         np.savez(out.model_path, mean=model.mean, components=model.components, variances=model.variances)
@@ -150,9 +160,10 @@ def choose_prototypes(region_dir: Path, pca_dir: Path, reference: dict, *, out_d
 
 
 def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, *, out_dir: Path, correspondences: Path,
-                  cfg: dict) -> dict:
+                  cfg: dict, workers: int = 1) -> dict:
     """Corpus graph, Dijkstra tree from I_1 and the prototype flows (``out_dir``), concatenated
-    correspondences of every frame (the file ``correspondences``)."""
+    correspondences of every frame (the file ``correspondences``); the edge flows computed by
+    ``workers`` threads. ``flows_per_second`` is per core: frames over the flow loop's CPU time."""
     z = Pca(pca_dir).whitened()
     rows = Prototypes(prototypes_dir).rows()
     t0 = time.perf_counter()
@@ -163,9 +174,10 @@ def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, *, out_
           NpyRows.open(Region(region_dir).frames_path) as frames):
         written = Flows(tmp)
         with NpyRows.create(tmp_corr, (len(frames), 2) + frames.shape[1:3], np.float32) as out:
-            t1 = time.perf_counter()
-            flows.correspondences(frames, tree, est, out=out, progress=Progress(log, "concatenated flows", len(frames)))
-            flow_s = time.perf_counter() - t1
+            t1, cpu1 = time.perf_counter(), time.process_time()
+            flows.correspondences(frames, tree, cfg["flow_backend"], out=out, workers=workers,
+                                  progress=Progress(log, "concatenated flows", len(frames)))
+            flow_s, flow_cpu = time.perf_counter() - t1, time.process_time() - cpu1
             model_flows = out[rows]
         images = np.asarray(frames[rows], np.float32) / 255
         direct = flows.direct(frames, root=int(rows[0]), rows=rows, est=est)
@@ -177,7 +189,7 @@ def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, *, out_
                               "prototypes_median": float(np.median(tree.depth[rows])),
                               "prototypes_max": int(tree.depth[rows].max())},
                 "seconds": {"graph": round(graph_s, 2), "flows": round(flow_s, 2)},
-                "flows_per_second": round(len(frames) / max(flow_s, 1e-9), 1)}
+                "flows_per_second": round(len(frames) / max(flow_cpu, 1e-9), 1), "workers": workers}
         write_json(written.graph_path, info)
     return info
 
