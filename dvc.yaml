@@ -129,7 +129,6 @@ stages:
     - src/speechmorph/mmm/__init__.py
     - src/speechmorph/mmm/prototypes.py
     - src/speechmorph/mmm/region.py
-    - src/speechmorph/parallel.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/masks_figure.py
     - src/speechmorph/stabilize/__init__.py

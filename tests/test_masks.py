@@ -72,16 +72,3 @@ def test_reference_is_the_most_typical_silence_frame(tmp_path):
     media.write_video(tmp_path / "b.mkv", stack, fps=25, size=stack.shape[1:3])
     uid, index, frame = reference.choose_reference([("b", tmp_path / "b.mkv", [0, 2, 4, 5])], per_utterance=4)
     assert uid == "b" and index in (0, 2) and np.array_equal(frame, typical)
-
-
-def test_motion_energy_of_two_threads_equals_the_serial_one(synthetic_corpus, derived):
-    c = synthetic_corpus
-    ref = next(iter_frames(c["frames"][0]))
-    head = derived[0]["head"]
-    energies = [auto.MotionEnergy(ref, head, workers=w) for w in (1, 2)]
-    for energy in energies:
-        for frames, speaking in list(zip(c["frames"], c["speaking"]))[:2]:
-            energy.add_utterance(iter_frames(frames), list(speaking))
-    assert energies[0].average("speech").max() > 0
-    for key in ("speech", "rest", "all"):
-        assert np.array_equal(energies[0].average(key), energies[1].average(key))

@@ -41,7 +41,7 @@ checkpoint derive_masks:
         masks=config["masks"],
         corpus_name=CORPUS["name"],
         code=code_digest("derive_masks.py"),
-    threads: 2                  # frames aligned in two threads (speechmorph/parallel.py)
+    threads: 1
     resources:
         mem_mb=800,
     log:

@@ -40,9 +40,9 @@ rule fit_pca:
         pca=config["pca"],
         seed=config["seed"],
         code=code_digest("fit_pca.py"),
-    threads: 2                  # the EM-PCA validation in a second thread
+    threads: 1
     resources:
-        mem_mb=1500,
+        mem_mb=1200,
     log:
         f"{RESULTS}/logs/mmm/fit_pca.log",
     benchmark:

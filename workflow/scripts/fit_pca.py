@@ -5,5 +5,5 @@ from speechmorph.mmm.stage import fit_pca
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
-validation = fit_pca(sm.input.region, sm.output.pca, cfg=sm.params.pca, seed=sm.params.seed, workers=sm.threads)
+validation = fit_pca(sm.input.region, sm.output.pca, cfg=sm.params.pca, seed=sm.params.seed)
 log.info("EM-PCA validation: %s", validation)

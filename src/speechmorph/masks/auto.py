@@ -102,15 +102,14 @@ class MotionEnergy:
     the articulators only in ``speech``; ``mean`` averages all frames (blinks).
     """
 
-    def __init__(self, reference: np.ndarray, head: np.ndarray, step: int = 2, workers: int = 1):
+    def __init__(self, reference: np.ndarray, head: np.ndarray, step: int = 2):
         from ..flow import FlowEstimator, to_grey
-        from ..parallel import PerThread
 
         self._grey = to_grey
         self.ref = to_grey(reference)
         self.head = head
-        self.flow = PerThread(lambda: FlowEstimator("dis"))
-        self.step, self.workers = step, workers
+        self.flow = FlowEstimator("dis")
+        self.step = step
         self.sums = {k: np.zeros(head.shape, np.float64) for k in ("speech", "rest", "all")}
         self.counts = {k: 0 for k in self.sums}
         self.utterances = 0
@@ -119,15 +118,13 @@ class MotionEnergy:
         from ..stabilize import homography, warp
 
         grey = self._grey(frame)
-        h, _ = homography.fit(*homography.correspondences(self.flow.get()(self.ref, grey), self.head))
+        h, _ = homography.fit(*homography.correspondences(self.flow(self.ref, grey), self.head))
         return warp.to_reference(grey, h).astype(np.float32)
 
     def add_utterance(self, frames, speaking: list[bool]) -> None:
         """``frames``: the (H, W, 3) uint8 frames of one utterance; ``speaking``: per frame, not silence."""
-        from ..parallel import ordered_map
-
         keep = [(f, speaking[i]) for i, f in enumerate(frames) if i % self.step == 0 and i < len(speaking)]
-        aligned = np.stack(list(ordered_map(self._aligned, [f for f, _ in keep], self.workers)))
+        aligned = np.stack([self._aligned(f) for f, _ in keep])
         dev = np.abs(aligned - np.median(aligned, axis=0))
         for d, talking in zip(dev, (t for _, t in keep)):
             for key in ("speech" if talking else "rest", "all"):

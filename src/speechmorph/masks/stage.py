@@ -36,16 +36,14 @@ def load_image_mask(path: str | Path, shape: tuple[int, int]) -> np.ndarray:
     return img > 127
 
 
-def derive(reference: np.ndarray, utterances: list[tuple[Path, Path]], max_utterances: int,
-           workers: int = 1) -> dict[str, np.ndarray]:
-    """Automatic masks on ``reference`` from the motion of up to ``max_utterances`` utterances (evenly spread),
-    their frames aligned by ``workers`` threads.
+def derive(reference: np.ndarray, utterances: list[tuple[Path, Path]], max_utterances: int) -> dict[str, np.ndarray]:
+    """Automatic masks on ``reference`` from the motion of up to ``max_utterances`` utterances (evenly spread).
 
     ``utterances``: (video, frame_phones.tsv) per usable utterance.
     """
     background = auto.background_mask(reference)
     head = auto.head_mask(background)
-    energy = auto.MotionEnergy(reference, head, workers=workers)
+    energy = auto.MotionEnergy(reference, head)
     pick = np.unique(np.round(np.linspace(0, len(utterances) - 1, min(max_utterances, len(utterances)))))
     progress = Progress(log, "motion energy, utterances", len(pick))
     for i in pick.astype(int):
@@ -85,11 +83,10 @@ def read_reference(path: str | Path) -> dict:
 
 
 def masks_of_corpus(reference: dict, ingest_dirs: list[Path], align_dirs: list[Path], *, cfg: dict,
-                    truth: SyntheticTruth | None, out: Path, workers: int = 1) -> dict:
+                    truth: SyntheticTruth | None, out: Path) -> dict:
     """Masks on the reference frame (``reference.json``) of the corpus, written to ``out`` (see
     :func:`save`); returns the metrics (areas; IoU with the truth of the synthetic corpus).
-    ``cfg``: the ``masks`` params block; the folders pairwise, in the same order; ``workers``:
-    threads of :func:`derive`."""
+    ``cfg``: the ``masks`` params block; the folders pairwise, in the same order."""
     ingests = {d.name: d for d in map(IngestedUtterance, ingest_dirs)}
     aligned = {d.name: d for d in map(Alignment, align_dirs)}
     frame = frame_at(ingests[reference["id"]].frames, reference["frame"])
@@ -97,7 +94,7 @@ def masks_of_corpus(reference: dict, ingest_dirs: list[Path], align_dirs: list[P
     if cfg["source"] == "files":
         masks = {k: load_image_mask(cfg["files"][k], frame.shape[:2]) for k in NAMES}
     else:
-        masks = derive(frame, usable, cfg["utterances"], workers)
+        masks = derive(frame, usable, cfg["utterances"])
     save(out, masks, frame, feather_px=cfg["feather_px"])
     metrics = {"source": cfg["source"], "area_px": {k: int(v.sum()) for k, v in masks.items()}}
     if truth is not None:

@@ -25,7 +25,6 @@ from __future__ import annotations
 import json
 import logging
 import time
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -66,17 +65,23 @@ def _training_chunks(frames: np.ndarray, keep: np.ndarray) -> empca.Chunks:
     return gen
 
 
-def fit_pca(region_dir: Path, out_dir: Path, *, cfg: dict, seed: int, workers: int = 1) -> dict:
+def fit_pca(region_dir: Path, out_dir: Path, *, cfg: dict, seed: int) -> dict:
     """EM-PCA on the training frames, every frame projected, and the validation on a subset
-    (the frames read block by block: see :mod:`..npy_rows`); with 2 ``workers`` the validation
-    runs in a second thread beside the fit (the same numbers)."""
+    (the frames read block by block: see :mod:`..npy_rows`)."""
     with NpyRows.open(Region(region_dir).frames_path) as frames:
-        return _fit_pca(frames, Region(region_dir).index(), out_dir, cfg=cfg, seed=seed, workers=workers)
+        return _fit_pca(frames, Region(region_dir).index(), out_dir, cfg=cfg, seed=seed)
 
 
-def _validate(frames: NpyRows, train: np.ndarray, *, cfg: dict, seed: int) -> dict:
-    """EM-PCA against exact PCA on ``cfg["validation_frames"]`` random training frames: the
-    principal angles between their subspaces and the ratios of their variances."""
+def _fit_pca(frames: NpyRows, index: dict, out_dir: Path, *, cfg: dict, seed: int) -> dict:
+    train = ~index["holdout"] & index["valid"]
+    if cfg["components"] >= train.sum():
+        raise ValueError(f"pca.components: {cfg['components']} components, but the corpus has {int(train.sum())} "
+                         f"valid training frames; set it below that")
+    t0 = time.perf_counter()
+    model = empca.fit(_training_chunks(frames, train), components=cfg["components"], iterations=cfg["em_iterations"],
+                      seed=seed)
+    fit_s = time.perf_counter() - t0
+    coeffs = np.concatenate([model.project(y) for y in empca.chunks_of(frames, CHUNK_FRAMES)()]).astype(np.float32)
     rng = np.random.default_rng(seed)
     pool = np.flatnonzero(train)
     subset = np.sort(rng.choice(pool, min(cfg["validation_frames"], len(pool)), replace=False))
@@ -88,29 +93,14 @@ def _validate(frames: NpyRows, train: np.ndarray, *, cfg: dict, seed: int) -> di
     scaled, sub = scaled.astype(np.float64), None          # one copy of the subset alive in the SVD
     exact = empca.exact(scaled, k, overwrite=True)
     angles = empca.principal_angles_deg(em_sub.components, exact.components)
-    return {"frames": int(len(subset)), "components": k, "iterations": cfg["em_iterations"],
-            "principal_angles_deg": [round(float(a), 4) for a in angles],
-            "max_angle_deg": round(float(angles.max()), 4),
-            "variance_ratio_em_over_exact": [round(float(a / b), 5) for a, b in
-                                             zip(em_sub.variances, exact.variances)]}
-
-
-def _fit_pca(frames: NpyRows, index: dict, out_dir: Path, *, cfg: dict, seed: int, workers: int) -> dict:
-    train = ~index["holdout"] & index["valid"]
-    if cfg["components"] >= train.sum():
-        raise ValueError(f"pca.components: {cfg['components']} components, but the corpus has {int(train.sum())} "
-                         f"valid training frames; set it below that")
-    with ThreadPoolExecutor(1) as pool:
-        check = pool.submit(_validate, frames, train, cfg=cfg, seed=seed) if workers > 1 else None
-        t0 = time.perf_counter()
-        model = empca.fit(_training_chunks(frames, train), components=cfg["components"],
-                          iterations=cfg["em_iterations"], seed=seed)
-        fit_s = time.perf_counter() - t0
-        coeffs = np.concatenate([model.project(y) for y in empca.chunks_of(frames, CHUNK_FRAMES)()]).astype(np.float32)
-        validation = check.result() if check else _validate(frames, train, cfg=cfg, seed=seed)
-    validation |= {"explained_variance_share": round(float(model.variances.sum() / _total_variance(frames, train,
-                                                                                                   model.mean)), 4),
-                   "fit_seconds": round(fit_s, 2), "training_frames": int(train.sum())}
+    validation = {"frames": int(len(subset)), "components": k, "iterations": cfg["em_iterations"],
+                  "principal_angles_deg": [round(float(a), 4) for a in angles],
+                  "max_angle_deg": round(float(angles.max()), 4),
+                  "variance_ratio_em_over_exact": [round(float(a / b), 5) for a, b in
+                                                   zip(em_sub.variances, exact.variances)],
+                  "explained_variance_share": round(float(model.variances.sum() / _total_variance(frames, train,
+                                                                                                 model.mean)), 4),
+                  "fit_seconds": round(fit_s, 2), "training_frames": int(train.sum())}
     with atomic_dir(out_dir) as tmp:
         out = Pca(tmp)
         np.savez(out.model_path, mean=model.mean, components=model.components, variances=model.variances)
