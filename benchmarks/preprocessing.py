@@ -4,9 +4,9 @@
 
 - alignment: pocketsphinx forced alignment, real-time factor (aligner time / audio time);
 - stabilisation, one core (OpenCV limited to one thread): frames per second of the
-  head tracking (windowed flow + robust homography fit) + warp, for the DIS and ILK
-  flow backends, with
-  plain decoding of the same frames as the baseline measured in the same run.
+  head tracking (grid correspondences + robust homography fit) + warp, with the dense DIS flow,
+  the sparse Lucas-Kanade points (``stabilize.correspondences``) and the dense ILK flow (one
+  clip), and plain decoding of the same frames as the baseline measured in the same run.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ from speechmorph.phonetic.aligner import ForcedAligner
 from speechmorph.stabilize import warp
 from speechmorph.flow import FlowEstimator, to_grey
 from speechmorph.stabilize.stage import head_box
-from speechmorph.stabilize.track import HeadTracker
+from speechmorph.stabilize.track import HeadTracker, matcher
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -66,17 +66,18 @@ def main() -> None:
         region = auto.head_mask(auto.background_mask(reference))
     ref = to_grey(reference)
     print(f"decoding (baseline): {n} frames at {decode_fps:.0f} frames/s")
-    for backend, subset in (("dis", frames), ("ilk", frames[:1])):
+    for kind, backend, subset in (("dense", "dis", frames), ("sparse", "dis", frames), ("dense", "ilk", frames[:1])):
         est = FlowEstimator(backend)
         count = sum(len(f) for f in subset)
         t0 = time.perf_counter()
         for clip_frames in subset:
             own = to_grey(clip_frames[0])              # tracked against its own first frame, as the stage does
-            tracker = HeadTracker(est, own, region, head_box(region), 1, 0.05 * min(ref.shape))
+            tracker = HeadTracker(matcher(kind, est, own, region), head_box(region), 1, 0.05 * min(ref.shape))
             for frame in clip_frames:
                 warp.to_reference(frame, tracker(to_grey(frame)).h)
         fps = count / (time.perf_counter() - t0)
-        print(f"stabilisation (tracking + warp), {backend}: {count} frames at {fps:.1f} frames/s on one core "
+        what = "sparse Lucas-Kanade" if kind == "sparse" else f"dense {backend}"
+        print(f"stabilisation (tracking + warp), {what}: {count} frames at {fps:.1f} frames/s on one core "
               f"({decode_fps / fps:.0f}x the decoding time)")
 
 

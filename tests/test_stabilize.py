@@ -11,7 +11,8 @@ from speechmorph.media import iter_frames, read_frames
 from speechmorph.stabilize import homography, stage, warp
 from speechmorph.flow import FlowEstimator
 
-STAB = {"flow_backend": "dis", "metric_every": 5, "refine_iterations": 1, "max_jump_share": 0.05}
+STAB = {"flow_backend": "dis", "correspondences": "dense", "metric_every": 5, "refine_iterations": 1,
+        "max_jump_share": 0.05}
 H_TRUE = np.array([[1.01, -0.02, 3.0], [0.015, 0.995, -2.0], [2e-5, -1e-5, 1.0]])
 
 
@@ -70,8 +71,10 @@ def test_flow_convention(backend):
     assert np.median(flow[inner][1]) == pytest.approx(1.0, abs=0.15)
 
 
-def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path):
+@pytest.mark.parametrize("kind", ["dense", "sparse"])
+def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path, kind):
     c = synthetic_corpus
+    cfg = STAB | {"correspondences": kind}
     face_truth = np.load(c["root"] / "truth" / "face.npz")
     ref_frame = 0
     ref_pose = np.load(c["truth"][0])["homographies"][ref_frame]
@@ -84,14 +87,14 @@ def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path):
     ingest.mkdir()
     (ingest / "record.json").write_text(json.dumps({"id": c["ids"][3], "status": "ok", "fps": 25.0,
                                                     "video": path_from(ingest, c["frames"][3])}))
-    record = stage.estimate_motion(ingest, masks, cfg=STAB, out_dir=tmp_path / "motion")
+    record = stage.estimate_motion(ingest, masks, cfg=cfg, out_dir=tmp_path / "motion")
     est = np.load(tmp_path / "motion" / "homographies.npy")
     true = np.load(c["truth"][3])["homographies"] @ np.linalg.inv(ref_pose)
     err = np.array([homography.corner_error(a, b, (h, w)).mean() for a, b in zip(est, true)])
-    assert err.mean() < 0.25 and err.max() < 1.0          # measured on the default corpus: mean 0.17, max 0.58
+    assert err.mean() < 0.25 and err.max() < 1.0          # default corpus: dense mean 0.17, max 0.57; sparse 0.20, 0.46
     assert record["max_head_shift_px"] > 0.5                # there was motion to recover
     box = {"x": 10, "y": 30, "width": 40, "height": 24, "margin_px": 4}
-    out = stage.stabilize_utterance(ingest, tmp_path / "motion", masks, cfg=STAB, out_dir=tmp_path / "stable",
+    out = stage.stabilize_utterance(ingest, tmp_path / "motion", masks, cfg=cfg, out_dir=tmp_path / "stable",
                                     margin=4, box=box)
     stable = read_frames(StabilisedUtterance(tmp_path / "stable").region)
     assert stable.shape[1:3] == (24, 40) and len(stable) == record["frames"] and out["box"] == box
@@ -145,14 +148,16 @@ def test_registration_recovers_a_zoom_and_shift_under_other_lighting(synthetic_c
     assert homography.corner_error(est, truth, (h, w)).max() < 1.5
 
 
-def test_tracker_holds_the_pose_on_an_implausible_frame(synthetic_corpus):
-    from speechmorph.stabilize.track import HeadTracker
+@pytest.mark.parametrize("kind", ["dense", "sparse"])
+def test_tracker_holds_the_pose_on_an_implausible_frame(synthetic_corpus, kind):
+    from speechmorph.stabilize.track import HeadTracker, matcher
 
     masks, _ = _truth_masks(synthetic_corpus)
     c = synthetic_corpus
     frames = [cv2.cvtColor(f, cv2.COLOR_RGB2GRAY) for f in read_frames(c["frames"][1])[:3]]
     region = stage.rigid_region(masks)
-    tracker = HeadTracker(FlowEstimator("dis"), frames[0], region, stage.head_box(masks["head"]), 1, 10.0)
+    tracker = HeadTracker(matcher(kind, FlowEstimator("dis"), frames[0], region), stage.head_box(masks["head"]), 1,
+                          10.0)
     assert tracker(frames[0]).how == "tracked"
     good = tracker(frames[1])
     assert good.how == "tracked" and good.inlier_share > 0.5

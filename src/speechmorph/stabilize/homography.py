@@ -13,14 +13,20 @@ import numpy as np
 
 GRID_STEP_PX = 4
 RANSAC_PX = 1.0
+MIN_POINTS = 8                  # fewer correspondences than this give no fit
+
+
+def grid_points(mask: np.ndarray, step: int = GRID_STEP_PX) -> np.ndarray:
+    """(x, y) points (N, 2) float32 of a grid of spacing ``step`` px inside ``mask``."""
+    ys, xs = np.mgrid[0:mask.shape[0]:step, 0:mask.shape[1]:step]
+    keep = mask[ys, xs]
+    return np.stack([xs[keep], ys[keep]], axis=1).astype(np.float32)
 
 
 def correspondences(flow: np.ndarray, mask: np.ndarray, step: int = GRID_STEP_PX) -> tuple[np.ndarray, np.ndarray]:
     """Reference points (N, 2) on a grid inside ``mask`` and where the flow sends them (N, 2), float32."""
-    ys, xs = np.mgrid[0:mask.shape[0]:step, 0:mask.shape[1]:step]
-    keep = mask[ys, xs]
-    xs, ys = xs[keep], ys[keep]
-    src = np.stack([xs, ys], axis=1).astype(np.float32)
+    src = grid_points(mask, step)
+    xs, ys = src[:, 0].astype(int), src[:, 1].astype(int)
     dst = src + np.stack([flow[0, ys, xs], flow[1, ys, xs]], axis=1)
     return src, dst.astype(np.float32)
 
@@ -30,7 +36,7 @@ def fit(src: np.ndarray, dst: np.ndarray, ransac_px: float = RANSAC_PX) -> tuple
 
     Returns (H (3, 3) float64, inlier mask (N,) bool).
     """
-    if len(src) < 8:
+    if len(src) < MIN_POINTS:
         raise ValueError(f"too few correspondences ({len(src)}) to fit a homography")
     _, inliers = cv2.findHomography(src, dst, cv2.RANSAC, ransac_px, maxIters=2000, confidence=0.999)
     inliers = inliers.ravel().astype(bool)

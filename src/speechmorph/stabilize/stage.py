@@ -37,7 +37,7 @@ from ..region_box import cut
 from . import homography, warp
 from ..flow import FlowEstimator, to_grey
 from .register import Registrar
-from .track import HeadTracker, Window, median_motion, window_flow
+from .track import HeadTracker, Window, matcher, median_motion, window_flow
 
 log = logging.getLogger(__name__)
 GROW_PX = 3
@@ -105,9 +105,10 @@ def estimate_motion(ingest_dir: Path, masks: dict, *, cfg: dict, out_dir: Path) 
     t0 = time.perf_counter()
     first = greys[own_reference_frame(greys, ref, window)]
     similarity, score = Registrar(ref, masks["eyes"], masks["mouth"])(first)
-    start = HeadTracker(est, ref, region, box, iterations, jump, start=similarity)(first)
+    kind = cfg["correspondences"]
+    start = HeadTracker(matcher(kind, est, ref, region), box, iterations, jump, start=similarity)(first)
     own_ref = warp.to_reference(first, start.h)
-    tracker = HeadTracker(est, own_ref, region, box, iterations, jump, start=start.h)
+    tracker = HeadTracker(matcher(kind, est, own_ref, region), box, iterations, jump, start=start.h)
     first_region = cv2.warpPerspective(region.astype(np.uint8), start.h, region.shape[::-1]).astype(bool)
     first_window = Window.around(first_region)
     poses, before, within = [], [], []

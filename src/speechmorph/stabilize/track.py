@@ -1,22 +1,28 @@
 """Per-frame head pose by tracking: each frame's homography starts from the previous frame's.
 
-A frame is warped onto the reference with the starting homography H0, flow is computed
-from the tracker's reference image to that warped frame (small, since the head moves
-little between frames), and the residual homography R fitted to it on the rigid region
-gives H = H0 @ R (reference -> frame); ``iterations`` repeats the refinement. Flows are
-computed only in a window around the rigid region (:class:`Window`), which is where the
-correspondences are.
+A frame is warped onto the reference with the starting homography H0, correspondences are
+found from the tracker's reference image to that warped frame (small motions, since the head
+moves little between frames), and the residual homography R fitted to them on the rigid region
+gives H = H0 @ R (reference -> frame); ``iterations`` repeats the refinement. The
+correspondences are those of a grid of points (every 4 px) inside the rigid region, in a
+window around it (:class:`Window`), found by one of two matchers:
 
-A fit is *implausible* when fewer than :data:`MIN_INLIER_SHARE` of the correspondences
-agree with it, or when it moves the head box by more than ``max_jump_px`` from the
-previous pose; the tracker then retries from its start pose, and if that fails too it
-keeps the previous pose (the frame is counted as *held*).
+- :class:`DenseMatches` (``stabilize.correspondences: dense``, the thesis' way): the dense
+  optical flow of the whole window, read at the grid points;
+- :class:`SparseMatches` (``sparse``): the grid points alone, tracked by pyramidal
+  Lucas-Kanade (OpenCV), which skips the dense flow (about 5x less time per frame on GRID).
+
+A fit is *implausible* when fewer than :data:`MIN_INLIER_SHARE` of the grid points agree with
+it, or when it moves the head box by more than ``max_jump_px`` from the previous pose; the
+tracker then retries from its start pose, and if that fails too it keeps the previous pose
+(the frame is counted as *held*).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 from . import homography, warp
@@ -24,6 +30,9 @@ from ..flow import FlowEstimator, match_brightness
 
 MIN_INLIER_SHARE = 0.5
 WINDOW_PAD_PX = 16
+MATCHERS = ("dense", "sparse")
+LK_WINDOW_PX, LK_LEVELS = 15, 3                 # SparseMatches: Lucas-Kanade window, pyramid levels above the image
+LK_STOP = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 30, 0.01)
 
 
 @dataclass(frozen=True)
@@ -57,18 +66,61 @@ def median_motion(flow: np.ndarray, region: np.ndarray, window: Window) -> float
     return float(np.median(np.hypot(flow[0][r], flow[1][r])))
 
 
-def refine(est: FlowEstimator, ref: np.ndarray, grey: np.ndarray, region: np.ndarray, window: Window,
-           start: np.ndarray, *, iterations: int) -> tuple[np.ndarray, float]:
-    """Homography (3, 3) reference -> ``grey`` refined from ``start``; and its inlier share."""
+class DenseMatches:
+    """Grid points of ``region`` in the reference ``ref`` and where the dense flow (``est``) of
+    the window sends them in a frame: ``matches(grey) -> (src, dst, points)``, window
+    coordinates, ``points`` the size of the grid."""
+
+    def __init__(self, est: FlowEstimator, ref: np.ndarray, region: np.ndarray, window: Window):
+        self.est, self.ref, self.region, self.window = est, ref, region, window
+
+    def __call__(self, grey: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
+        flow = window_flow(self.est, self.ref, grey, region=self.region, window=self.window)
+        src, dst = homography.correspondences(flow, self.window.cut(self.region))
+        return src, dst, len(src)
+
+
+class SparseMatches:
+    """The same grid points tracked from ``ref`` into a frame (brightness-matched inside
+    ``region``) by pyramidal Lucas-Kanade; points it loses are left out (and count against the
+    inlier share)."""
+
+    def __init__(self, ref: np.ndarray, region: np.ndarray, window: Window):
+        self.ref, self.region, self.window = ref, region, window
+        self.ref_window = window.cut(ref)
+        self.points = homography.grid_points(window.cut(region))
+
+    def __call__(self, grey: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
+        image = self.window.cut(match_brightness(grey, self.ref, self.region))
+        found, status, _ = cv2.calcOpticalFlowPyrLK(self.ref_window, image, self.points[:, None], None,
+                                                    winSize=(LK_WINDOW_PX, LK_WINDOW_PX), maxLevel=LK_LEVELS,
+                                                    criteria=LK_STOP)
+        ok = status.ravel() == 1
+        return self.points[ok], found.reshape(-1, 2)[ok], len(self.points)
+
+
+def matcher(kind: str, est: FlowEstimator, ref: np.ndarray, region: np.ndarray) -> DenseMatches | SparseMatches:
+    """The ``stabilize.correspondences`` matcher ``kind`` against ``ref`` (grey) on ``region``."""
+    if kind not in MATCHERS:
+        raise ValueError(f"stabilize.correspondences: unknown matcher {kind!r}; expected one of {MATCHERS}")
+    window = Window.around(region)
+    return DenseMatches(est, ref, region, window) if kind == "dense" else SparseMatches(ref, region, window)
+
+
+def refine(matches: DenseMatches | SparseMatches, grey: np.ndarray, start: np.ndarray, *,
+           iterations: int) -> tuple[np.ndarray, float]:
+    """Homography (3, 3) reference -> ``grey`` refined from ``start``; and its inlier share
+    (0 when the matcher kept too few points to fit: an implausible fit)."""
     h, share = start, 0.0
+    offset = np.float32([matches.window.x0, matches.window.y0])
     for _ in range(iterations):
-        flow = window_flow(est, ref, warp.to_reference(grey, h), region=region, window=window)
-        src, dst = homography.correspondences(flow, window.cut(region))
-        offset = np.float32([window.x0, window.y0])
+        src, dst, points = matches(warp.to_reference(grey, h))
+        if len(src) < homography.MIN_POINTS:
+            return h, 0.0
         residual, inliers = homography.fit(src + offset, dst + offset)
         h = h @ residual
         h = h / h[2, 2]
-        share = float(inliers.mean())
+        share = float(inliers.sum() / points)
     return h, share
 
 
@@ -83,13 +135,13 @@ class Pose:
 
 
 class HeadTracker:
-    """Tracks the head pose through grey frames against a grey ``ref`` image (call once per frame,
-    in order), starting from the pose ``start``."""
+    """Tracks the head pose through grey frames against the reference image of ``matches``
+    (call once per frame, in order), starting from the pose ``start``; ``box`` (4, 2): the head
+    box corners whose jumps are checked."""
 
-    def __init__(self, est: FlowEstimator, ref: np.ndarray, region: np.ndarray, box: np.ndarray,
-                 iterations: int, max_jump_px: float, start: np.ndarray | None = None):
-        self.est, self.ref, self.region, self.box = est, ref, region, box
-        self.window = Window.around(region)
+    def __init__(self, matches: DenseMatches | SparseMatches, box: np.ndarray, iterations: int,
+                 max_jump_px: float, start: np.ndarray | None = None):
+        self.matches, self.box = matches, box
         self.iterations, self.max_jump_px = iterations, max_jump_px
         self.start = np.eye(3) if start is None else start
         self.previous = self.start
@@ -102,11 +154,10 @@ class HeadTracker:
         return share >= MIN_INLIER_SHARE and self._jump(h) <= self.max_jump_px
 
     def __call__(self, grey: np.ndarray) -> Pose:
-        h, share = refine(self.est, self.ref, grey, self.region, self.window, self.previous, iterations=self.iterations)
+        h, share = refine(self.matches, grey, self.previous, iterations=self.iterations)
         pose = Pose(h, share, "tracked")
         if not self._plausible(h, share) and self.previous is not self.start:
-            h, share = refine(self.est, self.ref, grey, self.region, self.window, self.start,
-                              iterations=self.iterations)
+            h, share = refine(self.matches, grey, self.start, iterations=self.iterations)
             pose = Pose(h, share, "restarted")
         if not self._plausible(h, share):
             pose = Pose(self.previous.copy(), share, "held")
