@@ -10,7 +10,8 @@ window around it (:class:`Window`), found by one of two matchers:
 - :class:`DenseMatches` (``stabilize.correspondences: dense``, the thesis' way): the dense
   optical flow of the whole window, read at the grid points;
 - :class:`SparseMatches` (``sparse``): the grid points alone, tracked by pyramidal
-  Lucas-Kanade (OpenCV), which skips the dense flow (about 5x less time per frame on GRID).
+  Lucas-Kanade (OpenCV), which skips the dense flow: tracking and warping run at 120 frames/s
+  on one core instead of 55 on GRID clips (``benchmarks/preprocessing.py``).
 
 A fit is *implausible* when fewer than :data:`MIN_INLIER_SHARE` of the grid points agree with
 it, or when it moves the head box by more than ``max_jump_px`` from the previous pose; the
