@@ -42,8 +42,9 @@ masks:                      # figure 5-1
 
 stabilize:                  # 5.2
   flow_backend: dis         # dis (OpenCV DIS, fast) | ilk (scikit-image iterative Lucas-Kanade)
-  correspondences: sparse   # tracking: sparse (Lucas-Kanade at the grid points, fast) | dense (flow_backend's
-                            # flow of the window, read at the points: the thesis' dense flow)
+  correspondences: dense    # tracking: dense (flow_backend's flow of the window, read at the grid points: the
+                            # thesis' dense flow) | sparse (Lucas-Kanade at the points alone: 2x faster, a little
+                            # worse on GRID; README "Preprocessing")
   crop_margin_px: null      # null: chosen from the largest measured corner motion
   metric_every: 5           # residual motion measured on every n-th frame
   refine_iterations: 1      # flow + residual-homography passes per frame (tracking from the previous frame)

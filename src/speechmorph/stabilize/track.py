@@ -7,11 +7,12 @@ gives H = H0 @ R (reference -> frame); ``iterations`` repeats the refinement. Th
 correspondences are those of a grid of points (every 4 px) inside the rigid region, in a
 window around it (:class:`Window`), found by one of two matchers:
 
-- :class:`DenseMatches` (``stabilize.correspondences: dense``, the thesis' way): the dense
-  optical flow of the whole window, read at the grid points;
+- :class:`DenseMatches` (``stabilize.correspondences: dense``, the default and the thesis'
+  way): the dense optical flow of the whole window, read at the grid points;
 - :class:`SparseMatches` (``sparse``): the grid points alone, tracked by pyramidal
   Lucas-Kanade (OpenCV), which skips the dense flow: tracking and warping run at 120 frames/s
-  on one core instead of 55 on GRID clips (``benchmarks/preprocessing.py``).
+  on one core instead of 55 on GRID clips (``benchmarks/preprocessing.py``), at a small cost
+  in accuracy (README "Preprocessing").
 
 A fit is *implausible* when fewer than :data:`MIN_INLIER_SHARE` of the grid points agree with
 it, or when it moves the head box by more than ``max_jump_px`` from the previous pose; the
