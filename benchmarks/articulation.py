@@ -16,7 +16,10 @@ frames, and by dlib landmarks against the real clip the opening correlation, LMD
 ratio and best lag (:mod:`speechmorph.lipsync.measures`). Variants: the default; the variance
 compensation at strength 0, 1, 2; the space with a perfect trajectory (``oracle``: the
 utterance's own analysed coordinates, so only the space and the choice of β lose); the
-analysed α, β themselves (the MMM's reconstruction: what no trajectory can beat); the default
+analysed α, β themselves (the MMM's reconstruction: what no trajectory can beat); which of the
+oracle's two parts loses (the analysed α with the oracle's β, the oracle's α with the analysed β;
+α from the shape dimensions of the utterance's own coordinates, i.e. its own mean instead of its
+session's, at 6 and 15 dimensions, with the analysed β); the default
 without noise; the default without the session normalisation; the default with β smoothed
 over 1.5 frames (as the context models had it); the context-dependent Gaussians with 7.6
 (``articulation.model: context``, the default before the window regression of
@@ -58,6 +61,10 @@ REPO = Path(__file__).resolve().parents[1]
 VARIANTS = {"default": {}, "variance compensation 0": {"global_variance": 0.0},
             "variance compensation 1": {"global_variance": 1.0}, "variance compensation 2": {"global_variance": 2.0},
             "oracle trajectory": {"oracle": True}, "analysed alpha, beta (MMM reconstruction)": {"analysed": True},
+            "own alpha, beta from the space": {"own_alpha": True},
+            "alpha from the space, own beta": {"own_beta": True},
+            "alpha on 6 shape dims, own offset, own beta": {"projected": True},
+            "alpha on 15 shape dims, own offset, own beta": {"projected": True, "shape_dims": 15},
             "default without noise": {"noise": False}, "no session normalisation": {"session_normalise": False},
             "beta smoothed over 1.5 frames": {"beta_smooth_frames": 1.5},
             "context models + 7.6, compensation 2": {"model": "context", "global_variance": 2.0,
@@ -67,10 +74,15 @@ VARIANTS = {"default": {}, "variance compensation 0": {"global_variance": 0.0},
 
 
 def parameters(art, u, how: dict):
+    """α, β (T, N) of held-out utterance ``u`` for the variant ``how`` (see the module text)."""
     if how.get("analysed"):
         return u.alpha, u.beta
-    if how.get("oracle"):
-        return art.parameters_of(art.space.normalised(art.space.coordinates(u.alpha, u.coeffs)), u.id)
+    x = art.space.coordinates(u.alpha, u.coeffs)
+    if how.get("projected"):                        # the space's α of the utterance's own coordinates
+        return art.space.alpha(x), u.beta
+    if how.get("oracle") or how.get("own_alpha") or how.get("own_beta"):
+        alpha, beta = art.parameters_of(art.space.normalised(x), u.id)
+        return (u.alpha if how.get("own_alpha") else alpha), (u.beta if how.get("own_beta") else beta)
     return art.parameters(u.phones, u.id)
 
 
