@@ -77,13 +77,13 @@ def parameters(art, u, how: dict):
     """α, β (T, N) of held-out utterance ``u`` for the variant ``how`` (see the module text)."""
     if how.get("analysed"):
         return u.alpha, u.beta
+    if not {"projected", "oracle", "own_alpha", "own_beta"} & set(how):
+        return art.parameters(u.phones, u.id)
     x = art.space.coordinates(u.alpha, u.coeffs)
     if how.get("projected"):                        # the space's α of the utterance's own coordinates
         return art.space.alpha(x), u.beta
-    if how.get("oracle") or how.get("own_alpha") or how.get("own_beta"):
-        alpha, beta = art.parameters_of(art.space.normalised(x), u.id)
-        return (u.alpha if how.get("own_alpha") else alpha), (u.beta if how.get("own_beta") else beta)
-    return art.parameters(u.phones, u.id)
+    alpha, beta = art.parameters_of(art.space.normalised(x), u.id)
+    return (u.alpha if how.get("own_alpha") else alpha), (u.beta if how.get("own_beta") else beta)
 
 
 def composited_lips(u, syn: np.ndarray, footage: tuple, mouth: MouthModel, real_lm: dict, detector) -> tuple:

@@ -1,7 +1,9 @@
 """A job's own threads: a function mapped over items by a few worker threads, results in order.
 
-For work whose heavy part releases the GIL (OpenCV, numba ``nogil`` kernels, NumPy's BLAS and
-LAPACK). A rule declared with ``threads: n`` passes n as ``workers``; OpenCV itself stays
+For work whose heavy part releases the GIL (OpenCV, numba ``nogil`` kernels). On GRID it pays for
+the edge flows of ``compute_flows``; two BLAS-heavy computations side by side (the EM-PCA fit and
+its validation) did not (README "Where a job uses both cores"). A rule declared with
+``threads: n`` passes n as ``workers``; OpenCV itself stays
 single-threaded in every job (:func:`speechmorph.logs.start_job`), so each worker's calls give
 the same numbers as a serial run. Objects that must not be shared between threads (an OpenCV
 DIS flow object keeps state) come from :class:`PerThread`.
