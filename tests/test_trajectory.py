@@ -37,6 +37,21 @@ def test_banded_solve_equals_the_dense_equation_7_6(order):
     assert np.allclose(y, _dense_solve(_stream(), m, 7.0, order), atol=1e-10)
 
 
+def test_a_system_factorised_once_solves_every_right_hand_side():
+    m = _models(d=4)
+    phones = _stream()
+    system = synthesis.build(phones, m.means, m.variances, m.index, lam=3.0, order=3)
+    idx = np.array([m.index[p] for p in phones])
+    wn = synthesis.difference_operator(len(phones), 3)
+    rng = np.random.default_rng(1)
+    for _ in range(3):                                     # the factor of the first solve is reused
+        rhs = rng.normal(size=(len(phones), 4))
+        got = system.solve(rhs)
+        for k in range(4):
+            dense = np.diag(synthesis.duration_weights(phones) / m.variances[idx, k]) + 3.0 * wn.T @ wn
+            assert np.allclose(got[:, k], np.linalg.solve(dense, rhs[:, k]), atol=1e-10)
+
+
 def test_duration_weights_follow_7_4():
     w = synthesis.duration_weights(["a", "a", "b", "a"])
     assert np.allclose(w, [0.5, 0.5, 0.75, 0.75])

@@ -15,14 +15,16 @@ equations (7.6) are
     (diag(a) + λ W_nᵀ W_n) y = diag(a) μ,   a_t = D_t² / σ²_{P_t}.
 
 With diagonal Σ they decouple into one symmetric positive definite banded system per
-dimension (bandwidth n), solved in O(T n²) by a banded Cholesky factorisation (a numba
-kernel over all dimensions; the tests compare it with a dense solve). An utterance of
-T ≤ n frames uses order T - 1.
+dimension (bandwidth n), solved in O(T n²) by a banded Cholesky factorisation (numba
+kernels over all dimensions; a system is factorised once however many right-hand sides it
+solves; the tests compare it with a dense solve). An utterance of T ≤ n frames uses order
+T - 1.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import functools
+from dataclasses import dataclass, field
 
 from math import comb
 
@@ -72,54 +74,88 @@ def smoothness_bands(t: int, order: int) -> np.ndarray:
 
 
 @numba.njit(cache=True, nogil=True)
-def _solve_batch(ab, a, rhs, out):
-    """Per dimension d, solve (banded(ab) + diag(a[:, d])) y = rhs[:, d] by banded Cholesky;
-    False if a matrix is not positive definite."""
+def _factor_batch(ab, a, low):
+    """Per dimension d, the banded Cholesky factor L of banded(ab) + diag(a[:, d]) into
+    ``low[:, :, d]`` (T, n + 1), ``low[i, m - i + n, d]`` = L(i, m); False if a matrix is not
+    positive definite. The dimensions are independent: the innermost loop runs over them."""
     n = ab.shape[0] - 1
     t, dims = a.shape
-    low = np.empty((t, n + 1))                       # low[i, m - i + n] = L(i, m)
-    z = np.empty(t)
-    for d in range(dims):
-        for i in range(t):
-            for k in range(max(0, i - n), i + 1):
-                s = ab[n, i] + a[i, d] if k == i else ab[n - (i - k), i]
-                for m in range(max(0, i - n), k):
-                    s -= low[i, m - i + n] * low[k, m - k + n]
+    s = np.empty(dims)
+    for i in range(t):
+        for k in range(max(0, i - n), i + 1):
+            for d in range(dims):
+                s[d] = ab[n, i] + a[i, d] if k == i else ab[n - (i - k), i]
+            for m in range(max(0, i - n), k):
+                for d in range(dims):
+                    s[d] -= low[i, m - i + n, d] * low[k, m - k + n, d]
+            for d in range(dims):
                 if k == i:
-                    if s <= 0.0:
+                    if s[d] <= 0.0:
                         return False
-                    low[i, n] = np.sqrt(s)
+                    low[i, n, d] = np.sqrt(s[d])
                 else:
-                    low[i, k - i + n] = s / low[k, n]
-        for i in range(t):
-            s = rhs[i, d]
-            for m in range(max(0, i - n), i):
-                s -= low[i, m - i + n] * z[m]
-            z[i] = s / low[i, n]
-        for i in range(t - 1, -1, -1):
-            s = z[i]
-            for m in range(i + 1, min(t, i + n + 1)):
-                s -= low[m, i - m + n] * out[m, d]
-            out[i, d] = s / low[i, n]
+                    low[i, k - i + n, d] = s[d] / low[k, n, d]
     return True
+
+
+@numba.njit(cache=True, nogil=True)
+def _substitute_batch(low, rhs, out):
+    """Per dimension d, out[:, d] = (L Lᵀ)⁻¹ rhs[:, d] with L = ``low[:, :, d]`` (forward, then
+    back substitution)."""
+    t, width, dims = low.shape
+    n = width - 1
+    z = np.empty((t, dims))
+    for i in range(t):
+        for d in range(dims):
+            z[i, d] = rhs[i, d]
+        for m in range(max(0, i - n), i):
+            for d in range(dims):
+                z[i, d] -= low[i, m - i + n, d] * z[m, d]
+        for d in range(dims):
+            z[i, d] = z[i, d] / low[i, n, d]
+    for i in range(t - 1, -1, -1):
+        for d in range(dims):
+            out[i, d] = z[i, d]
+        for m in range(i + 1, min(t, i + n + 1)):
+            for d in range(dims):
+                out[i, d] -= low[m, i - m + n, d] * out[m, d]
+        for d in range(dims):
+            out[i, d] = out[i, d] / low[i, n, d]
 
 
 @dataclass
 class System:
     """The banded system of one utterance: ``a`` (T, d) target weights, ``bands`` (n + 1, T)
-    of λ W_nᵀ W_n, ``mu`` (T, d) the frame targets."""
+    of λ W_nᵀ W_n, ``mu`` (T, d) the frame targets. The matrix is factorised once (banded
+    Cholesky per dimension, a compiled kernel), on the first :meth:`solve`."""
 
     a: np.ndarray
     bands: np.ndarray
     mu: np.ndarray
+    _low: np.ndarray | None = field(default=None, repr=False)
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
-        """A⁻¹ rhs per dimension, rhs (T, d), by one compiled banded Cholesky per dimension."""
+        """A⁻¹ rhs per dimension, rhs (T, d)."""
+        if self._low is None:
+            t, dims = self.a.shape
+            low = np.empty((t, self.bands.shape[0], dims))
+            if not _factor_batch(self.bands, np.ascontiguousarray(self.a, np.float64), low):
+                raise ValueError("trajectory synthesis: the system 7.6 is not positive definite")
+            self._low = low
         out = np.empty(rhs.shape, np.float64)
-        if not _solve_batch(self.bands, np.ascontiguousarray(self.a, np.float64),
-                            np.ascontiguousarray(rhs, np.float64), out):
-            raise ValueError("trajectory synthesis: the system 7.6 is not positive definite")
+        _substitute_batch(self._low, np.ascontiguousarray(rhs, np.float64), out)
         return out
+
+
+@functools.lru_cache(maxsize=8192)
+def _fixed_part(phones: tuple, lam: float, order: int) -> tuple[np.ndarray, np.ndarray]:
+    """What 7.6 of a phone stream does not owe to the models: D_t² (T,) and λ W_nᵀ W_n in
+    banded form; cached, since training solves each utterance's system once per pass (the
+    arrays are shared: never written to)."""
+    t = len(phones)
+    order = min(order, t - 1) if t > 1 else 0
+    bands = lam * smoothness_bands(t, order) if order else np.zeros((1, t))
+    return duration_weights(phones), bands
 
 
 def build(phones, means: np.ndarray, variances: np.ndarray, phone_index: dict[str, int], *, lam: float,
@@ -130,11 +166,8 @@ def build(phones, means: np.ndarray, variances: np.ndarray, phone_index: dict[st
     if missing:
         raise KeyError(f"no model for phone(s) {', '.join(missing)}")
     idx = np.array([phone_index[p] for p in phones])
-    t = len(idx)
-    order = min(order, t - 1) if t > 1 else 0
-    a = duration_weights(phones)[:, None] / variances[idx]
-    bands = lam * smoothness_bands(t, order) if order else np.zeros((1, t))
-    return System(a, bands, means[idx])
+    weights, bands = _fixed_part(tuple(phones), float(lam), int(order))
+    return System(weights[:, None] / variances[idx], bands, means[idx])
 
 
 def synthesize(phones, means: np.ndarray, variances: np.ndarray, phone_index: dict[str, int], *, lam: float,

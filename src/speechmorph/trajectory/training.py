@@ -21,6 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
 
 from .synthesis import build, synthesize
@@ -92,6 +93,14 @@ def fit_sample(utterances: list[tuple[list[str], np.ndarray]]) -> PhoneModels:
     return PhoneModels(names, means, np.maximum(variances, floor), floor, (z.mean(0), np.maximum(pooled, floor)))
 
 
+@numba.njit(cache=True, nogil=True)
+def _add_rows(out, idx, rows):
+    """out[idx[t]] += rows[t] for t = 0, 1, ... in turn (``np.add.at``'s order, so its sums)."""
+    for t in range(len(idx)):
+        for k in range(rows.shape[1]):
+            out[idx[t], k] += rows[t, k]
+
+
 def error_and_gradients(models: PhoneModels, phones, z: np.ndarray, *, lam: float, order: int):
     """E (7.7) of one utterance, and ∂E/∂μ, ∂E/∂σ² (P, d)."""
     system = build(phones, models.means, models.variances, models.index, lam=lam, order=order)
@@ -104,8 +113,8 @@ def error_and_gradients(models: PhoneModels, phones, z: np.ndarray, *, lam: floa
     d_var_t = g * system.a * (y - system.mu) / var_t
     d_mu = np.zeros_like(models.means)
     d_var = np.zeros_like(models.variances)
-    np.add.at(d_mu, idx, d_mu_t)
-    np.add.at(d_var, idx, d_var_t)
+    _add_rows(d_mu, idx, d_mu_t)
+    _add_rows(d_var, idx, d_var_t)
     return float((resid ** 2).sum()), d_mu, d_var
 
 
