@@ -1,0 +1,95 @@
+"""What the objective observer sees: held-out re-synthesis of the default method with the camera
+noise scaled and the trajectory sharpened in time; prints one line per variant.
+
+    .venv/bin/python benchmarks/observer.py --configfile configs/grid_s1.yaml [--utterances 16]
+
+Needs a finished run (as ``benchmarks/articulation.py``, whose synthesis and compositing it
+uses). The default articulator is fitted on the training utterances; each of the first
+``--utterances`` held-out utterances (sorted by id, as the Turing stage picks them) is
+synthesised from its alignment, noise added (seed 0), colour-matched and composited onto its own
+frames. Per variant: the objective observer of the Turing stage (:func:`speechmorph.turing.
+analysis.observe`, 5 folds over utterances) on the real against these regions, the mean
+mouth-region PSNR / SSIM and the landmark figures, and the observer's feature means of the
+synthetic clips (the real clips' are printed once). Variants: the camera noise's level times
+``noise`` (its temporal correlation kept), and the trajectory z sharpened as z + g (z - G_σ z),
+G_σ a Gaussian in time of σ frames (an unsharp mask against the over-smoothing of the speed).
+"""
+
+from __future__ import annotations
+
+import os
+
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import argparse  # noqa: E402
+import sys  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import cv2  # noqa: E402
+import numpy as np  # noqa: E402
+from scipy.ndimage import gaussian_filter1d  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import articulation as bench  # noqa: E402
+from speechmorph import config  # noqa: E402
+from speechmorph.artifacts import Alignment, Analysis, Flows, Pca, Region  # noqa: E402
+from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
+from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
+from speechmorph.render.stage import MouthModel, compare  # noqa: E402
+from speechmorph.trajectory import articulator, data  # noqa: E402
+from speechmorph.turing import analysis  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[1]
+#: (noise level factor, sharpening gain g, σ frames)
+VARIANTS = [(1.0, 0.0, 2.0), (0.85, 0.0, 2.0), (1.0, 0.5, 2.0), (1.0, 1.0, 2.0), (0.85, 1.0, 2.0), (0.85, 1.0, 1.0)]
+SHOWN = ("fine_noise", "frame_change_mean", "frame_change_std", "opening_std", "opening_speed")
+
+
+def sharpened(z: np.ndarray, gain: float, sigma: float) -> np.ndarray:
+    """z (T, d) + gain (z - z smoothed by a Gaussian of ``sigma`` frames in time)."""
+    return z + gain * (z - gaussian_filter1d(z, sigma, axis=0, mode="nearest")) if gain else z
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--configfile", action="append", default=[], help="overlays on params.yaml, as for snakemake")
+    ap.add_argument("--utterances", type=int, default=16)
+    args = ap.parse_args()
+    cv2.setNumThreads(1)
+    params = config.load([REPO / "params.yaml", *args.configfile], root=REPO)
+    r = REPO / "results" / params["corpus"]["name"]
+    train, heldout, _ = data.split_usable(data.load(Region.of(r), Analysis.of(r), Alignment.every(r), pca_dir=Pca.of(r)))
+    test = sorted(heldout, key=lambda u: u.id)[: args.utterances]
+    mouth = MouthModel.load(Region.of(r).path, Flows.of(r).path, r / "render" / "noise.npz", method="default")
+    real_lm, detector = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz"), LandmarkDetector()
+    traj, top_k = params["trajectory"], params["synthesis"]["top_k_beta"]
+    art = articulator.fit(train, Flows.of(r).arrays()["flows"], cfg=params["articulation"], lam=1, order=1,
+                          learning_rate=traj["learning_rate"], iterations=traj["iterations"], every=train + heldout)
+    frames, index, mask = Region.of(r).frames(), Region.of(r).index(), Region.of(r).masks()["mouth"]
+    real = {u.id: np.asarray(frames[np.flatnonzero(index["utterance"] == u.id)], np.float32) / 255 for u in test}
+    print(f"{len(test)} held-out utterances of {r.name}; camera noise level {mouth.noise.scale:.2f}, rho {mouth.noise.rho:.2f}")
+    print(f"{'noise':>5s} {'g':>4s} {'σ':>4s} {'observer':>8s} {'PSNR':>6s} {'SSIM':>6s} {'open r':>6s} {'LMD':>5s} "
+          f"{'ampl.':>5s}  " + " ".join(f"{k:>17s}" for k in SHOWN))
+    for level, gain, sigma in VARIANTS:
+        noise = mouth.noise.temporal(mouth.noise.scale * level, mouth.noise.rho)
+        shown, rows = {}, []
+        for u in test:
+            alpha, beta = art.parameters_of(sharpened(art.trajectory(u.phones), gain, sigma), u.id)
+            syn = np.stack([mouth.mmm.synthesize(alpha[t], bench.positive_beta(beta[t]), top_k) for t in range(len(alpha))])
+            regions, lips = bench.composited_lips(u, noise.add_sequence(syn, np.random.default_rng(0)),
+                                                  bench.own_footage(r, u.id), mouth, real_lm, detector)
+            shown[u.id] = np.round(regions * 255).astype(np.float32) / 255      # as the renders store them
+            image = compare(real[u.id], regions, mask)
+            rows.append([np.mean(image["psnr_db"]), np.mean(image["ssim"]), lips["opening_r"], lips["lmd"],
+                         lips["amplitude_ratio"]])
+        seen = analysis.observe(real, shown, mask, folds=5, seed=params["seed"])
+        m = np.mean(rows, 0)
+        print(f"{level:5.2f} {gain:4.1f} {sigma:4.1f} {seen['accuracy']:8.3f} {m[0]:6.2f} {m[1]:6.3f} {m[2]:6.3f} "
+              f"{m[3]:5.2f} {m[4]:5.2f}  " + " ".join(f"{seen['feature_means']['synthetic'][k]:17.4f}" for k in SHOWN),
+              flush=True)
+    print("real clips:" + " ".join(f" {k} {seen['feature_means']['real'][k]:.4f}" for k in SHOWN))
+
+
+if __name__ == "__main__":
+    main()
