@@ -52,6 +52,16 @@ def test_a_system_factorised_once_solves_every_right_hand_side():
             assert np.allclose(got[:, k], np.linalg.solve(dense, rhs[:, k]), atol=1e-10)
 
 
+def test_gradient_rows_are_summed_as_np_add_at_sums_them():
+    rng = np.random.default_rng(2)
+    idx = rng.integers(0, 5, 200)                          # many frames per phone row
+    rows = rng.normal(size=(200, 3)) * 10.0 ** rng.integers(-8, 8, (200, 1))
+    expected, got = np.zeros((5, 3)), np.zeros((5, 3))
+    np.add.at(expected, idx, rows)
+    training._add_rows(got, idx, rows)
+    assert np.array_equal(got, expected)
+
+
 def test_duration_weights_follow_7_4():
     w = synthesis.duration_weights(["a", "a", "b", "a"])
     assert np.allclose(w, [0.5, 0.5, 0.75, 0.75])
