@@ -11,8 +11,10 @@ frames. Per variant: the objective observer of the Turing stage (:func:`speechmo
 analysis.observe`, 5 folds over utterances) on the real against these regions, the mean
 mouth-region PSNR / SSIM and the landmark figures, and the observer's feature means of the
 synthetic clips (the real clips' are printed once). Variants: the camera noise's level times
-``noise`` (its temporal correlation kept), and the trajectory z sharpened as z + g (z - G_σ z),
-G_σ a Gaussian in time of σ frames (an unsharp mask against the over-smoothing of the speed).
+``noise`` (its temporal correlation kept), the trajectory z sharpened as z + g (z - G_σ z),
+G_σ a Gaussian in time of σ frames (an unsharp mask against the over-smoothing of the speed),
+and β the mean of the k nearest training frames' (``articulation.beta_neighbours``; fewer
+neighbours blend fewer mouths).
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMB
     os.environ.setdefault(_var, "1")
 
 import argparse  # noqa: E402
+import dataclasses  # noqa: E402
 import sys  # noqa: E402
 from pathlib import Path  # noqa: E402
 
@@ -41,8 +44,10 @@ from speechmorph.trajectory import articulator, data  # noqa: E402
 from speechmorph.turing import analysis  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
-#: (noise level factor, sharpening gain g, σ frames)
-VARIANTS = [(1.0, 0.0, 2.0), (0.85, 0.0, 2.0), (1.0, 0.5, 2.0), (1.0, 1.0, 2.0), (0.85, 1.0, 2.0), (0.85, 1.0, 1.0)]
+#: (noise level factor, sharpening gain g, σ frames, β neighbours k; None: the params')
+VARIANTS = [(1.0, 0.0, 2.0, None), (0.85, 0.0, 2.0, None), (1.0, 0.5, 2.0, None), (1.0, 1.0, 2.0, None),
+            (0.85, 1.0, 2.0, None), (0.85, 1.0, 1.0, None), (1.0, 0.0, 2.0, 1), (1.0, 0.0, 2.0, 3),
+            (0.85, 1.0, 1.0, 1)]
 SHOWN = ("fine_noise", "frame_change_mean", "frame_change_std", "opening_std", "opening_speed")
 
 
@@ -59,7 +64,8 @@ def main() -> None:
     cv2.setNumThreads(1)
     params = config.load([REPO / "params.yaml", *args.configfile], root=REPO)
     r = REPO / "results" / params["corpus"]["name"]
-    train, heldout, _ = data.split_usable(data.load(Region.of(r), Analysis.of(r), Alignment.every(r), pca_dir=Pca.of(r)))
+    utterances = data.load(Region.of(r), Analysis.of(r), Alignment.every(r), pca_dir=Pca.of(r))
+    train, heldout, _ = data.split_usable(utterances)
     test = sorted(heldout, key=lambda u: u.id)[: args.utterances]
     mouth = MouthModel.load(Region.of(r).path, Flows.of(r).path, r / "render" / "noise.npz", method="default")
     real_lm, detector = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz"), LandmarkDetector()
@@ -68,15 +74,18 @@ def main() -> None:
                           learning_rate=traj["learning_rate"], iterations=traj["iterations"], every=train + heldout)
     frames, index, mask = Region.of(r).frames(), Region.of(r).index(), Region.of(r).masks()["mouth"]
     real = {u.id: np.asarray(frames[np.flatnonzero(index["utterance"] == u.id)], np.float32) / 255 for u in test}
-    print(f"{len(test)} held-out utterances of {r.name}; camera noise level {mouth.noise.scale:.2f}, rho {mouth.noise.rho:.2f}")
-    print(f"{'noise':>5s} {'g':>4s} {'σ':>4s} {'observer':>8s} {'PSNR':>6s} {'SSIM':>6s} {'open r':>6s} {'LMD':>5s} "
-          f"{'ampl.':>5s}  " + " ".join(f"{k:>17s}" for k in SHOWN))
-    for level, gain, sigma in VARIANTS:
+    print(f"{len(test)} held-out utterances of {r.name}; camera noise level {mouth.noise.scale:.2f}, "
+          f"rho {mouth.noise.rho:.2f}")
+    print(f"{'noise':>5s} {'g':>4s} {'σ':>4s} {'k':>2s} {'observer':>8s} {'PSNR':>6s} {'SSIM':>6s} {'open r':>6s} "
+          f"{'LMD':>5s} {'ampl.':>5s}  " + " ".join(f"{name:>17s}" for name in SHOWN))
+    for level, gain, sigma, k in VARIANTS:
         noise = mouth.noise.temporal(mouth.noise.scale * level, mouth.noise.rho)
+        variant = dataclasses.replace(art, neighbours=k or art.neighbours)
         shown, rows = {}, []
         for u in test:
-            alpha, beta = art.parameters_of(sharpened(art.trajectory(u.phones), gain, sigma), u.id)
-            syn = np.stack([mouth.mmm.synthesize(alpha[t], bench.positive_beta(beta[t]), top_k) for t in range(len(alpha))])
+            alpha, beta = variant.parameters_of(sharpened(art.trajectory(u.phones), gain, sigma), u.id)
+            syn = np.stack([mouth.mmm.synthesize(alpha[t], bench.positive_beta(beta[t]), top_k)
+                            for t in range(len(alpha))])
             regions, lips = bench.composited_lips(u, noise.add_sequence(syn, np.random.default_rng(0)),
                                                   bench.own_footage(r, u.id), mouth, real_lm, detector)
             shown[u.id] = np.round(regions * 255).astype(np.float32) / 255      # as the renders store them
@@ -85,10 +94,10 @@ def main() -> None:
                          lips["amplitude_ratio"]])
         seen = analysis.observe(real, shown, mask, folds=5, seed=params["seed"])
         m = np.mean(rows, 0)
-        print(f"{level:5.2f} {gain:4.1f} {sigma:4.1f} {seen['accuracy']:8.3f} {m[0]:6.2f} {m[1]:6.3f} {m[2]:6.3f} "
-              f"{m[3]:5.2f} {m[4]:5.2f}  " + " ".join(f"{seen['feature_means']['synthetic'][k]:17.4f}" for k in SHOWN),
-              flush=True)
-    print("real clips:" + " ".join(f" {k} {seen['feature_means']['real'][k]:.4f}" for k in SHOWN))
+        features = " ".join(f"{seen['feature_means']['synthetic'][name]:17.4f}" for name in SHOWN)
+        print(f"{level:5.2f} {gain:4.1f} {sigma:4.1f} {variant.neighbours:2d} {seen['accuracy']:8.3f} {m[0]:6.2f} "
+              f"{m[1]:6.3f} {m[2]:6.3f} {m[3]:5.2f} {m[4]:5.2f}  {features}", flush=True)
+    print("real clips:" + " ".join(f" {name} {seen['feature_means']['real'][name]:.4f}" for name in SHOWN))
 
 
 if __name__ == "__main__":
