@@ -1,5 +1,6 @@
 """What the objective observer sees: held-out re-synthesis of the default method with the camera
-noise scaled and the trajectory sharpened in time; prints one line per variant.
+noise scaled, the trajectory sharpened in time or β from fewer neighbours; prints one line per
+variant.
 
     .venv/bin/python benchmarks/observer.py --configfile configs/grid_s1.yaml [--utterances 16]
 
