@@ -65,29 +65,28 @@ def main() -> None:
     cv2.setNumThreads(1)
     params = config.load([REPO / "params.yaml", *args.configfile], root=REPO)
     r = REPO / "results" / params["corpus"]["name"]
-    utterances = data.load(Region.of(r), Analysis.of(r), Alignment.every(r), pca_dir=Pca.of(r))
+    region = Region.of(r)
+    utterances = data.load(region, Analysis.of(r), Alignment.every(r), pca_dir=Pca.of(r))
     train, heldout, _ = data.split_usable(utterances)
     test = sorted(heldout, key=lambda u: u.id)[: args.utterances]
-    mouth = MouthModel.load(Region.of(r).path, Flows.of(r).path, r / "render" / "noise.npz", method="default")
+    mouth = MouthModel.load(region.path, Flows.of(r).path, r / "render" / "noise.npz", method="default")
     real_lm, detector = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz"), LandmarkDetector()
     traj, top_k = params["trajectory"], params["synthesis"]["top_k_beta"]
     art = articulator.fit(train, Flows.of(r).arrays()["flows"], cfg=params["articulation"], lam=1, order=1,
                           learning_rate=traj["learning_rate"], iterations=traj["iterations"], every=train + heldout)
-    frames, index, mask = Region.of(r).frames(), Region.of(r).index(), Region.of(r).masks()["mouth"]
+    frames, index, mask = region.frames(), region.index(), region.masks()["mouth"]
     real = {u.id: np.asarray(frames[np.flatnonzero(index["utterance"] == u.id)], np.float32) / 255 for u in test}
     print(f"{len(test)} held-out utterances of {r.name}; camera noise level {mouth.noise.scale:.2f}, "
           f"rho {mouth.noise.rho:.2f}")
     print(f"{'noise':>5s} {'g':>4s} {'σ':>4s} {'k':>2s} {'observer':>8s} {'PSNR':>6s} {'SSIM':>6s} {'open r':>6s} "
           f"{'LMD':>5s} {'ampl.':>5s}  " + " ".join(f"{name:>17s}" for name in SHOWN))
     for level, gain, sigma, k in VARIANTS:
-        noise = mouth.noise.temporal(mouth.noise.scale * level, mouth.noise.rho)
+        noisy = dataclasses.replace(mouth, noise=mouth.noise.temporal(mouth.noise.scale * level, mouth.noise.rho))
         variant = dataclasses.replace(art, neighbours=k or art.neighbours)
         shown, rows = {}, []
         for u in test:
             alpha, beta = variant.parameters_of(sharpened(art.trajectory(u.phones), gain, sigma), u.id)
-            syn = np.stack([mouth.mmm.synthesize(alpha[t], bench.positive_beta(beta[t]), top_k)
-                            for t in range(len(alpha))])
-            regions, lips = bench.composited_lips(u, noise.add_sequence(syn, np.random.default_rng(0)),
+            regions, lips = bench.composited_lips(u, bench.synthesised(noisy, alpha, beta, top_k, True),
                                                   bench.own_footage(r, u.id), mouth, real_lm, detector)
             shown[u.id] = np.round(regions * 255).astype(np.float32) / 255      # as the renders store them
             image = compare(real[u.id], regions, mask)

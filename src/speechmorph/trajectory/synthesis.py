@@ -126,12 +126,14 @@ def _substitute_batch(low, rhs, out):
 @dataclass
 class System:
     """The banded system of one utterance: ``a`` (T, d) target weights, ``bands`` (n + 1, T)
-    of λ W_nᵀ W_n, ``mu`` (T, d) the frame targets. The matrix is factorised once (banded
+    of λ W_nᵀ W_n, ``mu`` (T, d) the frame targets, ``rows`` (T,) each frame's phone row in the
+    models. The matrix is factorised once (banded
     Cholesky per dimension, a compiled kernel), on the first :meth:`solve`."""
 
     a: np.ndarray
     bands: np.ndarray
     mu: np.ndarray
+    rows: np.ndarray
     _low: np.ndarray | None = field(default=None, repr=False)
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
@@ -167,7 +169,7 @@ def build(phones, means: np.ndarray, variances: np.ndarray, phone_index: dict[st
         raise KeyError(f"no model for phone(s) {', '.join(missing)}")
     idx = np.array([phone_index[p] for p in phones])
     weights, bands = _fixed_part(tuple(phones), float(lam), int(order))
-    return System(weights[:, None] / variances[idx], bands, means[idx])
+    return System(weights[:, None] / variances[idx], bands, means[idx], idx)
 
 
 def synthesize(phones, means: np.ndarray, variances: np.ndarray, phone_index: dict[str, int], *, lam: float,

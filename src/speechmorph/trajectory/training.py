@@ -107,14 +107,13 @@ def error_and_gradients(models: PhoneModels, phones, z: np.ndarray, *, lam: floa
     y = system.solve(system.a * system.mu)
     resid = z - y
     g = system.solve(-2 * resid)
-    idx = np.array([models.index[p] for p in phones])
-    var_t = models.variances[idx]
+    var_t = models.variances[system.rows]
     d_mu_t = system.a * g
     d_var_t = g * system.a * (y - system.mu) / var_t
     d_mu = np.zeros_like(models.means)
     d_var = np.zeros_like(models.variances)
-    _add_rows(d_mu, idx, d_mu_t)
-    _add_rows(d_var, idx, d_var_t)
+    _add_rows(d_mu, system.rows, d_mu_t)
+    _add_rows(d_var, system.rows, d_var_t)
     return float((resid ** 2).sum()), d_mu, d_var
 
 
