@@ -46,7 +46,9 @@ stabilize:                  # 5.2
                             # thesis' dense flow) | sparse (Lucas-Kanade at the points alone: 2x faster, a little
                             # worse on GRID; README "Preprocessing")
   crop_margin_px: null      # null: chosen from the largest measured corner motion
-  metric_every: 5           # residual motion measured on every n-th frame
+  metric_every: 5           # residual motion measured on every n-th frame of the corpus,
+  metric_phases: 1          # each utterance measuring a 1/k share of them (every (n k)-th frame from a phase set
+                            # by its id): k times fewer flows, the same sample proportions (GRID: 3; README "Preprocessing")
   refine_iterations: 1      # flow + residual-homography passes per frame (tracking from the previous frame)
   max_jump_share: 0.05      # larger head-box jumps between frames (share of the smaller side) are rejected
 

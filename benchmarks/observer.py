@@ -1,6 +1,6 @@
 """What the objective observer sees: held-out re-synthesis of the default method with the camera
-noise scaled, the trajectory sharpened in time or β from fewer neighbours; prints one line per
-variant.
+noise scaled, the trajectory sharpened in time, β from fewer neighbours, or the synthesised
+mouth's detail and contrast raised; prints one line per variant.
 
     .venv/bin/python benchmarks/observer.py --configfile configs/grid_s1.yaml [--utterances 16]
 
@@ -14,8 +14,11 @@ mouth-region PSNR / SSIM and the landmark figures, and the observer's feature me
 synthetic clips (the real clips' are printed once). Variants: the camera noise's level times
 ``noise`` (its temporal correlation kept), the trajectory z sharpened as z + g (z - G_σ z),
 G_σ a Gaussian in time of σ frames (an unsharp mask against the over-smoothing of the speed),
-and β the mean of the k nearest training frames' (``articulation.beta_neighbours``; fewer
-neighbours blend fewer mouths).
+β the mean of the k nearest training frames' (``articulation.beta_neighbours``; fewer
+neighbours blend fewer mouths), and the synthesised regions I_t, before the noise, made
+I + d (I - S I) (``detail`` d: S a Gaussian of 1 px in space, against the blur of the blend)
+and then M + (1 + c) (I - M) (``contrast`` c: M the clip's per-pixel mean over time, against
+the blend's averaging away of how much a pixel changes as the mouth moves).
 """
 
 from __future__ import annotations
@@ -32,7 +35,7 @@ from pathlib import Path  # noqa: E402
 
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
-from scipy.ndimage import gaussian_filter1d  # noqa: E402
+from scipy.ndimage import gaussian_filter, gaussian_filter1d  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import articulation as bench  # noqa: E402
@@ -45,11 +48,26 @@ from speechmorph.trajectory import articulator, data  # noqa: E402
 from speechmorph.turing import analysis  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
-#: (noise level factor, sharpening gain g, σ frames, β neighbours k; None: the params')
-VARIANTS = [(1.0, 0.0, 2.0, None), (0.85, 0.0, 2.0, None), (1.0, 0.5, 2.0, None), (1.0, 1.0, 2.0, None),
-            (0.85, 1.0, 2.0, None), (0.85, 1.0, 1.0, None), (1.0, 0.0, 2.0, 1), (1.0, 0.0, 2.0, 3),
-            (0.85, 1.0, 1.0, 1)]
-SHOWN = ("fine_noise", "frame_change_mean", "frame_change_std", "opening_std", "opening_speed")
+
+
+@dataclasses.dataclass(frozen=True)
+class Variant:
+    """Noise level factor, trajectory sharpening gain g and σ (frames), β neighbours k (None: the
+    params'), image detail d and temporal contrast c (see the module text)."""
+
+    noise: float = 1.0
+    gain: float = 0.0
+    sigma: float = 2.0
+    k: int | None = None
+    detail: float = 0.0
+    contrast: float = 0.0
+
+
+V = Variant
+VARIANTS = [V(), V(noise=0.85), V(gain=0.5), V(gain=1.0), V(0.85, 1.0), V(0.85, 1.0, 1.0), V(k=1), V(k=3),
+            V(0.85, 1.0, 1.0, 1), V(detail=0.5), V(detail=1.0), V(contrast=0.3), V(contrast=0.6),
+            V(detail=1.0, contrast=0.6), V(0.85, detail=1.0, contrast=0.6)]
+SHOWN = ("fine_noise", "sharpness", "frame_change_mean", "frame_change_std", "opening_std", "opening_speed")
 
 
 def sharpened(z: np.ndarray, gain: float, sigma: float) -> np.ndarray:
@@ -57,10 +75,24 @@ def sharpened(z: np.ndarray, gain: float, sigma: float) -> np.ndarray:
     return z + gain * (z - gaussian_filter1d(z, sigma, axis=0, mode="nearest")) if gain else z
 
 
+def enhanced(regions: np.ndarray, detail: float, contrast: float) -> np.ndarray:
+    """Regions (T, h, w, 3) in [0, 1] with spatial detail and temporal contrast raised (module text)."""
+    if not (detail or contrast):
+        return regions
+    out = regions
+    if detail:
+        out = out + detail * (out - gaussian_filter(out, (0, 1, 1, 0), mode="nearest"))
+    if contrast:
+        mean = out.mean(0, keepdims=True)
+        out = mean + (1 + contrast) * (out - mean)
+    return np.clip(out, 0, 1).astype(np.float32)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--configfile", action="append", default=[], help="overlays on params.yaml, as for snakemake")
     ap.add_argument("--utterances", type=int, default=16)
+    ap.add_argument("--variants", help="comma-separated indices into VARIANTS (default: all)")
     args = ap.parse_args()
     cv2.setNumThreads(1)
     params = config.load([REPO / "params.yaml", *args.configfile], root=REPO)
@@ -78,15 +110,17 @@ def main() -> None:
     real = {u.id: np.asarray(frames[np.flatnonzero(index["utterance"] == u.id)], np.float32) / 255 for u in test}
     print(f"{len(test)} held-out utterances of {r.name}; camera noise level {mouth.noise.scale:.2f}, "
           f"rho {mouth.noise.rho:.2f}")
-    print(f"{'noise':>5s} {'g':>4s} {'σ':>4s} {'k':>2s} {'observer':>8s} {'PSNR':>6s} {'SSIM':>6s} {'open r':>6s} "
-          f"{'LMD':>5s} {'ampl.':>5s}  " + " ".join(f"{name:>17s}" for name in SHOWN))
-    for level, gain, sigma, k in VARIANTS:
-        noisy = dataclasses.replace(mouth, noise=mouth.noise.temporal(mouth.noise.scale * level, mouth.noise.rho))
-        variant = dataclasses.replace(art, neighbours=k or art.neighbours)
+    print(f"{'noise':>5s} {'g':>4s} {'σ':>4s} {'k':>2s} {'d':>4s} {'c':>4s} {'observer':>8s} {'PSNR':>6s} "
+          f"{'SSIM':>6s} {'open r':>6s} {'LMD':>5s} {'ampl.':>5s}  " + " ".join(f"{name:>17s}" for name in SHOWN))
+    chosen = [VARIANTS[int(i)] for i in args.variants.split(",")] if args.variants else VARIANTS
+    for v in chosen:
+        noise = mouth.noise.temporal(mouth.noise.scale * v.noise, mouth.noise.rho)
+        variant = dataclasses.replace(art, neighbours=v.k or art.neighbours)
         shown, rows = {}, []
         for u in test:
-            alpha, beta = variant.parameters_of(sharpened(art.trajectory(u.phones), gain, sigma), u.id)
-            regions, lips = bench.composited_lips(u, bench.synthesised(noisy, alpha, beta, top_k, True),
+            alpha, beta = variant.parameters_of(sharpened(art.trajectory(u.phones), v.gain, v.sigma), u.id)
+            clean = enhanced(bench.synthesised(mouth, alpha, beta, top_k, False), v.detail, v.contrast)
+            regions, lips = bench.composited_lips(u, noise.add_sequence(clean, np.random.default_rng(0)),
                                                   bench.own_footage(r, u.id), mouth, real_lm, detector)
             shown[u.id] = np.round(regions * 255).astype(np.float32) / 255      # as the renders store them
             image = compare(real[u.id], regions, mask)
@@ -95,8 +129,9 @@ def main() -> None:
         seen = analysis.observe(real, shown, mask, folds=5, seed=params["seed"])
         m = np.mean(rows, 0)
         features = " ".join(f"{seen['feature_means']['synthetic'][name]:17.4f}" for name in SHOWN)
-        print(f"{level:5.2f} {gain:4.1f} {sigma:4.1f} {variant.neighbours:2d} {seen['accuracy']:8.3f} {m[0]:6.2f} "
-              f"{m[1]:6.3f} {m[2]:6.3f} {m[3]:5.2f} {m[4]:5.2f}  {features}", flush=True)
+        print(f"{v.noise:5.2f} {v.gain:4.1f} {v.sigma:4.1f} {variant.neighbours:2d} {v.detail:4.1f} "
+              f"{v.contrast:4.1f} {seen['accuracy']:8.3f} {m[0]:6.2f} {m[1]:6.3f} {m[2]:6.3f} {m[3]:5.2f} {m[4]:5.2f}  "
+              f"{features}", flush=True)
     print("real clips:" + " ".join(f" {name} {seen['feature_means']['real'][name]:.4f}" for name in SHOWN))
 
 

@@ -8,3 +8,5 @@ corpus:
   fps: 25
 articulation:
   global_variance: 2.0      # GRID's mouths open to the real amplitude at 2 (README "Articulation")
+stabilize:
+  metric_phases: 3          # residual motion on a third of every 5th frame: 40 fewer flows per clip (README "Preprocessing")

@@ -11,7 +11,7 @@ from speechmorph.media import iter_frames, read_frames
 from speechmorph.stabilize import homography, stage, warp
 from speechmorph.flow import FlowEstimator
 
-STAB = {"flow_backend": "dis", "correspondences": "dense", "metric_every": 5, "refine_iterations": 1,
+STAB = {"flow_backend": "dis", "correspondences": "dense", "metric_every": 5, "metric_phases": 1, "refine_iterations": 1,
         "max_jump_share": 0.05}
 H_TRUE = np.array([[1.01, -0.02, 3.0], [0.015, 0.995, -2.0], [2e-5, -1e-5, 1.0]])
 
@@ -95,13 +95,25 @@ def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path, kind):
     assert record["max_head_shift_px"] > 0.5                # there was motion to recover
     box = {"x": 10, "y": 30, "width": 40, "height": 24, "margin_px": 4}
     out = stage.stabilize_utterance(ingest, tmp_path / "motion", masks, cfg=cfg, out_dir=tmp_path / "stable",
-                                    margin=4, box=box)
+                                    box=box)
     stable = read_frames(StabilisedUtterance(tmp_path / "stable").region)
     assert stable.shape[1:3] == (24, 40) and len(stable) == record["frames"] and out["box"] == box
     homs = np.load(tmp_path / "motion" / "homographies.npy")
     whole = stage.stabilised(warp.to_reference(read_frames(c["frames"][3])[7], homs[7]), masks, 4)
     assert whole.shape[:2] == (h - 8, w - 8) and np.array_equal(stable[7], whole[30:54, 10:50])
     assert np.median(out["residual_after_px"]) < 0.25 * np.median(record["residual_before_px"])
+
+
+def test_each_utterance_measures_one_interleaved_share_of_the_sampled_frames():
+    cfg = {"metric_every": 5, "metric_phases": 3}
+    ids = [f"utt{n:03d}" for n in range(300)]
+    shares = [stage.measured_frames(u, 75, cfg) for u in ids]
+    assert all(s.step == 15 and s.start in (0, 5, 10) and s == stage.measured_frames(u, 75, cfg)
+               for u, s in zip(ids, shares))
+    counts = np.bincount([s.start // 5 for s in shares], minlength=3)
+    assert counts.min() > 80                                  # each phase about a third of the utterances
+    assert sorted(set().union(*shares)) == list(range(0, 75, 5))
+    assert stage.measured_frames("utt000", 75, {"metric_every": 5, "metric_phases": 1}) == range(0, 75, 5)
 
 
 def test_crop_margin_from_the_measured_motion():

@@ -11,5 +11,5 @@ log = start_job(sm)
 masks, margin = CorpusMasks(sm.input.masks).arrays(), read_json(sm.input.crop)["margin_px"]
 box = box_for(masks, sm.params.region, margin)                  # the MMM region: the stabilised pixels kept
 for uid, utterance, motion, out_dir in zip(sm.params.ids, sm.input.utterances, sm.input.motion, sm.output.stable):
-    record = stabilize_utterance(utterance, motion, masks, cfg=sm.params.stabilize, out_dir=out_dir, margin=margin, box=box)
+    record = stabilize_utterance(utterance, motion, masks, cfg=sm.params.stabilize, out_dir=out_dir, box=box)
     log.info("%s: %s", uid, record.get("reason") or f"{record['frames']} frames in {record['seconds']} s")

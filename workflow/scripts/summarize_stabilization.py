@@ -10,6 +10,6 @@ sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
 i = sm.input
 metrics, images = summarize_corpus(i.motion, i.stable, i.utterances, CorpusMasks(i.masks).arrays(), read_json(i.crop),
-                                   read_json(i.reference), SyntheticTruth.among(i.truth), every=sm.params.stabilize["metric_every"])
+                                   read_json(i.reference), SyntheticTruth.among(i.truth), cfg=sm.params.stabilize)
 write_json(sm.output.metrics, metrics)
 plot_summary(images, metrics["residual_motion_px"], out=sm.output.figure, corpus_name=sm.params.corpus_name)

@@ -11,11 +11,12 @@ pasted, cropped -- cut to the MMM region: the only stabilised pixels later stage
 ``homographies.npy`` and ``record.json`` (with the region ``box``). Whole stabilised frames are
 made where they are needed (:func:`stabilised`, the summary's figure), not stored.
 
-Residual motion (median flow magnitude over the rigid region, px, on every n-th
-frame) is measured two ways: against the corpus reference (``residual_before_px``
-for the raw frame, ``residual_after_px`` for the stabilised one; across recording
-sessions this includes what flow makes of changed hair and lighting), and within the
-utterance (``within_before_px``: raw frame against that raw frame;
+Residual motion (median flow magnitude over the rigid region, px, on the frames of
+:func:`measured_frames`: every ``metric_every``-th frame of the corpus, each utterance taking
+one of ``metric_phases`` interleaved shares of them) is measured two ways: against the corpus
+reference (``residual_before_px`` for the raw frame, ``residual_after_px`` for the stabilised
+one; across recording sessions this includes what flow makes of changed hair and lighting),
+and within the utterance (``within_before_px``: raw frame against that raw frame;
 ``within_after_px``: stabilised frame against the utterance's own reference), which
 measures the jitter that stabilisation must remove.
 """
@@ -25,6 +26,7 @@ from __future__ import annotations
 import logging
 import math
 import time
+import zlib
 from pathlib import Path
 
 import cv2
@@ -33,7 +35,7 @@ import numpy as np
 from .. import media
 from ..artifacts import IngestedUtterance, Motion, Recorded, StabilisedUtterance, SyntheticTruth
 from ..atomic import atomic_dir
-from ..region_box import cut
+from ..region_box import cut_reference
 from . import homography, warp
 from ..flow import FlowEstimator, to_grey
 from .register import Registrar
@@ -68,6 +70,16 @@ def _skipped(out_dir, ingest: IngestedUtterance) -> dict:
 
 def _rounded(values) -> list[float]:
     return [round(float(v), 4) for v in values]
+
+
+def measured_frames(uid: str, frames: int, cfg: dict) -> range:
+    """Frame indices at which utterance ``uid`` (``frames`` long) measures its residual motion:
+    every (n * k)-th frame from n * phase, n = ``cfg["metric_every"]``, k = ``cfg["metric_phases"]``,
+    the phase in [0, k) set by the CRC-32 of the id. Over many utterances the phases are equally
+    common, so the corpus samples every n-th frame in equal shares (frame 0, where the
+    within-utterance residual is ~0, keeps the weight it has when k = 1) with k times fewer flows."""
+    every, phases = cfg["metric_every"], cfg["metric_phases"]
+    return range(every * (zlib.crc32(uid.encode()) % phases), frames, every * phases)
 
 
 def own_reference_frame(greys: list[np.ndarray], ref: np.ndarray, window: Window) -> int:
@@ -112,9 +124,10 @@ def estimate_motion(ingest_dir: Path, masks: dict, *, cfg: dict, out_dir: Path) 
     first_region = cv2.warpPerspective(region.astype(np.uint8), start.h, region.shape[::-1]).astype(bool)
     first_window = Window.around(first_region)
     poses, before, within = [], [], []
+    measured = measured_frames(rec["id"], len(greys), cfg)
     for i, grey in enumerate(greys):
         poses.append(tracker(grey))
-        if i % cfg["metric_every"] == 0:
+        if i in measured:
             before.append(median_motion(window_flow(est, ref, grey, region=region, window=window), region, window))
             within.append(median_motion(window_flow(est, first, grey, region=first_region, window=first_window),
                                         first_region, first_window))
@@ -156,40 +169,48 @@ def stabilised(warped: np.ndarray, masks: dict, margin: int) -> np.ndarray:
     return warp.crop(warp.paste(warped, masks["reference"], masks["eyes_soft"]), margin)
 
 
-def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, *, cfg: dict, out_dir: Path, margin: int,
+def stabilised_region(frame: np.ndarray, h: np.ndarray, masks: dict, box: dict) -> np.ndarray:
+    """``cut(stabilised(warp.to_reference(frame, h), masks, box["margin_px"]), box)``, computed on
+    the box alone: (height, width, 3) uint8."""
+    m = box["margin_px"]
+    region = warp.box_to_reference(frame, h, x0=m + box["x"], y0=m + box["y"], width=box["width"],
+                                   height=box["height"])
+    return warp.paste(region, cut_reference(masks["reference"], box), cut_reference(masks["eyes_soft"], box))
+
+
+def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, *, cfg: dict, out_dir: Path,
                         box: dict) -> dict:
-    """Warp every frame onto the reference, paste the reference eyes, crop, cut to the MMM region
-    ``box`` (stabilised coordinates, see :mod:`speechmorph.region_box`); write ``out_dir``.
-    ``cfg``: the ``stabilize`` params block (``flow_backend``; ``metric_every``: residual motion
-    is measured on every n-th frame)."""
+    """Warp every frame onto the reference, paste the reference eyes, crop by ``box["margin_px"]``,
+    cut to the MMM region ``box`` (stabilised coordinates, see :mod:`speechmorph.region_box`):
+    :func:`stabilised_region`; write ``out_dir``.
+    ``cfg``: the ``stabilize`` params block (``flow_backend``; ``metric_every`` and
+    ``metric_phases``: residual motion is measured on the frames of :func:`measured_frames`)."""
     ingest, motion = IngestedUtterance(ingest_dir), Motion(motion_dir)
     if not ingest.ok:
         return _skipped(out_dir, ingest)
     rec = ingest.record
     homs = np.load(motion.homographies)
     own_ref = np.load(motion.own_reference)
-    reference = masks["reference"]
     region = rigid_region(masks)
     window = Window.around(region)
-    ref_grey = to_grey(reference)
-    est, every = FlowEstimator(cfg["flow_backend"]), cfg["metric_every"]
+    ref_grey = to_grey(masks["reference"])
+    est, measured = FlowEstimator(cfg["flow_backend"]), measured_frames(rec["id"], len(homs), cfg)
     after, within = [], []
     t0 = time.perf_counter()
 
     def frames():
         for i, frame in enumerate(media.iter_frames(ingest.frames)):
-            warped = warp.to_reference(frame, homs[i])
-            if i % every == 0:
-                grey = to_grey(warped)
+            if i in measured:
+                grey = to_grey(warp.to_reference(frame, homs[i]))
                 for motion, to in ((after, ref_grey), (within, own_ref)):
                     motion.append(median_motion(window_flow(est, to, grey, region=region, window=window), region, window))
-            yield cut(stabilised(warped, masks, margin), box)
+            yield stabilised_region(frame, homs[i], masks, box)
 
     with atomic_dir(out_dir) as tmp:
         out = StabilisedUtterance(tmp)
         media.write_video(out.region, frames(), fps=rec["fps"], size=(box["height"], box["width"]))
         np.save(out.homographies, homs)
-        record = {"id": rec["id"], "status": "ok", "frames": len(homs), "margin_px": margin, "box": box,
+        record = {"id": rec["id"], "status": "ok", "frames": len(homs), "margin_px": box["margin_px"], "box": box,
                   "seconds": round(time.perf_counter() - t0, 3), "residual_after_px": _rounded(after),
                   "within_after_px": _rounded(within)}
         out.write_record(record)
@@ -233,9 +254,10 @@ class MeanStd:
 
 
 def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingests: dict[str, IngestedUtterance], masks: dict,
-              crop: dict, *, every: int) -> tuple[dict, dict]:
-    """Stabilisation metrics, and the images of the figure: the per-pixel ``mean`` and ``std`` of every
-    ``every``-th stabilised frame, and ``worst_id``, the utterance of largest head motion. The
+              crop: dict, *, cfg: dict) -> tuple[dict, dict]:
+    """Stabilisation metrics (``cfg``: the ``stabilize`` params block), and the images of the figure:
+    the per-pixel ``mean`` and ``std`` of every ``metric_every``-th stabilised frame, and
+    ``worst_id``, the utterance of largest head motion. The
     folders pairwise, in order; ``ingests`` by utterance id."""
     motion = [Motion(d).record for d in motion_dirs]
     stable = [StabilisedUtterance(d).record for d in stable_dirs]
@@ -244,6 +266,7 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingests: dict[st
         v = np.concatenate(values)
         return {"median": round(float(np.median(v)), 4), "p90": round(float(np.percentile(v, 90)), 4)}
 
+    every = cfg["metric_every"]
     frames = sum(s["frames"] for _, s, _ in ok)
     motion_s = sum(m["seconds"] for m, _, _ in ok)
     warp_s = sum(s["seconds"] for _, s, _ in ok)
@@ -252,6 +275,7 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingests: dict[st
         "crop": crop,
         "residual_motion_px": {
             "measured_frames": int(sum(len(s["residual_after_px"]) for _, s, _ in ok)), "every_nth_frame": every,
+            "phases": cfg["metric_phases"],
             "to_reference": {"before": stats([m["residual_before_px"] for m, _, _ in ok]),
                              "after": stats([s["residual_after_px"] for _, s, _ in ok])},
             "within_utterance": {"before": stats([m["within_before_px"] for m, _, _ in ok]),
@@ -276,12 +300,12 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingests: dict[st
 
 
 def summarize_corpus(motion_dirs: list[Path], stable_dirs: list[Path], ingest_dirs: list[Path], masks: dict,
-                     crop: dict, reference: dict, truth: SyntheticTruth | None, *, every: int) -> tuple[dict, dict]:
+                     crop: dict, reference: dict, truth: SyntheticTruth | None, *, cfg: dict) -> tuple[dict, dict]:
     """:func:`summarize`, with the homography corner error against the truth of the synthetic corpus,
     and the frames of the figure: the raw and stabilised frame of largest head motion (``raw``,
     ``stable``, ``worst_id``, ``frame``) besides ``mean`` and ``std``. The folders pairwise, in order."""
     ingests = {d.name: d for d in map(IngestedUtterance, ingest_dirs)}
-    metrics, images = summarize(motion_dirs, stable_dirs, ingests, masks, crop, every=every)
+    metrics, images = summarize(motion_dirs, stable_dirs, ingests, masks, crop, cfg=cfg)
     if truth is not None:
         size = media.frame_at(next(iter(ingests.values())).frames, 0).shape[:2]
         err = truth_corner_errors(motion_dirs, truth, reference, size=size)

@@ -13,6 +13,14 @@ def to_reference(frame: np.ndarray, h: np.ndarray) -> np.ndarray:
                                borderMode=cv2.BORDER_REPLICATE)
 
 
+def box_to_reference(frame: np.ndarray, h: np.ndarray, *, x0: int, y0: int, width: int, height: int) -> np.ndarray:
+    """``to_reference(frame, h)[y0:y0 + height, x0:x0 + width]``, resampling only that box
+    (the warp of the box's pixel q is that of the reference pixel q + (x0, y0))."""
+    shifted = h @ np.array([[1.0, 0.0, x0], [0.0, 1.0, y0], [0.0, 0.0, 1.0]])
+    return cv2.warpPerspective(frame, shifted, (width, height), flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,
+                               borderMode=cv2.BORDER_REPLICATE)
+
+
 def paste(image: np.ndarray, source: np.ndarray, alpha: np.ndarray) -> np.ndarray:
     """Blend ``source`` into ``image`` through the feathered mask ``alpha`` (H, W) in [0, 1]; uint8 out.
 
