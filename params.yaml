@@ -47,8 +47,8 @@ stabilize:                  # 5.2
                             # worse on GRID; README "Preprocessing")
   crop_margin_px: null      # null: chosen from the largest measured corner motion
   metric_every: 5           # residual motion measured on every n-th frame of the corpus,
-  metric_phases: 1          # each utterance measuring a 1/k share of them (every (n k)-th frame from a phase set
-                            # by its id): k times fewer flows, the same sample proportions (GRID: 3; README "Preprocessing")
+  metric_phases: 3          # each utterance measuring a 1/k share of them (every (n k)-th frame from a phase set
+                            # by its id): k times fewer flows, the same sample proportions (README "Preprocessing")
   refine_iterations: 1      # flow + residual-homography passes per frame (tracking from the previous frame)
   max_jump_share: 0.05      # larger head-box jumps between frames (share of the smaller side) are rejected
 
@@ -111,6 +111,9 @@ articulation:               # how phones drive the mouth (beyond the thesis: REA
 render:                     # chapter 8
   noise_images: 200         # frames whose original - synthetic difference makes the noise model (8.1)
   noise_clips: 6            # training utterances whose real frames give the temporal noise's level and correlation
+  noise_level: 1.0          # articulation.method default: that level (fitted on the cheeks) times this for the region
+  temporal_contrast: 0.0    # and c: each pixel's deviation from its mean over the clip scaled by 1 + c before the
+                            # noise (the blend averages motion away); GRID: 0.6 and 0.2 (README "Articulation")
   heldout_utterances: 10    # held-out utterances re-synthesised onto their own frames and compared
   background: null          # utterance whose frames (played back and forth) new renders are composited onto; null: the first training utterance
   side_by_side: 3           # held-out utterances shown as report/side_by_side_<id>.mp4 (real | thesis | default)

@@ -99,9 +99,10 @@ def composited_lips(u, syn: np.ndarray, footage: tuple, mouth: MouthModel, real_
 
 
 def synthesised(mouth: MouthModel, alpha: np.ndarray, beta: np.ndarray, top_k: int, noise: bool) -> np.ndarray:
-    """MMM regions (T, h, w, 3) of α, β (T, N), with the render's noise (seed 0) when ``noise``."""
+    """MMM regions (T, h, w, 3) of α, β (T, N), with the render's temporal contrast and noise (seed 0)
+    when ``noise``."""
     syn = np.stack([mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), top_k) for t in range(len(alpha))])
-    return mouth.noise.add_sequence(syn, np.random.default_rng(0)) if noise else syn
+    return mouth.noise.add_to_clip(syn, np.random.default_rng(0)) if noise else syn
 
 
 def own_footage(r: Path, uid: str) -> tuple[np.ndarray, np.ndarray]:

@@ -1,8 +1,8 @@
 """What the objective observer sees: held-out re-synthesis of the default method with the camera
-noise scaled, the trajectory sharpened in time, β from fewer neighbours, or the synthesised
-mouth's detail and contrast raised; prints one line per variant.
+noise scaled, the clip's temporal contrast changed, the trajectory sharpened in time, β from
+fewer neighbours, or the synthesised mouth's detail raised; prints one line per variant.
 
-    .venv/bin/python benchmarks/observer.py --configfile configs/grid_s1.yaml [--utterances 16]
+    .venv/bin/python benchmarks/observer.py --configfile configs/grid_s1.yaml [--utterances 16] [--variants 0,3]
 
 Needs a finished run (as ``benchmarks/articulation.py``, whose synthesis and compositing it
 uses). The default articulator is fitted on the training utterances; each of the first
@@ -11,14 +11,14 @@ synthesised from its alignment, noise added (seed 0), colour-matched and composi
 frames. Per variant: the objective observer of the Turing stage (:func:`speechmorph.turing.
 analysis.observe`, 5 folds over utterances) on the real against these regions, the mean
 mouth-region PSNR / SSIM and the landmark figures, and the observer's feature means of the
-synthetic clips (the real clips' are printed once). Variants: the camera noise's level times
-``noise`` (its temporal correlation kept), the trajectory z sharpened as z + g (z - G_σ z),
-G_σ a Gaussian in time of σ frames (an unsharp mask against the over-smoothing of the speed),
-β the mean of the k nearest training frames' (``articulation.beta_neighbours``; fewer
-neighbours blend fewer mouths), and the synthesised regions I_t, before the noise, made
-I + d (I - S I) (``detail`` d: S a Gaussian of 1 px in space, against the blur of the blend)
-and then M + (1 + c) (I - M) (``contrast`` c: M the clip's per-pixel mean over time, against
-the blend's averaging away of how much a pixel changes as the mouth moves).
+synthetic clips (the real clips' are printed once). Variants, against the run's noise model
+(``render/noise.npz``): the camera noise's level times ``noise`` (its temporal correlation kept),
+the temporal contrast c (``render.temporal_contrast``; None: the model's), the trajectory
+z sharpened as z + g (z - G_σ z), G_σ a Gaussian in time of σ frames (an unsharp mask against
+the over-smoothing of the speed), β the mean of the k nearest training frames'
+(``articulation.beta_neighbours``; fewer neighbours blend fewer mouths), and the synthesised
+regions made I + d (I - S I) before the contrast and the noise (``detail`` d: S a Gaussian of
+1 px in space, against the blur of the blend).
 """
 
 from __future__ import annotations
@@ -52,21 +52,21 @@ REPO = Path(__file__).resolve().parents[1]
 
 @dataclasses.dataclass(frozen=True)
 class Variant:
-    """Noise level factor, trajectory sharpening gain g and σ (frames), β neighbours k (None: the
-    params'), image detail d and temporal contrast c (see the module text)."""
+    """Noise level factor, temporal contrast c (None: the model's), trajectory sharpening gain g
+    and σ (frames), β neighbours k (None: the params'), image detail d (see the module text)."""
 
     noise: float = 1.0
+    contrast: float | None = None
     gain: float = 0.0
     sigma: float = 2.0
     k: int | None = None
     detail: float = 0.0
-    contrast: float = 0.0
 
 
 V = Variant
-VARIANTS = [V(), V(noise=0.85), V(gain=0.5), V(gain=1.0), V(0.85, 1.0), V(0.85, 1.0, 1.0), V(k=1), V(k=3),
-            V(0.85, 1.0, 1.0, 1), V(detail=0.5), V(detail=1.0), V(contrast=0.3), V(contrast=0.6),
-            V(detail=1.0, contrast=0.6), V(0.85, detail=1.0, contrast=0.6)]
+#: with configs/grid_s1.yaml's model (level 0.6 of the cheeks' fit, c = 0.2): V(1 / 0.6, 0) is the model before
+VARIANTS = [V(), V(contrast=0.0), V(1 / 0.6, 0.0), V(0.7 / 0.6, 0.3), V(contrast=0.3), V(0.5 / 0.6, 0.2),
+            V(0.7 / 0.6, 0.2), V(gain=0.5), V(k=3), V(detail=0.5)]
 SHOWN = ("fine_noise", "sharpness", "frame_change_mean", "frame_change_std", "opening_std", "opening_speed")
 
 
@@ -75,16 +75,11 @@ def sharpened(z: np.ndarray, gain: float, sigma: float) -> np.ndarray:
     return z + gain * (z - gaussian_filter1d(z, sigma, axis=0, mode="nearest")) if gain else z
 
 
-def enhanced(regions: np.ndarray, detail: float, contrast: float) -> np.ndarray:
-    """Regions (T, h, w, 3) in [0, 1] with spatial detail and temporal contrast raised (module text)."""
-    if not (detail or contrast):
+def detailed(regions: np.ndarray, detail: float) -> np.ndarray:
+    """Regions (T, h, w, 3) in [0, 1] with their spatial detail raised (module text), clipped."""
+    if not detail:
         return regions
-    out = regions
-    if detail:
-        out = out + detail * (out - gaussian_filter(out, (0, 1, 1, 0), mode="nearest"))
-    if contrast:
-        mean = out.mean(0, keepdims=True)
-        out = mean + (1 + contrast) * (out - mean)
+    out = regions + detail * (regions - gaussian_filter(regions, (0, 1, 1, 0), mode="nearest"))
     return np.clip(out, 0, 1).astype(np.float32)
 
 
@@ -110,17 +105,18 @@ def main() -> None:
     real = {u.id: np.asarray(frames[np.flatnonzero(index["utterance"] == u.id)], np.float32) / 255 for u in test}
     print(f"{len(test)} held-out utterances of {r.name}; camera noise level {mouth.noise.scale:.2f}, "
           f"rho {mouth.noise.rho:.2f}")
-    print(f"{'noise':>5s} {'g':>4s} {'σ':>4s} {'k':>2s} {'d':>4s} {'c':>4s} {'observer':>8s} {'PSNR':>6s} "
+    print(f"{'noise':>5s} {'c':>4s} {'g':>4s} {'σ':>4s} {'k':>2s} {'d':>4s} {'observer':>8s} {'PSNR':>6s} "
           f"{'SSIM':>6s} {'open r':>6s} {'LMD':>5s} {'ampl.':>5s}  " + " ".join(f"{name:>17s}" for name in SHOWN))
     chosen = [VARIANTS[int(i)] for i in args.variants.split(",")] if args.variants else VARIANTS
     for v in chosen:
-        noise = mouth.noise.temporal(mouth.noise.scale * v.noise, mouth.noise.rho)
+        contrast = mouth.noise.contrast if v.contrast is None else v.contrast
+        camera = mouth.noise.temporal(mouth.noise.scale * v.noise, mouth.noise.rho, contrast)
         variant = dataclasses.replace(art, neighbours=v.k or art.neighbours)
         shown, rows = {}, []
         for u in test:
             alpha, beta = variant.parameters_of(sharpened(art.trajectory(u.phones), v.gain, v.sigma), u.id)
-            clean = enhanced(bench.synthesised(mouth, alpha, beta, top_k, False), v.detail, v.contrast)
-            regions, lips = bench.composited_lips(u, noise.add_sequence(clean, np.random.default_rng(0)),
+            clean = detailed(bench.synthesised(mouth, alpha, beta, top_k, False), v.detail)
+            regions, lips = bench.composited_lips(u, camera.add_to_clip(clean, np.random.default_rng(0)),
                                                   bench.own_footage(r, u.id), mouth, real_lm, detector)
             shown[u.id] = np.round(regions * 255).astype(np.float32) / 255      # as the renders store them
             image = compare(real[u.id], regions, mask)
@@ -129,8 +125,8 @@ def main() -> None:
         seen = analysis.observe(real, shown, mask, folds=5, seed=params["seed"])
         m = np.mean(rows, 0)
         features = " ".join(f"{seen['feature_means']['synthetic'][name]:17.4f}" for name in SHOWN)
-        print(f"{v.noise:5.2f} {v.gain:4.1f} {v.sigma:4.1f} {variant.neighbours:2d} {v.detail:4.1f} "
-              f"{v.contrast:4.1f} {seen['accuracy']:8.3f} {m[0]:6.2f} {m[1]:6.3f} {m[2]:6.3f} {m[3]:5.2f} {m[4]:5.2f}  "
+        print(f"{camera.scale:5.2f} {contrast:4.2f} {v.gain:4.1f} {v.sigma:4.1f} {variant.neighbours:2d} "
+              f"{v.detail:4.1f} {seen['accuracy']:8.3f} {m[0]:6.2f} {m[1]:6.3f} {m[2]:6.3f} {m[3]:5.2f} {m[4]:5.2f}  "
               f"{features}", flush=True)
     print("real clips:" + " ".join(f" {name} {seen['feature_means']['real'][name]:.4f}" for name in SHOWN))
 

@@ -8,5 +8,6 @@ corpus:
   fps: 25
 articulation:
   global_variance: 2.0      # GRID's mouths open to the real amplitude at 2 (README "Articulation")
-stabilize:
-  metric_phases: 3          # residual motion on a third of every 5th frame: 40 fewer flows per clip (README "Preprocessing")
+render:
+  noise_level: 0.6          # the default's camera noise at 0.6 of its cheek-fitted level and its clips' temporal
+  temporal_contrast: 0.2    # contrast raised by 0.2: fine noise and frame-change std as the real clips' (README "Articulation")

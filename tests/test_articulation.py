@@ -109,6 +109,21 @@ def test_default_articulator_learns_shape_and_appearance_and_survives_a_round_tr
     assert np.allclose(wa2, wa) and np.allclose(wb2, wb, atol=1e-6)
 
 
+def test_temporal_contrast_scales_each_pixels_deviation_from_its_clip_mean(tmp_path):
+    std = np.full((4, 5, 3), 1e-9, np.float32)                    # noise too weak to matter
+    model = noise.NoiseModel(np.zeros_like(std), std, np.zeros_like(std), std, scale=1.0, rho=0.5, contrast=0.5)
+    t = np.linspace(0, 1, 20, dtype=np.float32)[:, None, None, None]
+    clip = 0.4 + 0.2 * np.sin(6 * t) * np.linspace(0.2, 1, 5, dtype=np.float32)[None, None, :, None] + 0 * std
+    out = model.add_to_clip(clip, np.random.default_rng(0))
+    mean = clip.mean(0)
+    assert np.allclose(out.mean(0), mean, atol=1e-6)              # the clip's mean image is kept
+    assert np.allclose(out - mean, 1.5 * (clip - mean), atol=1e-6)
+    plain = model.temporal(model.scale, model.rho)                 # contrast 0: the clip as it was
+    assert np.allclose(plain.add_to_clip(clip, np.random.default_rng(0)), clip, atol=1e-6)
+    noise.save(tmp_path / "noise.npz", model)
+    assert noise.load(tmp_path / "noise.npz").contrast == 0.5
+
+
 def test_temporal_noise_reduces_to_the_thesis_noise_and_recovers_known_statistics():
     rng = np.random.default_rng(3)
     mouth = np.zeros((30, 40), bool)

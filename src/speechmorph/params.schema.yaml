@@ -138,7 +138,7 @@ properties:
       flow_backend: {enum: [dis, ilk], default: dis, description: "dis: OpenCV DIS (fast); ilk: scikit-image iterative Lucas-Kanade (coarse to fine, slower)."}
       crop_margin_px: {type: [integer, "null"], minimum: 0, default: null, description: Pixels cropped on every side after warping; null chooses it from the largest measured corner motion.}
       metric_every: {type: integer, minimum: 1, default: 5, description: Residual head motion is measured on every n-th frame of the corpus.}
-      metric_phases: {type: integer, minimum: 1, default: 1, description: "Each utterance measures one share in k of those frames: every (n k)-th frame, from a phase in [0, k) set by the CRC-32 of its id (1: every n-th frame of every utterance)."}
+      metric_phases: {type: integer, minimum: 1, default: 3, description: "Each utterance measures one share in k of those frames: every (n k)-th frame, from a phase in [0, k) set by the CRC-32 of its id (1: every n-th frame of every utterance)."}
       correspondences: {enum: [dense, sparse], default: dense, description: "How the tracker finds its grid points in a frame. dense: the dense optical flow (flow_backend) of the window around them (the thesis' way); sparse: pyramidal Lucas-Kanade at the points alone (about 2x faster tracking, a little less accurate)."}
       refine_iterations: {type: integer, minimum: 1, default: 1, description: "Flow + residual homography passes per frame, each starting from the last pose (the first from the previous frame's)."}
       max_jump_share: {type: number, exclusiveMinimum: 0, default: 0.05, description: "A fit moving the head box by more than this share of the smaller frame side from the previous frame is implausible: the tracker retries from the identity, then keeps the previous pose."}
@@ -246,6 +246,8 @@ properties:
     properties:
       noise_images: {type: integer, minimum: 1, default: 200, description: "Frames whose original minus synthetic difference gives the noise model (8.1)."}
       noise_clips: {type: integer, minimum: 1, default: 6, description: "Training utterances whose real frames, against their reconstructions, give the temporal noise model's level and frame-to-frame correlation."}
+      noise_level: {type: number, exclusiveMinimum: 0, default: 1.0, description: "articulation.method default, its temporal camera noise: the level, fitted on the cheeks, times this for the whole region (configs/grid_s1.yaml 0.6)."}
+      temporal_contrast: {type: number, minimum: 0, default: 0.0, description: "articulation.method default, the rendered clip before the noise: each pixel's deviation from its mean over the clip scaled by 1 + c (the blend of prototypes averages part of the mouth's motion away; configs/grid_s1.yaml 0.2)."}
       side_by_side: {type: integer, minimum: 0, default: 3, description: "Held-out utterances written as report/side_by_side_<id>.mp4 (real | thesis-exact | default, with audio)."}
       heldout_utterances: {type: integer, minimum: 1, default: 10, description: "Held-out utterances (the first, sorted) re-synthesised from their alignment onto their own frames and compared with the real video."}
       background: {type: [string, "null"], default: null, description: "The utterance whose real frames (played forwards then backwards as long as needed) new renders are composited onto; null: the first training utterance."}

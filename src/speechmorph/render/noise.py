@@ -14,7 +14,11 @@ keeps the mean and the spatial pattern of the std but takes the level and the te
 correlation from real video (:func:`fine_noise`, :func:`frame_change`, :func:`fit_temporal`): the noise is
 an AR(1) process per pixel, n_t = ρ n_{t-1} + sqrt(1 - ρ²) ε_t (ε independent N(0, 1)),
 added as mean + scale * std * n_t, so that on the cheeks the synthetic clip's fine spatial
-noise and frame-to-frame change match the real video's.
+noise and frame-to-frame change match the real video's; ``render.noise_level`` scales
+that level for the whole region. Before the noise, the default also raises the clip's temporal
+contrast (``render.temporal_contrast`` c): each pixel's deviation from its mean over the
+clip is scaled by 1 + c, since the blend of prototypes averages away part of how much a pixel
+changes as the mouth moves (:meth:`NoiseModel.add_to_clip`; README "Articulation").
 """
 
 from __future__ import annotations
@@ -31,7 +35,8 @@ CHEEK_GROW_PX = 6
 
 @dataclass
 class NoiseModel:
-    """``mean``, ``std`` (H, W, 3) float32 after the mouth replacement; ``raw_mean``, ``raw_std`` before."""
+    """``mean``, ``std`` (H, W, 3) float32 after the mouth replacement; ``raw_mean``, ``raw_std`` before;
+    the noise's ``scale`` and temporal correlation ``rho``; the clip's temporal ``contrast``."""
 
     mean: np.ndarray
     std: np.ndarray
@@ -39,6 +44,7 @@ class NoiseModel:
     raw_std: np.ndarray
     scale: float = 1.0
     rho: float = 0.0
+    contrast: float = 0.0
 
     def add(self, image: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         """``image`` (H, W, 3) float in [0, 1] with one frame of noise added, clipped to [0, 1]."""
@@ -55,9 +61,18 @@ class NoiseModel:
             out.append(np.clip(image + self.mean + np.float32(self.scale) * self.std * state, 0, 1))
         return np.stack(out).astype(np.float32)
 
-    def temporal(self, scale: float, rho: float) -> "NoiseModel":
-        """This model with another level and temporal correlation."""
-        return NoiseModel(self.mean, self.std, self.raw_mean, self.raw_std, float(scale), float(rho))
+    def add_to_clip(self, clip: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+        """A whole clip (T, H, W, 3) float in [0, 1]: each pixel's deviation from its mean over the
+        clip scaled by 1 + ``contrast`` (clipped to [0, 1]), then :meth:`add_sequence`."""
+        clip = np.asarray(clip, np.float32)
+        if self.contrast:
+            mean = clip.mean(0, keepdims=True)
+            clip = np.clip(mean + np.float32(1 + self.contrast) * (clip - mean), 0, 1)
+        return self.add_sequence(clip, rng)
+
+    def temporal(self, scale: float, rho: float, contrast: float = 0.0) -> "NoiseModel":
+        """This model with another level, temporal correlation and temporal contrast."""
+        return NoiseModel(self.mean, self.std, self.raw_mean, self.raw_std, float(scale), float(rho), float(contrast))
 
 
 def grown_mouth(mouth: np.ndarray) -> np.ndarray:
@@ -76,16 +91,18 @@ def cheeks(mouth: np.ndarray) -> np.ndarray:
 
 
 def save(path, model: NoiseModel) -> None:
-    """Write a noise model as .npz (``mean``, ``std``, ``raw_mean``, ``raw_std``, ``scale``, ``rho``), atomically."""
+    """Write a noise model as .npz (``mean``, ``std``, ``raw_mean``, ``raw_std``, ``scale``, ``rho``,
+    ``contrast``), atomically."""
     with atomic_file(path) as tmp:
         np.savez(tmp, mean=model.mean, std=model.std, raw_mean=model.raw_mean, raw_std=model.raw_std,
-                 scale=model.scale, rho=model.rho)
+                 scale=model.scale, rho=model.rho, contrast=model.contrast)
 
 
 def load(path) -> NoiseModel:
     """Read a noise model written by :func:`save`."""
     z = np.load(path)
-    return NoiseModel(z["mean"], z["std"], z["raw_mean"], z["raw_std"], float(z["scale"]), float(z["rho"]))
+    return NoiseModel(z["mean"], z["std"], z["raw_mean"], z["raw_std"], float(z["scale"]), float(z["rho"]),
+                      float(z["contrast"]) if "contrast" in z else 0.0)      # files of before the contrast: none
 
 
 def fine_noise(frames: np.ndarray, sel: np.ndarray) -> float:

@@ -73,12 +73,15 @@ def lip_opening(region: np.ndarray, mouth: np.ndarray) -> float:
 
 
 def fit_noise(frames: np.ndarray, index: dict, model: MMM, alpha: np.ndarray, beta: np.ndarray, masks: dict, *,
-              count: int, clips: int, top_k: int, seed: int) -> noise.NoiseModel:
+              count: int, clips: int, top_k: int, seed: int, level: float = 1.0,
+              contrast: float = 0.0) -> noise.NoiseModel:
     """The noise model from ``count`` seeded valid training frames: original - reconstruction,
     the reconstruction first colour-matched to the original as compositing matches it to the
     background (otherwise the difference holds each session's lighting, not camera noise);
     then the temporal model's level and correlation (:func:`.noise.fit_temporal`) from
-    ``clips`` seeded training utterances, real against their reconstructions."""
+    ``clips`` seeded training utterances, real against their reconstructions; the level times
+    ``level``, and the temporal ``contrast`` (the ``render`` params ``noise_level`` and
+    ``temporal_contrast``)."""
     rng = np.random.default_rng(seed)
     usable = index["valid"] & ~index["holdout"]
     valid_rows = np.flatnonzero(usable)
@@ -97,7 +100,8 @@ def fit_noise(frames: np.ndarray, index: dict, model: MMM, alpha: np.ndarray, be
     ids = sorted(set(index["utterance"][usable].tolist()))
     pairs = [reconstructed(np.flatnonzero(index["utterance"] == uid))
              for uid in rng.choice(ids, min(clips, len(ids)), replace=False)]
-    return fitted.temporal(*noise.fit_temporal(fitted, [p[0] for p in pairs], [p[1] for p in pairs], masks["mouth"]))
+    scale, rho = noise.fit_temporal(fitted, [p[0] for p in pairs], [p[1] for p in pairs], masks["mouth"])
+    return fitted.temporal(scale * level, rho, contrast)
 
 
 def ring_of(mouth: np.ndarray) -> np.ndarray:
@@ -118,8 +122,8 @@ def render(phones: list[str], articulator, mouth: MouthModel, backgrounds: np.nd
     t0 = time.perf_counter()
     alpha, beta = articulator.parameters(phones, session)
     rng = np.random.default_rng(seed)
-    mouths = mouth.noise.add_sequence((mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), top_k)
-                                       for t in range(len(phones))), rng)
+    clean = np.stack([mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), top_k) for t in range(len(phones))])
+    mouths = mouth.noise.add_to_clip(clean, rng)
     shown = colour_matched(mouths, backgrounds, homographies, mouth)
     frames = composited(shown, backgrounds, homographies, mouth)
     samples, rate = audio if audio is not None else (None, None)
@@ -166,8 +170,8 @@ def audio_of(ingest_dir: Path) -> tuple[np.ndarray, int]:
 
 
 def fit_noise_of_corpus(region_dir: Path, flows_dir: Path, analysis_dir: Path, *, count: int, clips: int, top_k: int,
-                        seed: int) -> noise.NoiseModel:
+                        seed: int, level: float = 1.0, contrast: float = 0.0) -> noise.NoiseModel:
     """:func:`fit_noise` on the outputs of the MMM stages."""
     region, analysis = Region(region_dir), Analysis(analysis_dir)
     return fit_noise(region.frames(), region.index(), load_model(Path(flows_dir)), analysis.alpha(), analysis.beta(),
-                     region.masks(), count=count, clips=clips, top_k=top_k, seed=seed)
+                     region.masks(), count=count, clips=clips, top_k=top_k, seed=seed, level=level, contrast=contrast)

@@ -14,9 +14,9 @@ made where they are needed (:func:`stabilised`, the summary's figure), not store
 Residual motion (median flow magnitude over the rigid region, px, on the frames of
 :func:`measured_frames`: every ``metric_every``-th frame of the corpus, each utterance taking
 one of ``metric_phases`` interleaved shares of them) is measured two ways: against the corpus
-reference (``residual_before_px`` for the raw frame, ``residual_after_px`` for the stabilised
-one; across recording sessions this includes what flow makes of changed hair and lighting),
-and within the utterance (``within_before_px``: raw frame against that raw frame;
+reference (``residual_before_px`` for the raw frame, ``residual_after_px`` for the stabilised one; across recording
+sessions this includes what flow makes of changed hair and lighting), and within the
+utterance (``within_before_px``: raw frame against that raw frame;
 ``within_after_px``: stabilised frame against the utterance's own reference), which
 measures the jitter that stabilisation must remove.
 """
