@@ -2,13 +2,14 @@
 noise scaled, the clip's temporal contrast changed, the trajectory sharpened in time, β from
 fewer neighbours, or the synthesised mouth's detail raised; prints one line per variant.
 
-    .venv/bin/python benchmarks/observer.py --configfile configs/grid_s1.yaml [--utterances 16] [--variants 0,3]
+    .venv/bin/python benchmarks/observer.py --configfile configs/grid_s1.yaml [--utterances 16] [--offset 0]
+        [--variants 0,3]
 
 Needs a finished run (as ``benchmarks/articulation.py``, whose synthesis and compositing it
 uses). The default articulator is fitted on the training utterances; each of the first
-``--utterances`` held-out utterances (sorted by id, as the Turing stage picks them) is
-synthesised from its alignment, noise added (seed 0), colour-matched and composited onto its own
-frames. Per variant: the objective observer of the Turing stage (:func:`speechmorph.turing.
+``--utterances`` held-out utterances after ``--offset`` (sorted by id; the Turing stage uses
+the first 16) is synthesised from its alignment, noise added (seed 0), colour-matched and
+composited onto its own frames. Per variant: the objective observer of the Turing stage (:func:`speechmorph.turing.
 analysis.observe`, 5 folds over utterances) on the real against these regions, the mean
 mouth-region PSNR / SSIM and the landmark figures, and the observer's feature means of the
 synthetic clips (the real clips' are printed once). Variants, against the run's noise model
@@ -66,7 +67,8 @@ class Variant:
 V = Variant
 #: with configs/grid_s1.yaml's model (level 0.6 of the cheeks' fit, c = 0.2): V(1 / 0.6, 0) is the model before
 VARIANTS = [V(), V(contrast=0.0), V(1 / 0.6, 0.0), V(0.7 / 0.6, 0.3), V(contrast=0.3), V(0.5 / 0.6, 0.2),
-            V(0.7 / 0.6, 0.2), V(gain=0.5), V(k=3), V(detail=0.5)]
+            V(0.7 / 0.6, 0.2), V(gain=0.5), V(k=3), V(detail=0.5), V(gain=0.5, sigma=1.0), V(gain=1.0, sigma=1.0),
+            V(contrast=0.3, gain=0.5, sigma=1.0)]
 SHOWN = ("fine_noise", "sharpness", "frame_change_mean", "frame_change_std", "opening_std", "opening_speed")
 
 
@@ -87,6 +89,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--configfile", action="append", default=[], help="overlays on params.yaml, as for snakemake")
     ap.add_argument("--utterances", type=int, default=16)
+    ap.add_argument("--offset", type=int, default=0, help="skip this many held-out utterances (sorted by id) first")
     ap.add_argument("--variants", help="comma-separated indices into VARIANTS (default: all)")
     args = ap.parse_args()
     cv2.setNumThreads(1)
@@ -95,7 +98,7 @@ def main() -> None:
     region = Region.of(r)
     utterances = data.load(region, Analysis.of(r), Alignment.every(r), pca_dir=Pca.of(r))
     train, heldout, _ = data.split_usable(utterances)
-    test = sorted(heldout, key=lambda u: u.id)[: args.utterances]
+    test = sorted(heldout, key=lambda u: u.id)[args.offset: args.offset + args.utterances]
     mouth = MouthModel.load(region.path, Flows.of(r).path, r / "render" / "noise.npz", method="default")
     real_lm, detector = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz"), LandmarkDetector()
     traj, top_k = params["trajectory"], params["synthesis"]["top_k_beta"]
