@@ -13,7 +13,8 @@ composited onto its own frames. Per variant: the objective observer of the Turin
 analysis.observe`, 5 folds over utterances) on the real against these regions, the mean
 mouth-region PSNR / SSIM and the landmark figures, and the observer's feature means of the
 synthetic clips (the real clips' are printed once). Variants, against the run's noise model
-(``render/noise.npz``): the camera noise's level times ``noise`` (its temporal correlation kept),
+(``render/noise.npz``): the camera noise's level, as a factor on the level fitted on the cheeks
+(``render.noise_level``; None: the model's; its temporal correlation kept),
 the temporal contrast c (``render.temporal_contrast``; None: the model's), the trajectory
 z sharpened as z + g (z - G_σ z), G_σ a Gaussian in time of σ frames (an unsharp mask against
 the over-smoothing of the speed), β the mean of the k nearest training frames'
@@ -53,10 +54,11 @@ REPO = Path(__file__).resolve().parents[1]
 
 @dataclasses.dataclass(frozen=True)
 class Variant:
-    """Noise level factor, temporal contrast c (None: the model's), trajectory sharpening gain g
-    and σ (frames), β neighbours k (None: the params'), image detail d (see the module text)."""
+    """Noise level on the cheek fit and temporal contrast c (None: the model's), trajectory
+    sharpening gain g and σ (frames), β neighbours k (None: the params'), image detail d (see
+    the module text)."""
 
-    noise: float = 1.0
+    noise: float | None = None
     contrast: float | None = None
     gain: float = 0.0
     sigma: float = 2.0
@@ -65,10 +67,9 @@ class Variant:
 
 
 V = Variant
-#: with configs/grid_s1.yaml's model (level 0.6 of the cheeks' fit, c = 0.2): V(1 / 0.6, 0) is the model before
-VARIANTS = [V(), V(contrast=0.0), V(1 / 0.6, 0.0), V(0.7 / 0.6, 0.3), V(contrast=0.3), V(0.5 / 0.6, 0.2),
-            V(0.7 / 0.6, 0.2), V(gain=0.5), V(k=3), V(detail=0.5), V(gain=0.5, sigma=1.0), V(gain=1.0, sigma=1.0),
-            V(contrast=0.3, gain=0.5, sigma=1.0)]
+#: V(1.0, 0.0): the default's camera before render.noise_level and render.temporal_contrast
+VARIANTS = [V(), V(contrast=0.0), V(1.0, 0.0), V(0.7, 0.3), V(contrast=0.3), V(0.5, 0.2), V(0.7, 0.2), V(gain=0.5),
+            V(k=3), V(detail=0.5), V(gain=0.5, sigma=1.0), V(gain=1.0, sigma=1.0), V(contrast=0.3, gain=0.5, sigma=1.0)]
 SHOWN = ("fine_noise", "sharpness", "frame_change_mean", "frame_change_std", "opening_std", "opening_speed")
 
 
@@ -102,6 +103,7 @@ def main() -> None:
     mouth = MouthModel.load(region.path, Flows.of(r).path, r / "render" / "noise.npz", method="default")
     real_lm, detector = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz"), LandmarkDetector()
     traj, top_k = params["trajectory"], params["synthesis"]["top_k_beta"]
+    cheek_scale = mouth.noise.scale / params["render"]["noise_level"]        # the level fitted on the cheeks
     art = articulator.fit(train, Flows.of(r).arrays()["flows"], cfg=params["articulation"], lam=1, order=1,
                           learning_rate=traj["learning_rate"], iterations=traj["iterations"], every=train + heldout)
     frames, index, mask = region.frames(), region.index(), region.masks()["mouth"]
@@ -113,7 +115,8 @@ def main() -> None:
     chosen = [VARIANTS[int(i)] for i in args.variants.split(",")] if args.variants else VARIANTS
     for v in chosen:
         contrast = mouth.noise.contrast if v.contrast is None else v.contrast
-        camera = mouth.noise.temporal(mouth.noise.scale * v.noise, mouth.noise.rho, contrast)
+        scale = mouth.noise.scale if v.noise is None else cheek_scale * v.noise
+        camera = mouth.noise.temporal(scale, mouth.noise.rho, contrast)
         variant = dataclasses.replace(art, neighbours=v.k or art.neighbours)
         shown, rows = {}, []
         for u in test:
