@@ -430,6 +430,7 @@ stages:
     - src/speechmorph/render/jobs.py
     - src/speechmorph/render/noise.py
     - src/speechmorph/render/novel.py
+    - src/speechmorph/render/selection.py
     - src/speechmorph/render/stage.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/render_figures.py
@@ -592,6 +593,7 @@ stages:
     - src/speechmorph/render/jobs.py
     - src/speechmorph/render/noise.py
     - src/speechmorph/render/novel.py
+    - src/speechmorph/render/selection.py
     - src/speechmorph/render/stage.py
     - src/speechmorph/trajectory/__init__.py
     - src/speechmorph/trajectory/articulator.py

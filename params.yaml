@@ -114,6 +114,14 @@ render:                     # chapter 8
   noise_level: 1.0          # articulation.method default: that level (fitted on the cheeks) times this for the region
   temporal_contrast: 0.0    # and c: each pixel's deviation from its mean over the clip scaled by 1 + c before the
                             # noise (the blend averages motion away); GRID: 0.6 and 0.2 (README "Articulation")
+  synthesis: mmm            # articulation.method default, its mouths: mmm (MMM synthesis 6.7 and the camera noise) or
+                            # selection (real training frames chosen along the trajectory and warped to its shape,
+                            # Wang et al. 2010; render/selection.py); the thesis-exact path is always mmm
+  selection:                # render.synthesis selection: the Viterbi search's costs (whitened units of the space)
+    candidates: 40          # nearest training frames considered per frame
+    jump_cost: 2.0          # for not continuing with the next frame of the same utterance
+    join_weight: 1.0        # times the squared distance between the frame that would have followed and the one taken
+    session_weight: 1.0     # times the squared distance between a frame's session mean and the footage's
   heldout_utterances: 10    # held-out utterances re-synthesised onto their own frames and compared
   background: null          # utterance whose frames (played back and forth) new renders are composited onto; null: the first training utterance
   side_by_side: 3           # held-out utterances shown as report/side_by_side_<id>.mp4 (real | thesis | default)

@@ -23,7 +23,10 @@ session's, at 6 and 15 dimensions, with the analysed β); the default
 without noise; the default without the session normalisation; the default with β smoothed
 over 1.5 frames (as the context models had it); the context-dependent Gaussians with 7.6
 (``articulation.model: context``, the default before the window regression of
-:mod:`speechmorph.trajectory.window`), with and without the variance compensation. On the
+:mod:`speechmorph.trajectory.window`), with and without the variance compensation;
+trajectory-guided sample selection (:mod:`speechmorph.render.selection`: real training frames
+chosen along the default's trajectory, warped to its shape, no noise added), along the default's
+trajectory and along the oracle's. On the
 synthetic corpus (where
 ``corpus/truth`` exists) each line also gives the held-out articulation RMS against the truth
 (:mod:`speechmorph.trajectory.articulation`, every held-out utterance).
@@ -53,6 +56,7 @@ from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
 from speechmorph.artifacts import (Alignment, Analysis, Flows, IngestedUtterance, Motion, Pca, Region,  # noqa: E402
                                    SyntheticTruth)
 from speechmorph.render.novel import ping_pong  # noqa: E402
+from speechmorph.render import selection  # noqa: E402
 from speechmorph.render.stage import MouthModel, colour_matched, compare, composited, positive_beta  # noqa: E402
 from speechmorph.trajectory import articulation, articulator, data  # noqa: E402
 from speechmorph.trajectory.stage import read_sweep_rows  # noqa: E402
@@ -70,7 +74,9 @@ VARIANTS = {"default": {}, "variance compensation 0": {"global_variance": 0.0},
             "context models + 7.6, compensation 2": {"model": "context", "global_variance": 2.0,
                                                      "beta_smooth_frames": 1.5},
             "context models + 7.6, compensation 0": {"model": "context", "global_variance": 0.0,
-                                                     "beta_smooth_frames": 1.5}}
+                                                     "beta_smooth_frames": 1.5},
+            "sample selection (Wang et al. 2010)": {"selection": True},
+            "sample selection, oracle trajectory": {"selection": True, "oracle": True}}
 
 
 def parameters(art, u, how: dict):
@@ -84,6 +90,15 @@ def parameters(art, u, how: dict):
         return art.space.alpha(x), u.beta
     alpha, beta = art.parameters_of(art.space.normalised(x), u.id)
     return (u.alpha if how.get("own_alpha") else alpha), (u.beta if how.get("own_beta") else beta)
+
+
+def selected(art, u, how: dict, selector: selection.Selector) -> np.ndarray:
+    """Regions (T, h, w, 3) of held-out ``u`` by trajectory-guided sample selection along the
+    default's trajectory (``oracle``: the utterance's own coordinates), in the session its
+    re-synthesis takes."""
+    if how.get("oracle"):
+        return selector.along(art, art.space.normalised(art.space.coordinates(u.alpha, u.coeffs)), u.id)
+    return selector.mouths(art, u.phones, u.id)
 
 
 def composited_lips(u, syn: np.ndarray, footage: tuple, mouth: MouthModel, real_lm: dict, detector) -> tuple:
@@ -111,10 +126,13 @@ def own_footage(r: Path, uid: str) -> tuple[np.ndarray, np.ndarray]:
 
 def measure(r: Path, art, test, how: dict, mouth: MouthModel, real_lm: dict, detector, top_k: int) -> dict:
     frames, index = Region.of(r).frames(), Region.of(r).index()
+    selector = (selection.Selector(selection.SampleBank.of(art, index, Analysis.of(r).alpha()), frames, mouth.mmm,
+                                   selection.Costs()) if how.get("selection") else None)
     out = []
     for u in test:
         real = np.asarray(frames[np.flatnonzero(index["utterance"] == u.id)], np.float32) / 255
-        syn = synthesised(mouth, *parameters(art, u, how), top_k, how.get("noise", True))
+        syn = (selected(art, u, how, selector) if selector is not None
+               else synthesised(mouth, *parameters(art, u, how), top_k, how.get("noise", True)))
         shown, lips = composited_lips(u, syn, own_footage(r, u.id), mouth, real_lm, detector)
         image = compare(real, shown, mouth.masks["mouth"])
         out.append([np.mean(image["psnr_db"]), np.mean(image["ssim"]), lips["opening_r"], lips["lmd"],
@@ -199,7 +217,9 @@ def main() -> None:
         m = measure(r, art, test, how, mouth, real_lm, detector, params["synthesis"]["top_k_beta"])
         line = (f"{name:44s} {m['psnr_db']:8.2f} {m['ssim']:6.3f} {m['opening_r']:7.3f} {m['lmd']:5.2f} "
                 f"{m['amplitude_ratio']:6.2f} {m['best_lag_median'] + 0.0:+4.0f}")
-        if truth:
+        if truth and how.get("selection"):
+            line += f"  {'(as default)':>16s}"
+        elif truth:
             synth = {u.id: {name: dict(zip(("alpha", "beta"), parameters(art, u, how)))} for u in heldout}
             line += f"  {articulation.heldout_errors(train, heldout, synth, truth)[name]:16.4f}"
         print(line, flush=True)

@@ -137,7 +137,25 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
         assert abs(len(media.read_frames(tmp_path / "hello.mp4")) - speech.shape[1] / rate * 25) <= 1
     again = run(repo, "all", "--dry-run")     # the run is complete (and `say` retrained nothing)
     assert "Nothing to be done" in again.stdout + again.stderr
+    _the_default_renders_by_sample_selection(repo)
     _a_run_killed_during_the_mmm_analysis_resumes_to_the_same_outputs(repo)
+
+
+def _the_default_renders_by_sample_selection(repo: Path) -> None:
+    """render.synthesis selection re-renders the default method's held-out clip (another mouth,
+    still close to the real one) and leaves the thesis-exact render alone."""
+    import numpy as np
+
+    heldout = repo / "results" / "ci" / "render" / "heldout"
+    mmm, thesis = np.load(heldout / "default" / "syn0002.npz"), heldout / "thesis" / "syn0002.npz"
+    thesis_written = thesis.stat().st_mtime_ns
+    run(repo, str((heldout / "default" / "syn0002.npz").relative_to(repo)), str(thesis.relative_to(repo)),
+        overlay={"render": {"synthesis": "selection"}})
+    chosen = np.load(heldout / "default" / "syn0002.npz")
+    assert thesis.stat().st_mtime_ns == thesis_written
+    assert chosen["synthetic_regions"].shape == mmm["synthetic_regions"].shape
+    assert not np.array_equal(chosen["synthetic_regions"], mmm["synthetic_regions"])
+    assert np.mean(chosen["psnr_db"]) > 25
 
 
 def test_real_grid_clips(repo, grid_subset):

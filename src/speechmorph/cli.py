@@ -18,13 +18,13 @@ from pathlib import Path
 import yaml
 
 from . import config
-from .artifacts import Flows, SaidSentence
+from .artifacts import Analysis, Flows, SaidSentence
 from .errors import ParamsError
 from .phonetic.pronunciations import normalise
 from .say import espeak
 
 #: The outputs of the training run that rendering needs (relative to results/<corpus>).
-TRAINED = ["trajectory/models.npz", "trajectory/articulator.npz", "render/noise.npz", Flows.PATTERN]
+TRAINED = ["trajectory/models.npz", "trajectory/articulator.npz", "render/noise.npz", Flows.PATTERN, Analysis.PATTERN]
 #: The jobs `say` may run.
 SAY_RULES = ["say_speech", "render_say", "choose_background"]
 

@@ -248,6 +248,17 @@ properties:
       noise_clips: {type: integer, minimum: 1, default: 6, description: "Training utterances whose real frames, against their reconstructions, give the temporal noise model's level and frame-to-frame correlation."}
       noise_level: {type: number, exclusiveMinimum: 0, default: 1.0, description: "articulation.method default, its temporal camera noise: the level, fitted on the cheeks, times this for the whole region (configs/grid_s1.yaml 0.6)."}
       temporal_contrast: {type: number, minimum: 0, default: 0.0, description: "articulation.method default, the rendered clip before the noise: each pixel's deviation from its mean over the clip scaled by 1 + c (the blend of prototypes averages part of the mouth's motion away; configs/grid_s1.yaml 0.2)."}
+      synthesis: {enum: [mmm, selection], default: mmm, description: "articulation.method default, its mouths: MMM synthesis (6.7) with the camera noise, or trajectory-guided sample selection (Wang et al. 2010: real training frames chosen along the trajectory by a Viterbi search and warped to its shape; render/selection.py). The thesis-exact path is always MMM synthesis."}
+      selection:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "render.synthesis selection: the search's costs, in the whitened units of the default method's space."
+        properties:
+          candidates: {type: integer, minimum: 1, default: 40, description: "Nearest training frames considered for each frame."}
+          jump_cost: {type: number, minimum: 0, default: 2.0, description: "Cost of not continuing with the next frame of the same training utterance."}
+          join_weight: {type: number, minimum: 0, default: 1.0, description: "Weight of the squared distance between the frame that would have followed and the frame taken."}
+          session_weight: {type: number, minimum: 0, default: 1.0, description: "Weight of the squared distance between a frame's session mean and the footage's."}
       side_by_side: {type: integer, minimum: 0, default: 3, description: "Held-out utterances written as report/side_by_side_<id>.mp4 (real | thesis-exact | default, with audio)."}
       heldout_utterances: {type: integer, minimum: 1, default: 10, description: "Held-out utterances (the first, sorted) re-synthesised from their alignment onto their own frames and compared with the real video."}
       background: {type: [string, "null"], default: null, description: "The utterance whose real frames (played forwards then backwards as long as needed) new renders are composited onto; null: the first training utterance."}

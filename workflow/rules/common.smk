@@ -178,3 +178,15 @@ def background_uid() -> str:
     """The background utterance of new renders (the checkpoint choose_background of render.smk)."""
     with open(checkpoints.choose_background.get().output.background) as fh:
         return json.load(fh)["id"]
+
+
+def synthesis_of(method):
+    """The render params of the mouths' synthesis for ``method`` (None: the rule's method
+    wildcard). render.synthesis applies to the default method only; the thesis-exact path is
+    MMM synthesis, so that a change to it reruns only the default's renders."""
+    if method is None:
+        return dict(synthesis=lambda wc: synthesis_of(wc.method)["synthesis"],
+                    selection=lambda wc: synthesis_of(wc.method)["selection"])
+    default = method == "default"
+    render = config["render"]
+    return dict(synthesis=render["synthesis"] if default else "mmm", selection=render["selection"] if default else {})

@@ -22,6 +22,8 @@ if RENDER["background"] is not None and RENDER["background"] not in UTTERANCES:
 #: render.say: name -> entry (text, optional recording).
 SAY = {s["name"]: s for s in RENDER["say"]}
 SAY_NAMES = "|".join(re.escape(n) for n in SAY) or "$^"
+
+
 try:
     NOVEL = input_names(RENDER["inputs"])
 except FileNotFoundError as err:
@@ -66,12 +68,14 @@ rule render_heldout:
         flows=rules.compute_flows.output.flows,
         articulator=lambda wc: ARTICULATORS[wc.method],
         noise=rules.fit_noise.output.noise,
+        analysis=rules.merge_analysis.output.analysis,
     output:
         video=f"{RENDER_DIR}/heldout/{{method}}/{{uid}}.mp4",
         comparison=f"{RENDER_DIR}/heldout/{{method}}/{{uid}}.npz",
     params:
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
+        **synthesis_of(None),
         code=code_digest("render_heldout.py"),
     wildcard_constraints:
         method="|".join(METHODS),
@@ -133,6 +137,7 @@ RENDER_COMMON = dict(
     region=rules.extract_region.output.region,
     flows=rules.compute_flows.output.flows,
     noise=rules.fit_noise.output.noise,
+    analysis=rules.merge_analysis.output.analysis,
 )
 
 
@@ -149,6 +154,7 @@ rule render_utterance:
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
         fps=CORPUS["fps"],
+        **synthesis_of(METHOD),
         code=code_digest("render_utterance.py"),
     log:
         f"{RESULTS}/logs/render/utterances/{{uid}}.log",
@@ -171,6 +177,7 @@ rule render_novel:
         seed=config["seed"],
         fps=CORPUS["fps"],
         dictionary_extra=config["align"]["dictionary_extra"],
+        **synthesis_of(METHOD),
         code=code_digest("render_novel.py"),
     log:
         f"{RESULTS}/logs/render/novel/{{name}}.log",
@@ -216,6 +223,7 @@ rule render_say:
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
         fps=CORPUS["fps"],
+        **synthesis_of(METHOD),
         code=code_digest("render_say.py"),
     wildcard_constraints:
         name=SAY_NAMES,
@@ -244,6 +252,7 @@ rule render_from_audio:
         seed=config["seed"],
         fps=CORPUS["fps"],
         dictionary_extra=config["align"]["dictionary_extra"],
+        **synthesis_of(None),
         code=code_digest("render_from_audio.py"),
     wildcard_constraints:
         method="|".join(METHODS),

@@ -7,7 +7,7 @@ from speechmorph.render.jobs import Renderer, render_heldout
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
 i, p = sm.input, sm.params
-renderer = Renderer(i.region, i.flows, i.noise, i.articulator, sm.wildcards.method, fps=None, top_k=p.top_k, seed=p.seed)
+renderer = Renderer.from_rule(i, p, sm.wildcards.method, fps=None)
 result = render_heldout(renderer, i.utterance, i.aligned, i.motion, i.region, video=sm.output.video,
                         comparison=sm.output.comparison)
 log.info("%s (%s): %s", sm.wildcards.uid, sm.wildcards.method, result)

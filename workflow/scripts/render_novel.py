@@ -7,7 +7,7 @@ from speechmorph.render.jobs import Renderer, render_input
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
 i, p = sm.input, sm.params
-renderer = Renderer(i.region, i.flows, i.noise, i.articulator, p.method, fps=p.fps, top_k=p.top_k, seed=p.seed)
+renderer = Renderer.from_rule(i, p, p.method, fps=p.fps)
 result = render_input(renderer, i.sources, name=sm.wildcards.name, background_dir=i.background[0],
                       background_motion=i.background_motion[0],
                       video=sm.output.video, dictionary_extra=p.dictionary_extra)

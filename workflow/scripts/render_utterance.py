@@ -7,7 +7,7 @@ from speechmorph.render.jobs import Renderer, render_corpus_utterance
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
 i, p = sm.input, sm.params
-renderer = Renderer(i.region, i.flows, i.noise, i.articulator, p.method, fps=p.fps, top_k=p.top_k, seed=p.seed)
+renderer = Renderer.from_rule(i, p, p.method, fps=p.fps)
 result = render_corpus_utterance(renderer, i.utterance, i.aligned, i.background[0], i.background_motion[0],
                                  video=sm.output.video)
 log.info("utterance %s: %d frames in %.2f s", sm.wildcards.uid, result["frames"], result["seconds"])

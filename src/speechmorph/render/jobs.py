@@ -10,13 +10,14 @@ from pathlib import Path
 import numpy as np
 
 from .. import media
-from ..artifacts import Alignment, IngestedUtterance, Motion, Region
+from ..artifacts import Alignment, Analysis, IngestedUtterance, Motion, Region
 from ..atomic import atomic_dir, atomic_file, write_json, write_text
 from ..logs import Progress
 from ..errors import InputError
 from ..phonetic.stage import load_aligner
 from ..trajectory import articulator
 from ..trajectory.data import read_frame_phones
+from . import selection
 from .encode import write_mp4
 from .evaluation import markdown, summarize
 from .novel import phones_from_audio, phones_of, ping_pong
@@ -27,13 +28,32 @@ log = logging.getLogger(__name__)
 
 class Renderer:
     """An articulation method's articulator and mouth model (the MMM stages' ``region``,
-    ``flows``, the fitted ``noise``), with the render settings ``fps``, ``top_k``, ``seed``."""
+    ``flows``, the fitted ``noise``), with the render settings ``fps``, ``top_k``, ``seed``; the
+    default method's mouths by ``synthesis`` "mmm" or "selection" (the ``render`` params
+    ``synthesis`` and ``selection``; selection needs the ``analysis``)."""
 
     def __init__(self, region: Path, flows: Path, noise: Path, articulator_path: Path, method: str, *, fps: float,
-                 top_k: int, seed: int):
+                 top_k: int, seed: int, analysis: Path | None = None, synthesis: str = "mmm",
+                 selection_costs: dict | None = None):
         self.mouth = MouthModel.load(Path(region), Path(flows), Path(noise), method=method)
         self.articulator = articulator.load(articulator_path)
         self.method, self.fps, self.top_k, self.seed = method, fps, top_k, seed
+        self.selector = None
+        if synthesis not in ("mmm", "selection"):
+            raise ValueError(f"render.synthesis {synthesis!r}: expected mmm or selection")
+        if method == "default" and synthesis == "selection":
+            frames = Region(region)
+            bank = selection.SampleBank.of(self.articulator, frames.index(), Analysis(analysis).alpha())
+            self.selector = selection.Selector(bank, frames.frames(), self.mouth.mmm,
+                                               selection.Costs(**(selection_costs or {})))
+
+    @classmethod
+    def from_rule(cls, inputs, params, method: str, *, fps: float | None) -> "Renderer":
+        """The renderer of a render rule's ``inputs`` (region, flows, noise, articulator, analysis)
+        and ``params`` (top_k, seed, synthesis, selection)."""
+        return cls(inputs.region, inputs.flows, inputs.noise, inputs.articulator, method, fps=fps, top_k=params.top_k,
+                   seed=params.seed, analysis=inputs.analysis, synthesis=params.synthesis,
+                   selection_costs=dict(params.selection))
 
     def onto(self, phones: list[str], backgrounds: np.ndarray, homographies: np.ndarray, out: Path, *,
              audio: tuple | None, session: str, fps: float | None = None) -> dict:
@@ -41,7 +61,8 @@ class Renderer:
         at ``fps`` (default: the renderer's)."""
         order = ping_pong(len(backgrounds), len(phones))
         return render(phones, self.articulator, self.mouth, backgrounds[order], homographies[order], out=Path(out),
-                      fps=fps or self.fps, top_k=self.top_k, seed=self.seed, audio=audio, session=session)
+                      fps=fps or self.fps, top_k=self.top_k, seed=self.seed, audio=audio, session=session,
+                      selector=self.selector)
 
     def onto_utterance(self, phones: list[str], ingest_dir: Path, motion_dir: Path, out: Path, *,
                        audio: tuple | None) -> dict:

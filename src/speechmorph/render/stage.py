@@ -6,7 +6,8 @@ articulator (:mod:`speechmorph.trajectory.articulator`: the thesis' phone models
 the default method); each frame's mouth by MMM synthesis (6.7, top-K β of the positive
 weights, renormalised); camera noise (8.1; independent per frame, or the temporal model);
 composited onto the background frame through its stabilisation homography (8.2); H.264 +
-AAC mp4 with the utterance's audio.
+AAC mp4 with the utterance's audio. With ``render.synthesis: selection`` the default method's
+mouths are real training frames chosen along its trajectory instead (:mod:`.selection`).
 
 Lip opening (for the held-out comparison) is measured the same way on real and synthetic
 region images: the darkness of the mouth's centre (1 - mean grey over the central third of
@@ -27,7 +28,7 @@ from ..image_metrics import psnr, ssim
 from ..mmm.model import MMM
 from ..mmm.stage import load_model
 from ..trajectory import METHODS
-from . import composite, noise
+from . import composite, noise, selection
 from .encode import write_mp4
 
 
@@ -111,19 +112,23 @@ def ring_of(mouth: np.ndarray) -> np.ndarray:
 
 def render(phones: list[str], articulator, mouth: MouthModel, backgrounds: np.ndarray, homographies: np.ndarray,
            *, out: Path, fps: float, top_k: int, seed: int, audio: tuple[np.ndarray, int] | None = None,
-           session: str | None = None) -> dict:
+           session: str | None = None, selector: selection.Selector | None = None) -> dict:
     """Render ``phones`` (T,) onto ``backgrounds`` (at least T frames (H, W, 3) uint8) whose
     homographies (>= T, 3, 3) map reference -> frame; write ``out`` (mp4). ``articulator`` gives
     α, β (``parameters(phones, session)``; ``session``: the corpus utterance the backgrounds are
-    from). Returns the synthetic regions as composited ((T, h, w, 3) float32: noise added,
-    colour matched to the background), the frame count and seconds."""
+    from), the mouths made by MMM synthesis and the camera noise, or by ``selector`` (sample
+    selection, :mod:`.selection`) when given. Returns the synthetic regions as composited
+    ((T, h, w, 3) float32, colour matched to the background), the frame count and seconds."""
     if len(backgrounds) < len(phones):
         raise ValueError(f"{out}: {len(backgrounds)} background frames for {len(phones)} phone frames")
     t0 = time.perf_counter()
-    alpha, beta = articulator.parameters(phones, session)
-    rng = np.random.default_rng(seed)
-    clean = np.stack([mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), top_k) for t in range(len(phones))])
-    mouths = mouth.noise.add_to_clip(clean, rng)
+    if selector is not None:
+        mouths = selector.mouths(articulator, phones, session)
+    else:
+        alpha, beta = articulator.parameters(phones, session)
+        clean = np.stack([mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), top_k)
+                          for t in range(len(phones))])
+        mouths = mouth.noise.add_to_clip(clean, np.random.default_rng(seed))
     shown = colour_matched(mouths, backgrounds, homographies, mouth)
     frames = composited(shown, backgrounds, homographies, mouth)
     samples, rate = audio if audio is not None else (None, None)
