@@ -134,6 +134,7 @@ turing:                     # chapter 10
   utterances: 16            # M: held-out utterances whose real and synthetic clips are the stimuli
   subjects: 24              # trial lists written per paradigm
   simulated_subjects: 22    # the simulated (chance-level) run analysed by the pipeline
+  observer_fold_seeds: 8    # the objective observer's accuracy also averaged over this many assignments of utterances to folds
   responses: null           # folder of jsPsych CSVs from a real experiment (its data/ folder) to analyse instead
   node_modules: node_modules
 

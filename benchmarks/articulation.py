@@ -23,7 +23,8 @@ session's, at 6 and 15 dimensions, with the analysed β); the default
 without noise; the default without the session normalisation; the default with β smoothed
 over 1.5 frames (as the context models had it); the context-dependent Gaussians with 7.6
 (``articulation.model: context``, the default before the window regression of
-:mod:`speechmorph.trajectory.window`), with and without the variance compensation;
+:mod:`speechmorph.trajectory.window`), with and without the variance compensation; the window
+regression with other settings (``window_frames``, ``window_ridge``, ``states``, ``min_frames``);
 trajectory-guided sample selection (:mod:`speechmorph.render.selection`: real training frames
 chosen along the default's trajectory, warped to its shape, no noise added), along the default's
 trajectory and along the oracle's. On the
@@ -75,6 +76,9 @@ VARIANTS = {"default": {}, "variance compensation 0": {"global_variance": 0.0},
                                                      "beta_smooth_frames": 1.5},
             "context models + 7.6, compensation 0": {"model": "context", "global_variance": 0.0,
                                                      "beta_smooth_frames": 1.5},
+            "window of 2 frames": {"window_frames": 2}, "window of 5 frames": {"window_frames": 5},
+            "window ridge 0.3": {"window_ridge": 0.3}, "window ridge 10": {"window_ridge": 10.0},
+            "5 sub-phone states": {"states": 5}, "labels backed off below 100 frames": {"min_frames": 100},
             "sample selection (Wang et al. 2010)": {"selection": True},
             "sample selection, oracle trajectory": {"selection": True, "oracle": True}}
 

@@ -20,7 +20,11 @@ z sharpened as z + g (z - G_σ z), G_σ a Gaussian in time of σ frames (an unsh
 the over-smoothing of the speed), β the mean of the k nearest training frames'
 (``articulation.beta_neighbours``; fewer neighbours blend fewer mouths), and the synthesised
 regions made I + d (I - S I) before the contrast and the noise (``detail`` d: S a Gaussian of
-1 px in space, against the blur of the blend).
+1 px in space, against the blur of the blend); or the mouths by trajectory-guided sample
+selection (``render.synthesis: selection``, the params' costs; no noise added).
+``--fold-seeds N`` also prints the observer's accuracy averaged over N assignments of the
+utterances to its folds (seeds 0 .. N-1), and its range: one assignment's accuracy on 32 clips
+moves by several clips from seed to seed.
 """
 
 from __future__ import annotations
@@ -45,6 +49,7 @@ from speechmorph import config  # noqa: E402
 from speechmorph.artifacts import Alignment, Analysis, Flows, Pca, Region  # noqa: E402
 from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
 from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
+from speechmorph.render import selection  # noqa: E402
 from speechmorph.render.stage import MouthModel, compare  # noqa: E402
 from speechmorph.trajectory import articulator, data  # noqa: E402
 from speechmorph.turing import analysis  # noqa: E402
@@ -55,7 +60,8 @@ REPO = Path(__file__).resolve().parents[1]
 @dataclasses.dataclass(frozen=True)
 class Variant:
     """Noise level on the cheek fit and temporal contrast c (None: the model's), trajectory
-    sharpening gain g and σ (frames), β neighbours k (None: the params'), image detail d (see
+    sharpening gain g and σ (frames), β neighbours k (None: the params'), image detail d;
+    ``selection``: the mouths by sample selection instead (the others then do not apply; see
     the module text)."""
 
     noise: float | None = None
@@ -64,12 +70,14 @@ class Variant:
     sigma: float = 2.0
     k: int | None = None
     detail: float = 0.0
+    selection: bool = False
 
 
 V = Variant
 #: V(1.0, 0.0): the default's camera before render.noise_level and render.temporal_contrast
 VARIANTS = [V(), V(contrast=0.0), V(1.0, 0.0), V(0.7, 0.3), V(contrast=0.3), V(0.5, 0.2), V(0.7, 0.2), V(gain=0.5),
-            V(k=3), V(detail=0.5), V(gain=0.5, sigma=1.0), V(gain=1.0, sigma=1.0), V(contrast=0.3, gain=0.5, sigma=1.0)]
+            V(k=3), V(detail=0.5), V(gain=0.5, sigma=1.0), V(gain=1.0, sigma=1.0), V(contrast=0.3, gain=0.5, sigma=1.0),
+            V(selection=True)]
 SHOWN = ("fine_noise", "sharpness", "frame_change_mean", "frame_change_std", "opening_std", "opening_speed")
 
 
@@ -92,6 +100,7 @@ def main() -> None:
     ap.add_argument("--utterances", type=int, default=16)
     ap.add_argument("--offset", type=int, default=0, help="skip this many held-out utterances (sorted by id) first")
     ap.add_argument("--variants", help="comma-separated indices into VARIANTS (default: all)")
+    ap.add_argument("--fold-seeds", type=int, default=0, help="also average the observer over this many fold seeds")
     args = ap.parse_args()
     cv2.setNumThreads(1)
     params = config.load([REPO / "params.yaml", *args.configfile], root=REPO)
@@ -107,6 +116,8 @@ def main() -> None:
     art = articulator.fit(train, Flows.of(r).arrays()["flows"], cfg=params["articulation"], lam=1, order=1,
                           learning_rate=traj["learning_rate"], iterations=traj["iterations"], every=train + heldout)
     frames, index, mask = region.frames(), region.index(), region.masks()["mouth"]
+    selector = selection.Selector(selection.SampleBank.of(art, index, Analysis.of(r).alpha()), frames, mouth.mmm,
+                                  selection.Costs(**params["render"]["selection"]))
     real = {u.id: np.asarray(frames[np.flatnonzero(index["utterance"] == u.id)], np.float32) / 255 for u in test}
     print(f"{len(test)} held-out utterances of {r.name}; camera noise level {mouth.noise.scale:.2f}, "
           f"rho {mouth.noise.rho:.2f}")
@@ -120,10 +131,13 @@ def main() -> None:
         variant = dataclasses.replace(art, neighbours=v.k or art.neighbours)
         shown, rows = {}, []
         for u in test:
-            alpha, beta = variant.parameters_of(sharpened(art.trajectory(u.phones), v.gain, v.sigma), u.id)
-            clean = detailed(bench.synthesised(mouth, alpha, beta, top_k, False), v.detail)
-            regions, lips = bench.composited_lips(u, camera.add_to_clip(clean, np.random.default_rng(0)),
-                                                  bench.own_footage(r, u.id), mouth, real_lm, detector)
+            if v.selection:
+                mouths = selector.mouths(art, u.phones, u.id)
+            else:
+                alpha, beta = variant.parameters_of(sharpened(art.trajectory(u.phones), v.gain, v.sigma), u.id)
+                clean = detailed(bench.synthesised(mouth, alpha, beta, top_k, False), v.detail)
+                mouths = camera.add_to_clip(clean, np.random.default_rng(0))
+            regions, lips = bench.composited_lips(u, mouths, bench.own_footage(r, u.id), mouth, real_lm, detector)
             shown[u.id] = np.round(regions * 255).astype(np.float32) / 255      # as the renders store them
             image = compare(real[u.id], regions, mask)
             rows.append([np.mean(image["psnr_db"]), np.mean(image["ssim"]), lips["opening_r"], lips["lmd"],
@@ -131,9 +145,16 @@ def main() -> None:
         seen = analysis.observe(real, shown, mask, folds=5, seed=params["seed"])
         m = np.mean(rows, 0)
         features = " ".join(f"{seen['feature_means']['synthetic'][name]:17.4f}" for name in SHOWN)
-        print(f"{camera.scale:5.2f} {contrast:4.2f} {v.gain:4.1f} {v.sigma:4.1f} {variant.neighbours:2d} "
-              f"{v.detail:4.1f} {seen['accuracy']:8.3f} {m[0]:6.2f} {m[1]:6.3f} {m[2]:6.3f} {m[3]:5.2f} {m[4]:5.2f}  "
+        settings = ("sample selection".rjust(28) if v.selection else
+                    f"{camera.scale:5.2f} {contrast:4.2f} {v.gain:4.1f} {v.sigma:4.1f} {variant.neighbours:2d} "
+                    f"{v.detail:4.1f}")
+        print(f"{settings} {seen['accuracy']:8.3f} {m[0]:6.2f} {m[1]:6.3f} {m[2]:6.3f} {m[3]:5.2f} {m[4]:5.2f}  "
               f"{features}", flush=True)
+        if args.fold_seeds:
+            accuracy = [analysis.observe(real, shown, mask, folds=5, seed=seed)["accuracy"]
+                        for seed in range(args.fold_seeds)]
+            print(f"{'':28s} observer over {args.fold_seeds} fold seeds: mean {np.mean(accuracy):.3f}, "
+                  f"range {min(accuracy):.3f}-{max(accuracy):.3f}", flush=True)
     print("real clips:" + " ".join(f" {name} {seen['feature_means']['real'][name]:.4f}" for name in SHOWN))
 
 

@@ -6,7 +6,8 @@ Renders held-out utterances as the render stage does, by both articulation metho
 (thesis-exact: trajectory 7.6 on α and β; default: context-dependent models in the session-
 normalised space, variance compensation, β from the nearest training frames; then MMM
 synthesis with the top-K β, camera noise, compositing onto the utterance's own frames,
-H.264 + AAC encoding) and reports frames per second; the baseline measured in the same run
+H.264 + AAC encoding; and the default by sample selection, ``render.synthesis: selection``) and
+reports frames per second; the baseline measured in the same run
 is encoding the same real frames to the same mp4 settings (no synthesis, no compositing).
 Target: real time, 25 frames/s, at GRID resolution.
 """
@@ -28,7 +29,8 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 from speechmorph import media  # noqa: E402
-from speechmorph.artifacts import Alignment, Flows, IngestedUtterance, Motion, Region  # noqa: E402
+from speechmorph.artifacts import Alignment, Analysis, Flows, IngestedUtterance, Motion, Region  # noqa: E402
+from speechmorph.render import selection  # noqa: E402
 from speechmorph.render.encode import write_mp4  # noqa: E402
 from speechmorph.render.stage import MouthModel, audio_of, render  # noqa: E402
 from speechmorph.trajectory import articulator  # noqa: E402
@@ -53,7 +55,9 @@ def main() -> None:
         work.append((uid, read_frame_phones(Alignment.of(r, uid=uid).frame_phones), media.read_frames(ingest.frames),
                      np.load(Motion.of(r, uid=uid).homographies), audio_of(ingest.path)))
     frames = sum(len(w[1]) for w in work)
-    methods = {"thesis": r / "trajectory" / "models.npz", "default": r / "trajectory" / "articulator.npz"}
+    methods = {"thesis": ("thesis", r / "trajectory" / "models.npz", False),
+               "default": ("default", r / "trajectory" / "articulator.npz", False),
+               "default, sample selection": ("default", r / "trajectory" / "articulator.npz", True)}
     rates = {}
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
@@ -61,26 +65,34 @@ def main() -> None:
             write_mp4(Path(tmp) / f"{w[0]}_real.mp4", iter(w[2]), fps=25, size=w[2].shape[1:3], audio=w[4][0],
                       audio_rate=w[4][1])
         base = frames / (time.perf_counter() - t0)
-        for method, path in methods.items():
+        for name, (method, path, selected) in methods.items():
             mouth = MouthModel.load(Region.of(r).path, Flows.of(r).path, r / "render" / "noise.npz", method=method)
             art = articulator.load(path)
-            _render(work[0], art, mouth, Path(tmp) / "warm.mp4", top_k)                          # compile
+            t0 = time.perf_counter()
+            selector = (selection.Selector(selection.SampleBank.of(art, index, Analysis.of(r).alpha()),
+                                           Region.of(r).frames(), mouth.mmm, selection.Costs()) if selected else None)
+            setup = time.perf_counter() - t0
+            _render(work[0], art, mouth, Path(tmp) / "warm.mp4", top_k, selector)                # compile
             t0 = time.perf_counter()
             for w in work:
-                _render(w, art, mouth, Path(tmp) / f"{w[0]}_{method}.mp4", top_k)
-            rates[method] = frames / (time.perf_counter() - t0)
+                _render(w, art, mouth, Path(tmp) / f"{w[0]}_{method}.mp4", top_k, selector)
+            rates[name] = frames / (time.perf_counter() - t0)
+            if selected:
+                print(f"sample selection: the bank of {len(selector.bank.z)} training frames built in {setup:.2f} s")
     h, w_ = work[0][2].shape[1:3]
     print(f"{len(work)} held-out utterances, {frames} frames at {w_}x{h}")
     print(f"baseline, encoding the real frames (H.264 + AAC): {base:.1f} frames/s on one core")
     for method, rate in rates.items():
-        print(f"rendering, {method} method (trajectory, synthesis, noise, compositing, encoding): {rate:.1f} frames/s "
+        work_done = "selection and warp" if "selection" in method else "synthesis, noise"
+        print(f"rendering, {method} (trajectory, {work_done}, compositing, encoding): {rate:.1f} frames/s "
               f"on one core ({base / rate:.1f}x the baseline time; real time is 25 frames/s)")
 
 
-def _render(work, art, mouth, out, top_k):
+def _render(work, art, mouth, out, top_k, selector=None):
     """Render one (uid, phones, frames, homographies, audio) onto its own frames."""
     uid, phones, frames, homs, audio = work
-    render(phones, art, mouth, frames, homs, out=out, fps=25, top_k=top_k, seed=0, audio=audio, session=uid)
+    render(phones, art, mouth, frames, homs, out=out, fps=25, top_k=top_k, seed=0, audio=audio, session=uid,
+           selector=selector)
 
 
 if __name__ == "__main__":

@@ -74,3 +74,18 @@ def test_objective_observer_separates_clearly_different_clips_and_not_identical_
     same = analysis.observer_accuracy(np.array([f for f, l in zip(feats, labels) if l == 1] * 2),
                                       np.array([1] * 10 + [0] * 10), np.array(groups[::2] * 2), folds=5, seed=0)
     assert same["accuracy"] <= 0.6
+
+
+def test_observer_over_fold_seeds_averages_the_accuracies_of_each_fold_assignment():
+    rng = np.random.default_rng(1)
+    mask = np.ones((12, 12), bool)
+    real = {f"u{i}": rng.uniform(0.3, 0.7, (15, 12, 12, 3)).astype(np.float32) for i in range(8)}
+    synthetic = {u: np.clip(c * rng.uniform(0.6, 1.0) + 0.1, 0, 1).astype(np.float32) for u, c in real.items()}
+    seen = analysis.observe(real, synthetic, mask, folds=4, seed=5, fold_seeds=3)
+    feats = np.array([analysis.clip_features(c, mask) for u in sorted(real) for c in (real[u], synthetic[u])])
+    labels, groups = np.array([1, 0] * 8), np.repeat(sorted(real), 2)
+    each = [analysis.observer_accuracy(feats, labels, groups, folds=4, seed=s)["accuracy"] for s in (5, 6, 7)]
+    assert seen["accuracy"] == each[0]
+    assert seen["accuracy_over_fold_seeds"] == {"seeds": 3, "mean": round(float(np.mean(each)), 4),
+                                                "min": min(each), "max": max(each)}
+    assert "accuracy_over_fold_seeds" not in analysis.observe(real, synthetic, mask, folds=4, seed=5)

@@ -287,6 +287,7 @@ properties:
       utterances: {type: integer, minimum: 1, default: 16, description: "M: held-out utterances (the first, sorted) whose real and synthetic clips are the stimuli."}
       subjects: {type: integer, minimum: 1, default: 24, description: Per-subject trial lists written for each paradigm.}
       simulated_subjects: {type: integer, minimum: 2, default: 22, description: "Subjects of the simulated run (chance-level answers) whose Table 10.1 the pipeline reports."}
+      observer_fold_seeds: {type: integer, minimum: 1, default: 8, description: "The objective observer's accuracy is also given as the mean, min and max over this many assignments of the utterances to its folds (seeds from the params' seed on): one assignment's accuracy on 32 clips moves by a few clips."}
       responses: {type: [string, "null"], default: null, description: "A folder of jsPsych CSV files from a real experiment (the experiment's data/ folder); null analyses the simulated run."}
       node_modules: {type: string, default: node_modules, description: "Where `make node_modules` installed jsPsych (relative to the repository)."}
 

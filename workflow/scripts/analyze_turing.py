@@ -10,5 +10,5 @@ log = start_job(sm)
 i, o, p = sm.input, sm.output, sm.params
 metrics = analyze(i.export, i.comparisons, i.region, i.responses, uids=list(p.uids), methods=METHODS, method=p.method,
                   simulated_subjects=p.turing["simulated_subjects"], seed=p.seed, simulated_out=o.simulated,
-                  table_out=o.table, metrics_out=o.metrics)
+                  table_out=o.table, metrics_out=o.metrics, fold_seeds=p.turing["observer_fold_seeds"])
 log.info("Table 10.1 (%s); objective observer: %s", metrics["source"], metrics["objective_observer"])

@@ -97,9 +97,12 @@ FEATURES = ("frame_change_mean", "frame_change_std", "sharpness", "fine_noise", 
 
 
 def observe(real: dict[str, np.ndarray], synthetic: dict[str, np.ndarray], mouth: np.ndarray, *, folds: int,
-            seed: int) -> dict:
+            seed: int, fold_seeds: int = 1) -> dict:
     """The objective observer on real and synthetic region clips (uid -> (T, h, w, 3) float):
-    its cross-validated accuracy and the mean of every feature per kind of clip."""
+    its cross-validated accuracy with the folds of ``seed``, and the mean of every feature per
+    kind of clip; with ``fold_seeds`` > 1 also the accuracy's mean, min and max over the fold
+    assignments of seeds ``seed`` .. ``seed + fold_seeds - 1`` (``accuracy_over_fold_seeds``: on
+    32 clips one assignment's accuracy moves by a few clips from seed to seed)."""
     uids = sorted(synthetic)
     features, labels, groups = [], [], []
     for uid in uids:
@@ -111,6 +114,11 @@ def observe(real: dict[str, np.ndarray], synthetic: dict[str, np.ndarray], mouth
     if len(uids) < 2:
         return {"clips": len(labels), "accuracy": None, "note": "needs at least 2 utterances"}
     out = observer_accuracy(features, labels, np.array(groups), folds=folds, seed=seed)
+    if fold_seeds > 1:
+        runs = [observer_accuracy(features, labels, np.array(groups), folds=folds, seed=seed + k)["accuracy"]
+                for k in range(fold_seeds)]
+        out["accuracy_over_fold_seeds"] = {"seeds": fold_seeds, "mean": round(float(np.mean(runs)), 4),
+                                           "min": min(runs), "max": max(runs)}
     out["feature_means"] = {kind: {name: round(float(v), 6) for name, v in zip(FEATURES,
                                                                                features[labels == lab].mean(0))}
                             for kind, lab in (("real", 1), ("synthetic", 0))}
