@@ -22,8 +22,6 @@ if RENDER["background"] is not None and RENDER["background"] not in UTTERANCES:
 #: render.say: name -> entry (text, optional recording).
 SAY = {s["name"]: s for s in RENDER["say"]}
 SAY_NAMES = "|".join(re.escape(n) for n in SAY) or "$^"
-
-
 try:
     NOVEL = input_names(RENDER["inputs"])
 except FileNotFoundError as err:

@@ -11,7 +11,8 @@ minimises
     Σ_t ||z_t - z_j(t)||² + session_weight ||s_j(t) - s||²
         + Σ_t [j(t) is not the frame after j(t-1)] (jump_cost + join_weight ||z_next(j(t-1)) - z_j(t)||²)
 
-(s_j the session mean of frame j's utterance): frames close to the trajectory, from sessions
+(s_j the session mean of frame j's utterance; z_next(j) the frame after j in its utterance, j
+itself after the last): frames close to the trajectory, from sessions
 like the footage's, in runs of consecutive frames of one utterance. Each chosen frame I_j is then
 warped from its own analysed shape C(α_j) to the trajectory's C(α_t) as the MMM warps a
 prototype (6.4-6.5, holes filled). The regions keep the real frames' camera noise, so none is added.
