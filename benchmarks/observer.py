@@ -151,10 +151,10 @@ def main() -> None:
         print(f"{settings} {seen['accuracy']:8.3f} {m[0]:6.2f} {m[1]:6.3f} {m[2]:6.3f} {m[3]:5.2f} {m[4]:5.2f}  "
               f"{features}", flush=True)
         if args.fold_seeds:
-            accuracy = [analysis.observe(real, shown, mask, folds=5, seed=seed)["accuracy"]
-                        for seed in range(args.fold_seeds)]
-            print(f"{'':28s} observer over {args.fold_seeds} fold seeds: mean {np.mean(accuracy):.3f}, "
-                  f"range {min(accuracy):.3f}-{max(accuracy):.3f}", flush=True)
+            over = analysis.observe(real, shown, mask, folds=5, seed=0,
+                                    fold_seeds=args.fold_seeds)["accuracy_over_fold_seeds"]
+            print(f"{'':28s} observer over {args.fold_seeds} fold seeds: mean {over['mean']:.3f}, "
+                  f"range {over['min']:.3f}-{over['max']:.3f}", flush=True)
     print("real clips:" + " ".join(f" {name} {seen['feature_means']['real'][name]:.4f}" for name in SHOWN))
 
 

@@ -42,9 +42,9 @@ class Renderer:
         if synthesis not in ("mmm", "selection"):
             raise ValueError(f"render.synthesis {synthesis!r}: expected mmm or selection")
         if method == "default" and synthesis == "selection":
-            frames = Region(region)
-            bank = selection.SampleBank.of(self.articulator, frames.index(), Analysis(analysis).alpha())
-            self.selector = selection.Selector(bank, frames.frames(), self.mouth.mmm,
+            mouth_region = Region(region)
+            bank = selection.SampleBank.of(self.articulator, mouth_region.index(), Analysis(analysis).alpha())
+            self.selector = selection.Selector(bank, mouth_region.frames(), self.mouth.mmm,
                                                selection.Costs(**(selection_costs or {})))
 
     @classmethod
