@@ -23,6 +23,7 @@ include: "workflow/rules/report.smk"
 localrules:
     write_manifest,
     check_vocabulary,
+    validate_corpus,
     summarize_alignment,
     summarize_stabilization,
     merge_analysis,

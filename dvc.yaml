@@ -37,6 +37,7 @@ stages:
     - src/speechmorph/synthetic/phones.py
     - src/speechmorph/synthetic/script.py
     - src/speechmorph/synthetic/vocabulary.py
+    - src/speechmorph/words.py
     params:
     - seed
     - corpus
@@ -48,10 +49,6 @@ stages:
     - results/synthetic/corpus/utterances:
         persist: true
     - results/synthetic/corpus/manifest.tsv:
-        persist: true
-    - results/synthetic/corpus/validation.json:
-        persist: true
-    - results/synthetic/corpus/validation.md:
         persist: true
     metrics:
     - results/synthetic/metrics/corpus.json:
@@ -66,13 +63,16 @@ stages:
     - workflow/scripts/align_utterance.py
     - workflow/scripts/check_vocabulary.py
     - workflow/scripts/summarize_alignment.py
+    - workflow/scripts/validate_corpus.py
     - src/speechmorph/__init__.py
     - src/speechmorph/alignment.py
     - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/corpus/__init__.py
     - src/speechmorph/corpus/manifest.py
+    - src/speechmorph/corpus/validation.py
     - src/speechmorph/errors.py
+    - src/speechmorph/espeak.py
     - src/speechmorph/logs.py
     - src/speechmorph/media.py
     - src/speechmorph/mmm/__init__.py
@@ -80,17 +80,18 @@ stages:
     - src/speechmorph/mmm/region.py
     - src/speechmorph/phonetic/__init__.py
     - src/speechmorph/phonetic/aligner.py
+    - src/speechmorph/phonetic/arpabet.py
     - src/speechmorph/phonetic/pronunciations.py
     - src/speechmorph/phonetic/stage.py
     - src/speechmorph/phonetic/summary.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/alignment_errors.py
+    - src/speechmorph/timing.py
+    - src/speechmorph/words.py
     - results/synthetic/corpus/source
     - results/synthetic/corpus/truth
     - results/synthetic/corpus/utterances
     - results/synthetic/corpus/manifest.tsv
-    - results/synthetic/corpus/validation.json
-    - results/synthetic/corpus/validation.md
     - results/synthetic/metrics/corpus.json
     params:
     - align
@@ -101,6 +102,10 @@ stages:
     - results/synthetic/align/utterances:
         persist: true
     - results/synthetic/report/align_boundary_errors.png:
+        persist: true
+    - results/synthetic/corpus/validation.json:
+        persist: true
+    - results/synthetic/corpus/validation.md:
         persist: true
     metrics:
     - results/synthetic/metrics/align.json:
@@ -138,12 +143,12 @@ stages:
     - results/synthetic/corpus/truth
     - results/synthetic/corpus/utterances
     - results/synthetic/corpus/manifest.tsv
-    - results/synthetic/corpus/validation.json
-    - results/synthetic/corpus/validation.md
     - results/synthetic/metrics/corpus.json
     - results/synthetic/align/vocabulary.json
     - results/synthetic/align/utterances
     - results/synthetic/report/align_boundary_errors.png
+    - results/synthetic/corpus/validation.json
+    - results/synthetic/corpus/validation.md
     - results/synthetic/metrics/align.json
     params:
     - masks
@@ -187,12 +192,11 @@ stages:
     - src/speechmorph/stabilize/stage.py
     - src/speechmorph/stabilize/track.py
     - src/speechmorph/stabilize/warp.py
+    - src/speechmorph/timing.py
     - results/synthetic/corpus/source
     - results/synthetic/corpus/truth
     - results/synthetic/corpus/utterances
     - results/synthetic/corpus/manifest.tsv
-    - results/synthetic/corpus/validation.json
-    - results/synthetic/corpus/validation.md
     - results/synthetic/metrics/corpus.json
     - results/synthetic/masks/reference.json
     - results/synthetic/masks/masks.npz
@@ -255,6 +259,7 @@ stages:
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/mmm_figures.py
     - src/speechmorph/split.py
+    - src/speechmorph/timing.py
     - results/synthetic/stabilize/motion
     - results/synthetic/stabilize/crop.json
     - results/synthetic/stabilize/utterances
@@ -321,6 +326,7 @@ stages:
     - src/speechmorph/mmm/region.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/trajectory_figures.py
+    - src/speechmorph/timing.py
     - src/speechmorph/trajectory/__init__.py
     - src/speechmorph/trajectory/articulation.py
     - src/speechmorph/trajectory/articulator.py
@@ -352,6 +358,8 @@ stages:
     - results/synthetic/align/vocabulary.json
     - results/synthetic/align/utterances
     - results/synthetic/report/align_boundary_errors.png
+    - results/synthetic/corpus/validation.json
+    - results/synthetic/corpus/validation.md
     - results/synthetic/metrics/align.json
     params:
     - seed
@@ -401,6 +409,7 @@ stages:
     - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
+    - src/speechmorph/espeak.py
     - src/speechmorph/flow.py
     - src/speechmorph/image_metrics.py
     - src/speechmorph/logs.py
@@ -420,6 +429,7 @@ stages:
     - src/speechmorph/parallel.py
     - src/speechmorph/phonetic/__init__.py
     - src/speechmorph/phonetic/aligner.py
+    - src/speechmorph/phonetic/arpabet.py
     - src/speechmorph/phonetic/pronunciations.py
     - src/speechmorph/phonetic/stage.py
     - src/speechmorph/region_box.py
@@ -434,6 +444,7 @@ stages:
     - src/speechmorph/render/stage.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/render_figures.py
+    - src/speechmorph/timing.py
     - src/speechmorph/trajectory/__init__.py
     - src/speechmorph/trajectory/articulator.py
     - src/speechmorph/trajectory/context.py
@@ -446,6 +457,7 @@ stages:
     - src/speechmorph/trajectory/synthesis.py
     - src/speechmorph/trajectory/training.py
     - src/speechmorph/trajectory/window.py
+    - src/speechmorph/words.py
     - results/synthetic/mmm/region
     - results/synthetic/mmm/pca
     - results/synthetic/mmm/prototypes
@@ -564,6 +576,7 @@ stages:
     - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
+    - src/speechmorph/espeak.py
     - src/speechmorph/flow.py
     - src/speechmorph/image_metrics.py
     - src/speechmorph/logs.py
@@ -583,6 +596,7 @@ stages:
     - src/speechmorph/parallel.py
     - src/speechmorph/phonetic/__init__.py
     - src/speechmorph/phonetic/aligner.py
+    - src/speechmorph/phonetic/arpabet.py
     - src/speechmorph/phonetic/pronunciations.py
     - src/speechmorph/phonetic/stage.py
     - src/speechmorph/region_box.py
@@ -595,6 +609,7 @@ stages:
     - src/speechmorph/render/novel.py
     - src/speechmorph/render/selection.py
     - src/speechmorph/render/stage.py
+    - src/speechmorph/timing.py
     - src/speechmorph/trajectory/__init__.py
     - src/speechmorph/trajectory/articulator.py
     - src/speechmorph/trajectory/context.py
@@ -613,6 +628,7 @@ stages:
     - src/speechmorph/turing/simulate.py
     - src/speechmorph/turing/stage.py
     - src/speechmorph/turing/trials.py
+    - src/speechmorph/words.py
     - package.json
     - package-lock.json
     - results/synthetic/render/noise.npz
@@ -666,8 +682,6 @@ stages:
     - results/synthetic/corpus/truth
     - results/synthetic/corpus/utterances
     - results/synthetic/corpus/manifest.tsv
-    - results/synthetic/corpus/validation.json
-    - results/synthetic/corpus/validation.md
     - results/synthetic/metrics/corpus.json
     - results/synthetic/stabilize/motion
     - results/synthetic/stabilize/crop.json
@@ -715,6 +729,4 @@ stages:
     - report
     outs:
     - results/synthetic/report/corpus_contact_sheet.png:
-        persist: true
-    - results/synthetic/report/table_timing.md:
         persist: true

@@ -11,6 +11,7 @@ corpus:
   path: null                # grid/folder: the corpus folder (relative to the repository)
   ids: null                 # optional subset: a list of ids, or a file (one id per line, or a SHA256SUMS)
   fps: 25                   # frame rate every clip must have
+  min_frames: 10            # a clip with fewer frames is bad input (too short)
   on_error: fail            # fail: stop at the first bad utterance; skip: report it and go on
   shard_size: 12            # utterances per job of the per-utterance steps (a changed one redoes its shard)
   fetch:                    # grid: get the corpus before ingesting it

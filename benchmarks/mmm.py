@@ -79,9 +79,9 @@ def main() -> None:
     if bench.exists():
         with open(bench) as fh:
             row = next(csv.DictReader(fh, delimiter="\t"))
-        graph = json.loads(Flows.of(r).graph_path.read_text())
-        print(f"flows stage: {graph['frames']} frames, wall {float(row['s']):.1f} s, peak RSS {float(row['max_rss']):.0f} MB "
-              f"(graph {graph['seconds']['graph']} s, {graph['flows_per_second']} flows/s)")
+        timed = json.loads((args.results / "timing" / "compute_flows" / "job.json").read_text())
+        print(f"flows stage: {timed['frames']} frames, wall {float(row['s']):.1f} s, peak RSS {float(row['max_rss']):.0f} MB "
+              f"(graph {timed['graph_s']} s, {timed['flows_per_s_one_core']} flows/s)")
 
 
 if __name__ == "__main__":

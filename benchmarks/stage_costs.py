@@ -3,7 +3,7 @@
     .venv/bin/python benchmarks/stage_costs.py [--results results/grid_s1]
 
 See :mod:`speechmorph.report.timing` (the pipeline writes the same table, with the
-per-frame speeds, to ``results/<corpus>/report/table_timing.md``).
+per-frame speeds, to ``results/<corpus>/timing/table_timing.md``).
 """
 
 from __future__ import annotations

@@ -140,8 +140,9 @@ def dvc(repo: Path, *args: str) -> str:
     return proc.stdout
 
 
-LONGEST = ("test_real_grid_clips", "test_synthetic_corpus_end_to_end",             # ~45-120 s each: one per
-           "test_the_corpus_stage_on_slurm_survives_a_cancelled_job_and_equals_a_local_run")  # worker of make test's 3
+LONGEST = ("test_synthetic_corpus_end_to_end", "test_skipped_utterances_are_in_no_later_set",  # ~1-4 min each:
+           "test_the_corpus_stage_on_slurm_survives_a_cancelled_job_and_equals_a_local_run",  # the longest first
+           "test_real_grid_clips")                                                            # in the 3 workers' shares
 
 
 def pytest_collection_modifyitems(items):

@@ -68,7 +68,7 @@ def test_experiment_runs_in_chromium_and_its_answers_are_analysed(experiment):
                 page.keyboard.press(key)
                 page.wait_for_timeout(150)
         browser.close()
-    saved = sorted((out / "experiment" / "data").glob("*.csv"))
+    saved = sorted((out.parent / "answers").glob("*.csv"))      # beside the export, outside it
     assert [p.name for p in saved] == ["double_1.csv", "fast_1.csv", "single_1.csv"]
     rows = analysis.read_responses(saved)
     assert {r["paradigm"] for r in rows} == {"single", "fast", "double"}

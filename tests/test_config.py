@@ -121,3 +121,16 @@ def test_nested_command_line_values_are_read_as_their_type():
     assert config.validate(cfg, root=REPO)["pca"]["components"] == 12
     cfg["corpus"] = {**cfg["corpus"], "name": "123"}                  # a string key stays a string
     assert config.validate(cfg, root=REPO)["corpus"]["name"] == "123"
+
+
+def test_nested_list_values_are_read_as_their_items_type():
+    """`--config 'trajectory={sweep: {orders: [1, 2]}}'` hands the list over as ['1', '2']: at
+    8766ae5 refused ("'1' is not of type 'integer'")."""
+    cfg = yaml.safe_load((REPO / "params.yaml").read_text())
+    cfg["trajectory"] = {**cfg["trajectory"], "sweep": {**cfg["trajectory"]["sweep"], "orders": ["1", "2"],
+                                                         "lambdas": ["10", "1e3"]}}
+    sweep = config.validate(cfg, root=REPO)["trajectory"]["sweep"]
+    assert sweep["orders"] == [1, 2] and sweep["lambdas"] == [10, 1000.0]
+    cfg["trajectory"]["sweep"]["orders"] = ["0"]
+    with pytest.raises(ParamsError, match=r"params: trajectory.sweep.orders.0: 0 is less than the minimum of 1"):
+        config.validate(cfg, root=REPO)

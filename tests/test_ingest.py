@@ -9,7 +9,7 @@ import pytest
 
 from speechmorph import media
 from speechmorph.artifacts import IngestedUtterance
-from speechmorph.corpus import ingest, manifest, sources
+from speechmorph.corpus import ingest, manifest, sources, validation
 from speechmorph.errors import InputError
 
 from conftest import make_clip
@@ -118,13 +118,23 @@ def test_skip_mode_writes_a_skipped_record_and_the_report_lists_it(grid_subset, 
     assert sorted(p.name for p in (tmp_path / "u" / "bbal6n").iterdir()) == ["record.json"]
     m = tmp_path / "m"
     summary = manifest.write_outputs("t", records=records, on_error="skip", manifest=m / "manifest.tsv",
-                                     report_json=m / "v.json", report_md=m / "v.md", metrics=m / "metrics.json")
+                                     metrics=m / "metrics.json")
     assert (summary["ok"], summary["skipped"]) == (2, 1)
     rows = manifest.read_manifest(m / "manifest.tsv")
     assert [r["id"] for r in rows] == ["bbaf3s", "bgaa6n"] and rows[0]["frames"] == 75
-    report = (m / "v.md").read_text()
-    assert "| bbal6n |" in report and str(video) in report and "truncated" in report
     assert json.loads((m / "metrics.json").read_text())["skipped"] == 1
+    aligned = [{"id": "bbaf3s", "status": "skipped", "path": "a.wav", "reason": "alignment failed: no alignment"},
+               {"id": "bbal6n", "status": "skipped", "reason": "skipped at ingest: truncated"},
+               {"id": "bgaa6n", "status": "ok"}]
+    doc = validation.write_report("t", ingest_records=records, align_records=aligned,
+                                  vocabulary={"pronounced_by_espeak": {"zorblax": "Z AO R B L AE K S"}},
+                                  on_error="skip", report_json=m / "v.json", report_md=m / "v.md")
+    assert [(r["id"], r["stage"]) for r in doc["skipped"]] == [("bbaf3s", "align"), ("bbal6n", "ingest")]
+    assert doc["summary"]["aligned"] == 1
+    report = (m / "v.md").read_text()
+    assert "| bbal6n | ingest |" in report and str(video) in report and "truncated" in report
+    assert "| bbaf3s | align | a.wav | alignment failed" in report and report.count("| bbal6n |") == 1
+    assert "'zorblax' is not in the dictionary; eSpeak NG pronounced it Z AO R B L AE K S" in report
 
 
 def test_fail_mode_raises(grid_subset, tmp_path):
@@ -152,3 +162,34 @@ def test_an_existing_output_is_replaced_only_when_complete(grid_subset, tmp_path
     with pytest.raises(InputError):
         ingest.ingest(_source("grid", grid_subset, "bbaf3s"), 25, out)
     assert (out / "record.json").read_text() == before
+
+
+def test_a_video_cut_short_without_an_alignment_is_found_by_its_header(tmp_path):
+    """A Matroska clip cut to its first 30 % of bytes, no TextGrid: at 8766ae5 ingested as ok with
+    the frames that still decoded; its header still declares the whole duration."""
+    make_clip(tmp_path / "u.mkv", n_frames=50)
+    (tmp_path / "u.txt").write_text("hello world")
+    data = (tmp_path / "u.mkv").read_bytes()
+    (tmp_path / "u.mkv").write_bytes(data[: int(len(data) * 0.3)])
+    reason = _expect_error(_source("folder", tmp_path, "u"), tmp_path / "o", tmp_path / "u.mkv", "truncated: its")
+    assert re.fullmatch(r"truncated: its container header declares 2.00 s but only \d+ frames \([0-9.]+ s\) decode",
+                        reason), reason
+
+
+def test_a_clip_shorter_than_min_frames(tmp_path):
+    """A 1-frame clip: at 8766ae5 ingested as ok, then skipped at alignment but still held out."""
+    make_clip(tmp_path / "u.mkv", n_frames=1)
+    (tmp_path / "u.txt").write_text("hello")
+    with pytest.raises(InputError) as err:
+        ingest.ingest(_source("folder", tmp_path, "u"), 25, tmp_path / "o", min_frames=10)
+    assert err.value.reason == "too short: 1 frames, fewer than corpus.min_frames (10)"
+    assert ingest.ingest(_source("folder", tmp_path, "u"), 25, tmp_path / "o", min_frames=1)["frames"] == 1
+
+
+def test_transcript_symbols_are_named_and_a_transcript_without_words_refused(tmp_path):
+    make_clip(tmp_path / "u.mkv")
+    (tmp_path / "u.txt").write_text("Héllo wörld 🙂 #1")
+    record = ingest.ingest(_source("folder", tmp_path, "u"), 25, tmp_path / "o")
+    assert record["transcript"] == "Héllo wörld 🙂 #1" and record["dropped_symbols"] == ["🙂", "#"]
+    (tmp_path / "u.txt").write_text("🙂 🎉")
+    _expect_error(_source("folder", tmp_path, "u"), tmp_path / "o2", tmp_path / "u.txt", "no word in the transcript")

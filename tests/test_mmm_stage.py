@@ -52,3 +52,29 @@ def test_true_correspondence_composes_the_fields_and_the_pose():
     mask = np.ones((16, 20), bool)
     assert evaluation.endpoint_error(flow, flow + np.array([3.0, 4.0], np.float32)[:, None, None], mask) == \
         pytest.approx(5.0)
+
+
+def test_an_utterance_skipped_at_alignment_is_in_no_set_of_the_region(tmp_path):
+    """At 8766ae5 an utterance skipped at alignment (but stabilised) was still held out by the region,
+    and the trajectory sweep failed on its missing frame_phones.tsv."""
+    from speechmorph import media
+    from speechmorph.artifacts import Alignment, Region, StabilisedUtterance
+
+    box = {"x": 0, "y": 0, "width": 8, "height": 6, "margin_px": 0}
+    masks = {name: np.ones((6, 8), bool) for name in ("mouth", "head", "eyes", "background")}
+    stable, aligned = [], []
+    for k, uid in enumerate(("u0", "u1", "u2", "u3")):
+        s, a = StabilisedUtterance(tmp_path / "stable" / uid), Alignment(tmp_path / "aligned" / uid)
+        s.path.mkdir(parents=True)
+        a.path.mkdir(parents=True)
+        frames = np.random.default_rng(k).integers(0, 256, (3, 6, 8, 3), dtype=np.uint8)
+        media.write_video(s.region, frames, fps=25, size=(6, 8))
+        s.write_record({"id": uid, "status": "ok", "frames": 3, "box": box})
+        a.write_record({"id": uid, "status": "skipped" if uid == "u1" else "ok", "reason": "alignment failed"})
+        stable.append(s.path)
+        aligned.append(a.path)
+    stage.extract_region(stable, aligned, masks, tmp_path / "region", margin=0,
+                         cfg={"region": "mouth", "region_grow": 0.0}, holdout={"u1", "u3"})
+    region = Region(tmp_path / "region")
+    assert region.box()["holdout_utterances"] == ["u3"] and region.box()["utterances"] == 3
+    assert sorted(set(region.index()["utterance"].tolist())) == ["u0", "u2", "u3"]

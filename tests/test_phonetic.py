@@ -1,11 +1,15 @@
 """Forced alignment with pocketsphinx: a real GRID clip, out-of-vocabulary words, per-frame phones."""
 
+import shutil
+
 import numpy as np
 import pytest
 
 from speechmorph import media
 from speechmorph.alignment import Segment, read_grid_align
 from speechmorph.errors import InputError
+from speechmorph.espeak import SpeechError
+from speechmorph import words
 from speechmorph.phonetic import pronunciations, stage
 from speechmorph.phonetic.aligner import ForcedAligner, boundary_errors, frame_phones
 
@@ -37,26 +41,72 @@ def test_an_alignment_does_not_depend_on_the_utterances_aligned_before(grid_root
     assert reused.align(clips["bbaz6p"], then) == alone
 
 
-def test_out_of_vocabulary_words_are_all_listed_before_alignment(aligner):
+@pytest.fixture
+def no_espeak(monkeypatch):
+    """eSpeak NG as if it were not installed."""
+    def missing(words, voice="en-us"):
+        raise SpeechError("espeak-ng is not installed: run `make espeak` (apt-get install espeak-ng)")
+    monkeypatch.setattr(stage, "espeak_pronunciations", missing)
+
+
+def test_out_of_vocabulary_words_are_all_listed_before_alignment(no_espeak):
     rows = [{"id": "u1", "transcript": "bin blue zorblax"}, {"id": "u2", "transcript": "Zorblax again, quuxle!"}]
     with pytest.raises(InputError) as err:
-        stage.check_vocabulary(rows, aligner, "manifest.tsv")
+        stage.check_vocabulary(rows, ForcedAligner(), "manifest.tsv")
     msg = str(err.value)
     assert msg.startswith("manifest.tsv: 2 word(s) have no pronunciation")
+    assert "word(s) have no pronunciation; add them to the file named by align.dictionary_extra" in msg
     assert "'quuxle': u2" in msg and "'zorblax': u1, u2" in msg and "align.dictionary_extra" in msg
+    assert "eSpeak NG could not pronounce them: espeak-ng is not installed" in msg
 
 
-def test_a_shard_checks_its_own_words_before_aligning(aligner, tmp_path):
+def _ingested(tmp_path, utterances):
     from speechmorph.artifacts import Recorded
     dirs = []
-    for uid, status, text in (("u1", "ok", "bin blue"), ("u2", "ok", "place zorblax now"), ("u3", "skipped", "")):
+    for uid, status, text in utterances:
         dirs.append(tmp_path / uid)
         dirs[-1].mkdir()
         Recorded(dirs[-1]).write_record({"id": uid, "status": status, "transcript": text})
+    return dirs
+
+
+def test_a_shard_checks_its_own_words_before_aligning(no_espeak, tmp_path):
+    dirs = _ingested(tmp_path, (("u1", "ok", "bin blue"), ("u2", "ok", "place zorblax now"), ("u3", "skipped", "")))
     with pytest.raises(InputError) as err:
-        stage.check_shard_vocabulary(dirs, aligner)
+        stage.check_shard_vocabulary(dirs, ForcedAligner())
     assert err.value.path == str(dirs[1] / "record.json") and "'zorblax': u2" in err.value.reason
-    stage.check_shard_vocabulary([dirs[0], dirs[2]], aligner)              # known words, a skipped one: no error
+    assert stage.check_shard_vocabulary([dirs[0], dirs[2]], ForcedAligner()) == {}   # known words, a skipped one
+
+
+def test_with_skip_an_unpronounceable_utterance_is_skipped_not_the_stage(no_espeak, tmp_path):
+    """At 8766ae5 a word without a pronunciation failed the whole align stage even with
+    ``corpus.on_error: skip``; now only its utterance is skipped, its words named."""
+    dirs = _ingested(tmp_path, (("u1", "ok", "bin blue"), ("u2", "ok", "place zorblax now")))
+    skip = stage.check_shard_vocabulary(dirs, ForcedAligner(), on_error="skip")
+    assert list(skip) == ["u2"] and skip["u2"].startswith("no pronunciation for 'zorblax' (espeak-ng is not installed")
+    summary = stage.check_vocabulary([{"id": "u1", "transcript": "bin"}, {"id": "u2", "transcript": "zorblax"}],
+                                     ForcedAligner(), "m", on_error="skip")
+    assert summary["unpronounceable"] == {"zorblax": ["u2"]}
+    record = stage.align_utterance(dirs[1], out_dir=tmp_path / "aligned", aligner=ForcedAligner(), on_error="skip",
+                                   skip_reason=skip["u2"])
+    assert record["status"] == "skipped" and record["reason"] == skip["u2"]
+
+
+@pytest.mark.skipif(shutil.which("espeak-ng") is None, reason="espeak-ng is not installed (make espeak)")
+def test_words_outside_the_dictionary_get_espeak_pronunciations(tmp_path):
+    dirs = _ingested(tmp_path, (("u1", "ok", "place zorblax now"),))
+    aligner = ForcedAligner()
+    assert stage.check_shard_vocabulary(dirs, aligner) == {} and aligner.knows("zorblax")
+    summary = stage.check_vocabulary([{"id": "u1", "transcript": "zorblax"}], ForcedAligner(), "m")
+    assert summary["unpronounceable"] == {} and summary["pronounced_by_espeak"]["zorblax"].startswith("Z AO R")
+
+
+def test_transcripts_are_read_with_their_accents_folded_and_symbols_named():
+    """At 8766ae5 'héllo wörld' became 'hllo wrld' (no pronunciation), and 'naïve café' 'nave caf'."""
+    assert words.normalise("Héllo wörld, a naïve CAFÉ owner’s 🙂") == ["hello", "world", "a", "naive", "cafe",
+                                                                                 "owner's"]
+    assert words.dropped_symbols("Héllo wörld, a naïve café — 🙂 50% #1!") == ["🙂", "%", "#"]
+    assert words.dropped_symbols("Bin blue at F two, now.") == []
 
 
 def test_a_pronunciation_file_adds_words(tmp_path):

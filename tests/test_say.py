@@ -7,7 +7,9 @@ import pytest
 
 from speechmorph import cli
 from speechmorph.phonetic.aligner import ForcedAligner
-from speechmorph.say import arpabet, espeak, pronounce
+from speechmorph import espeak
+from speechmorph.phonetic import arpabet
+from speechmorph.say import pronounce
 
 from conftest import REPO
 
@@ -97,3 +99,43 @@ def test_say_names_the_training_command_for_an_untrained_corpus(tmp_path, capsys
     assert "trajectory/models.npz is missing); train them first with `make all`" in err
     assert cli.main(["say", "hello", "-o", "x.mp4", "--repo", str(tmp_path), "--corpus", "mini"]) == 2
     assert "--configfile configs/mini.yaml" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("output, message", [
+    ("folder", "folder: is a folder; give the path of the .mp4 to write"),
+    ("file.txt/x.mp4", "file.txt/x.mp4: cannot write there ("),
+])
+def test_say_checks_its_output_before_any_work(output, message, tmp_path, capsys, monkeypatch):
+    """At 8766ae5 `-o` onto a folder or an unwritable place failed with a traceback after the whole
+    render; now the command refuses it at once (here before it even looks for a checkout)."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "folder").mkdir()
+    (tmp_path / "file.txt").write_text("")
+    assert cli.main(["say", "hello", "-o", output]) == 2
+    assert message in capsys.readouterr().err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["file.txt", "folder"]
+
+
+def test_a_failed_copy_leaves_nothing_under_the_output_name(tmp_path, monkeypatch):
+    """A disk that fills up during the copy: at 8766ae5 a truncated mp4 was left under the final name."""
+    video = tmp_path / "made.mp4"
+    video.write_bytes(b"\0" * 100_000)
+
+    def half_then_full(src, dst):
+        dst.write(src.read(50_000))
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(cli.shutil, "copyfileobj", half_then_full)
+    with pytest.raises(cli.CliError) as err:
+        cli.deliver(video, tmp_path / "out.mp4")
+    assert str(err.value).endswith("out.mp4: could not write the video (No space left on device); nothing was left there")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["made.mp4"]
+
+
+def test_say_folds_accents_and_names_the_symbols_it_leaves_out(capsys, tmp_path, monkeypatch):
+    """At 8766ae5 "a naïve café" became the words 'nave' and 'caf' without a word of warning."""
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["say", "a naïve café owner 🙂", "-o", "x.mp4"]) == 2      # not a checkout: stops there
+    err = capsys.readouterr().err
+    assert "speechmorph say: warning: left out 🙂 (not words)" in err
+    assert cli.normalise("a naïve café owner 🙂") == ["a", "naive", "cafe", "owner"]

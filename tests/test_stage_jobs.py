@@ -6,6 +6,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from speechmorph import timing
 from speechmorph.lipsync.stage import clip_paths
 from speechmorph.render.jobs import evaluate_heldout
 from speechmorph.report.timing import speeds
@@ -37,30 +38,41 @@ def test_clip_paths_of_files_or_a_folder(tmp_path):
 
 
 def test_evaluate_heldout_summarises_each_method(tmp_path):
-    comparisons = []
+    comparisons, timings = [], []
     for method, level in (("thesis", 20.0), ("default", 30.0)):
         for uid in ("a", "b"):
             path = tmp_path / method / f"{uid}.npz"
             path.parent.mkdir(exist_ok=True)
             np.savez(path, id=uid, psnr_db=np.full(4, level + (uid == "b")), ssim=np.full(4, 0.5), lip_correlation=0.9,
-                     frames=4, seconds=0.5)
+                     frames=4)
             comparisons.append(path)
+            timings.append(tmp_path / "timing" / f"{method}_{uid}.json")
+            timing.write(timings[-1], {"frames": 4, "seconds": 0.5 if method == "default" else 0.25})
     videos = [tmp_path / "default" / "b.mp4", tmp_path / "default" / "a.mp4"]
-    result = evaluate_heldout(comparisons, videos, method="default", metrics=tmp_path / "m.json",
-                              table=tmp_path / "t.md")
+    result = evaluate_heldout(comparisons, videos, timings, method="default", metrics=tmp_path / "m.json",
+                              table=tmp_path / "t.md", timing_out=tmp_path / "speed.json")
     metrics = json.loads((tmp_path / "m.json").read_text())
     assert metrics["method"] == "default" and metrics["psnr_db_mean"] == 30.5
-    assert metrics["methods"]["thesis"]["psnr_db_mean"] == 20.5 and metrics["render_frames_per_second_one_core"] == 8
+    assert metrics["methods"]["thesis"]["psnr_db_mean"] == 20.5 and "render_frames_per_second_one_core" not in metrics
+    speed = json.loads((tmp_path / "speed.json").read_text())
+    assert speed["render_frames_per_s_one_core"] == {"default": 8, "thesis": 16}
     assert result["video"] == tmp_path / "default" / "a.mp4" and "| thesis | a |" in (tmp_path / "t.md").read_text()
     with pytest.raises(ValueError, match="no held-out utterance"):
-        evaluate_heldout([], [], method="default", metrics=tmp_path / "m2.json", table=tmp_path / "t2.md")
+        evaluate_heldout([], [], [], method="default", metrics=tmp_path / "m2.json", table=tmp_path / "t2.md",
+                         timing_out=tmp_path / "s2.json")
 
 
-def test_speeds_read_the_stage_metrics():
-    got = speeds({"frames_per_second_one_core": {"motion": 20.0, "warp": 30.0}},
-                 {"analysis": {"frames_per_second_one_core": 50.0}, "graph": {"flows_per_second": 200.0}},
-                 {"render_frames_per_second_one_core": 40.0})
-    assert list(got.values()) == [20.0, 30.0, 50.0, 200.0, 40.0]
+def test_speeds_read_the_timing_files(tmp_path):
+    files = {"estimate_head_motion/s00.json": {"u1": {"frames": 40, "seconds": 1.0}, "u2": {"frames": 20, "seconds": 2.0}},
+             "stabilize_utterance/s00.json": {"u1": {"frames": 60, "seconds": 2.0}},
+             "align_utterance/s00.json": {"u1": {"audio_s": 4.0, "align_s": 0.1}, "u2": {"audio_s": 6.0, "align_s": 0.1}},
+             "merge_analysis/job.json": {"frames": 100, "frames_per_s_one_core": 50.0},
+             "compute_flows/job.json": {"flows_per_s_one_core": 200.0},
+             "evaluate_renders/job.json": {"render_frames_per_s_one_core": {"default": 40.0, "thesis": 45.0}}}
+    for name, figures in files.items():
+        timing.write(tmp_path / name, figures)
+    got = speeds([tmp_path / name for name in files])
+    assert list(got.values()) == [20.0, 30.0, 50.0, 200.0, 40.0, 45.0, 0.02]
 
 
 def test_frame_caches_are_byte_reproducible(tmp_path):

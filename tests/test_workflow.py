@@ -42,11 +42,19 @@ def _render_inputs(folder: Path) -> None:
     (folder / "spoken.txt").write_text(text + "\n")
 
 
+def _git(repo: Path, *args: str) -> str:
+    proc = subprocess.run(["git", "-c", "user.name=test", "-c", "user.email=test@localhost", *args], cwd=repo,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return proc.stdout
+
+
 def test_synthetic_corpus_end_to_end(repo, tmp_path):
     """The whole pipeline as `make all` runs it (snakemake all, then dvc commit), with the ci
     corpus as the default in params.yaml; then DVC agrees with the run, a code change shows
-    in exactly the stages whose scripts import it, and a run killed during the MMM analysis
-    resumes to the same outputs."""
+    in exactly the stages whose scripts import it, a run killed during the MMM analysis
+    resumes to the same outputs (and DVC sees no change), a DVC experiment applies cleanly,
+    the corpus' limits are checked with results present, and a new export keeps the answers."""
     overlay = yaml.safe_load((repo / "configs" / "ci.yaml").read_text())
     _render_inputs(tmp_path / "inputs")
     overlay["render"] = {"inputs": str(tmp_path / "inputs")}
@@ -54,7 +62,12 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
     (repo / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     shutil.copytree(REPO / "src", repo / "src", ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
     (repo / "dvc.yaml").write_text(dvc_yaml.render_workflow(repo / "Snakefile"))
-    dvc(repo, "init", "--no-scm", "-q")
+    (repo / ".venv").symlink_to(Path(sys.executable).parents[1])          # what dvc.yaml's commands run
+    (repo / ".gitignore").write_text("results/\n.snakemake/\n.venv\nnode_modules\noverlay.yaml\n__pycache__/\n")
+    _git(repo, "init", "-q")
+    dvc(repo, "init", "-q")
+    _git(repo, "add", "-A")
+    _git(repo, "commit", "-qm", "the workflow")
     run(repo, "all")
     dvc(repo, "commit", "--force", "-q")
     assert json.loads(dvc(repo, "status", "--json")) == {}
@@ -135,10 +148,69 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
                          "--cores", "2"]) == 0
         speech, rate = media.read_wav(next((out / "render" / "say").glob("say_*.wav")))   # the one said
         assert abs(len(media.read_frames(tmp_path / "hello.mp4")) - speech.shape[1] / rate * 25) <= 1
+        # three identical calls at once wait for each other (at 8766ae5 two failed with Snakemake's
+        # LockException) and write the same video
+        calls = [subprocess.Popen([sys.executable, "-m", "speechmorph.cli", "say", "three at once", "-o",
+                                   str(tmp_path / f"same{k}.mp4"), "--repo", str(repo), "--cores", "1"],
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for k in range(3)]
+        results = [(c.wait(600), c.stderr.read()) for c in calls]
+        assert [code for code, _ in results] == [0, 0, 0], results
+        assert len({(tmp_path / f"same{k}.mp4").read_bytes() for k in range(3)}) == 1
     again = run(repo, "all", "--dry-run")     # the run is complete (and `say` retrained nothing)
     assert "Nothing to be done" in again.stdout + again.stderr
-    _the_default_renders_by_sample_selection(repo)
     _a_run_killed_during_the_mmm_analysis_resumes_to_the_same_outputs(repo)
+    _a_dvc_experiment_applies_cleanly(repo)
+    _corpus_limits_are_checked_whatever_results_exist(repo)
+    _answers_survive_a_new_export(repo)
+    _the_default_renders_by_sample_selection(repo)
+
+
+def _a_dvc_experiment_applies_cleanly(repo: Path) -> None:
+    """`dvc exp run -S render.noise_level=0.5`, `dvc exp apply`, `dvc status`: up to date. At 8766ae5
+    render/from_audio, an output of the render stage, was rebuilt by the lipsync stage's command,
+    so the experiment's dvc.lock recorded two hashes for it and `dvc status` stayed dirty."""
+    _git(repo, "add", "-A")
+    _git(repo, "commit", "-qm", "the run")
+    ran = dvc(repo, "exp", "run", "-S", "render.noise_level=0.5")
+    assert "Running stage 'render'" in ran and "Running stage 'mmm'" not in ran
+    name = re.search(r"Ran experiment\(s\): (\S+)", ran).group(1)
+    dvc(repo, "exp", "apply", name)
+    assert json.loads(dvc(repo, "status", "--json")) == {}
+    assert yaml.safe_load((repo / "params.yaml").read_text())["render"]["noise_level"] == 0.5
+
+
+def _corpus_limits_are_checked_whatever_results_exist(repo: Path) -> None:
+    """With results present, a hold-out or a fold count the corpus cannot meet stops the run before
+    any job, and nothing changes (at 8766ae5 `mmm={holdout_every: 30}` ran 4 jobs, overwrote
+    metrics/turing.json and table_10-1.md with an empty table, and `folds: 50` exited 0)."""
+    before = compare.outputs(repo / "results" / "ci")
+    for setting, message in (("mmm={holdout_every: 30}", "mmm.holdout_every: 30 holds out no utterance of the 3"),
+                             ("trajectory={sweep: {folds: 50}}", "trajectory.sweep.folds: 50 folds, but only 2 training")):
+        proc = run(repo, "all", "--config", setting, check=False)
+        assert proc.returncode != 0 and message in proc.stderr, proc.stderr[-2000:]
+    assert compare.differences(before, compare.outputs(repo / "results" / "ci")) == []
+
+
+def _answers_survive_a_new_export(repo: Path) -> None:
+    """Answers saved by the experiment's server survive a rerun of the export, and turing.responses
+    analyses them. At 8766ae5 they lay in the export's own data/ folder, which the rerun deleted."""
+    import importlib.util
+
+    out = repo / "results" / "ci" / "turing"
+    spec = importlib.util.spec_from_file_location("experiment_server", out / "export" / "experiment" / "server.py")
+    server = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(server)
+    assert Path(server.DEFAULT_DATA) == out / "answers"
+    clips = json.loads((out / "export" / "experiment" / "trials" / "single_0.json").read_text())
+    rows = ["paradigm,subject,trial,stimuli,response"] + [f"single,0,{i},{t['stimuli'][0]},r" for i, t in enumerate(clips)]
+    saved = server.save(("\n".join(rows) + "\n").encode(), "single", "0")
+    run(repo, "turing", overlay={"turing": {"subjects": 3}})                    # the export is made again
+    assert (out / "export" / "experiment" / "trials" / "single_2.json").is_file()
+    assert (out / "answers" / saved).read_text().count("\n") == len(rows)
+    run(repo, "turing", overlay={"turing": {"subjects": 3, "responses": "results/ci/turing/answers"}})
+    turing = json.loads((repo / "results" / "ci" / "metrics" / "turing.json").read_text())
+    assert turing["source"] == "responses in results/ci/turing/answers"
+    assert next(r for r in turing["table_10_1"] if r["paradigm"] == "single")["subjects"] == 1
 
 
 def _the_default_renders_by_sample_selection(repo: Path) -> None:
@@ -177,7 +249,7 @@ def test_real_grid_clips(repo, grid_subset):
 def _a_run_killed_during_the_mmm_analysis_resumes_to_the_same_outputs(repo: Path) -> None:
     """After a clean run: the MMM analysis is deleted and made again by a run killed with SIGKILL
     (Snakemake and its jobs) while the analysis runs, unlocked and run again as the README's
-    Troubleshooting says: the outputs equal the clean run's, byte for byte (timings aside)."""
+    Troubleshooting says: the outputs equal the clean run's, byte for byte."""
     clean = compare.outputs(repo / "results" / "ci")
     shutil.rmtree(repo / "results" / "ci" / "mmm" / "analysis")
     started = repo / "results" / "ci" / "logs" / "mmm" / "analyze_shard_0.log"
@@ -197,6 +269,9 @@ def _a_run_killed_during_the_mmm_analysis_resumes_to_the_same_outputs(repo: Path
     run(repo, "merge_analysis")
     resumed = compare.outputs(repo / "results" / "ci")
     assert "mmm/analysis/alpha.npy" in clean and compare.differences(clean, resumed) == []
+    # byte for byte: DVC finds the outputs it recorded, without a `dvc commit` (at 8766ae5 the
+    # analysis' wall time in analysis.json made it dirty)
+    assert json.loads(dvc(repo, "status", "--json")) == {}
 
 
 def test_fetch_rule_then_ingest(repo, grid_subset):
@@ -226,7 +301,7 @@ def test_skip_mode_reports_bad_utterances_and_a_changed_clip_redoes_only_its_sha
     _folder_corpus(tmp_path / "clips")
     overlay = {"corpus": {"name": "clips", "kind": "folder", "path": str(tmp_path / "clips"), "on_error": "skip",
                           "shard_size": 2}}
-    first = run(repo, "corpus", overlay=overlay)
+    first = run(repo, "corpus", "results/clips/corpus/validation.json", overlay=overlay)
     out = repo / "results" / "clips" / "corpus"
     assert [r["id"] for r in read_manifest(out / "manifest.tsv")] == ["good"]
     skipped = {s["id"]: s for s in json.loads((out / "validation.json").read_text())["skipped"]}
@@ -239,6 +314,61 @@ def test_skip_mode_reports_bad_utterances_and_a_changed_clip_redoes_only_its_sha
     plan = run(repo, "corpus", "--dry-run", "--quiet", "rules", overlay=overlay).stdout
     assert dict(re.findall(r"^(\w+)\s+(\d+)$", plan, re.M)) == {"corpus": "1", "ingest_utterance_s00": "1",
                                                               "write_manifest": "1", "total": "3"}
+
+
+def _folder_corpus_with_bad_clips(root: Path) -> None:
+    """Five synthetic utterances (ci size) as a folder corpus, one transcript with accents and an
+    emoji; a clip of one frame (syn9001) and a clip cut to its first 30 % of bytes without a
+    TextGrid (syn9002)."""
+    import numpy as np
+
+    from speechmorph import media
+    from speechmorph.synthetic import generate
+
+    cfg = yaml.safe_load((REPO / "params.yaml").read_text())["corpus"]["synthetic"] | {"height": 120, "width": 100}
+    face = generate.make_face(cfg, 5)
+    for k in range(5):
+        generate.generate_utterance(f"syn{k:04d}", cfg=cfg, fps=25.0, seed=5, face=face, source_dir=root,
+                                    truth_dir=root.parent / "truth")
+    text = (root / "syn0000.txt").read_text().strip()
+    (root / "syn0000.txt").write_text(text.replace("e", "é").replace("a", "à") + " 🙂\n")
+    frame = media.read_frames(root / "syn0001.mkv")[:1]
+    media.write_video(root / "syn9001.mkv", frame, fps=25, size=frame.shape[1:3],
+                      audio=np.zeros((1, 640), np.float32) + 0.01, audio_rate=16000)
+    (root / "syn9001.txt").write_text("bin\n")
+    data = (root / "syn0003.mkv").read_bytes()
+    (root / "syn9002.mkv").write_bytes(data[: int(len(data) * 0.3)])
+    (root / "syn9002.txt").write_text((root / "syn0003.txt").read_text())
+
+
+def test_skipped_utterances_are_in_no_later_set(repo, tmp_path):
+    """corpus.on_error: skip with a one-frame clip and a cut one: both are left out at ingest, listed
+    once in validation.md, and in none of the later stages' sets: the hold-out (syn9001 is every
+    3rd), the sweep's folds, the renders, the Turing export. At 8766ae5 both were ingested as ok,
+    the one-frame clip was held out, and trajectory_sweep_point failed on its frame_phones.tsv."""
+    _folder_corpus_with_bad_clips(tmp_path / "clips")
+    overlay = yaml.safe_load((repo / "configs" / "ci.yaml").read_text())
+    overlay["corpus"] = {"name": "bad", "kind": "folder", "path": str(tmp_path / "clips"), "on_error": "skip"}
+    overlay["trajectory"]["sweep"] |= {"lambdas": [10], "orders": [1]}
+    run(repo, "render", "turing", "results/bad/corpus/validation.json", overlay=overlay)
+    out = repo / "results" / "bad"
+    report = json.loads((out / "corpus" / "validation.json").read_text())
+    reasons = {r["id"]: (r["stage"], r["reason"]) for r in report["skipped"]}
+    assert list(reasons) == ["syn9001", "syn9002"], reasons
+    assert reasons["syn9001"] == ("ingest", "too short: 1 frames, fewer than corpus.min_frames (10)")
+    assert reasons["syn9002"][1].startswith("truncated: its container header declares")
+    assert report["warnings"]["dropped_symbols"] == {"syn0000": ["🙂"]}
+    validation = (out / "corpus" / "validation.md").read_text()
+    assert validation.count("| syn9001 |") == 1
+    assert "syn0000: the transcript's 🙂 are not words and were left out" in validation
+    region = json.loads((out / "mmm" / "region" / "region.json").read_text())
+    assert region["holdout_utterances"] == ["syn0002"] and region["utterances"] == 5
+    assert json.loads((out / "trajectory" / "sweep" / "lambda_10_order_1.json").read_text())["utterances"] == 4
+    for method in ("thesis", "default"):
+        assert sorted(p.name for p in (out / "render" / "heldout" / method).glob("*.mp4")) == ["syn0002.mp4"]
+        assert sorted(p.name for p in (out / "render" / "from_audio" / method).glob("*.mp4")) == ["syn0002.mp4"]
+    key = (out / "turing" / "export" / "answer_key.csv").read_text().splitlines()[1:]
+    assert {line.split(",")[1] for line in key} == {"syn0002"}
 
 
 def _jobs_run(proc: subprocess.CompletedProcess) -> set[str]:

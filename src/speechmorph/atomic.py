@@ -8,8 +8,14 @@ import json
 import os
 import shutil
 import tempfile
+import zipfile
 from pathlib import Path
 from typing import Iterator
+
+import numpy as np
+
+#: The date every .npz entry carries (zip's earliest): equal arrays give equal bytes.
+ZIP_DATE = (1980, 1, 1, 0, 0, 0)
 
 
 def _umask() -> int:
@@ -84,3 +90,17 @@ def write_csv(path: str | Path, rows: list[dict]) -> None:
             w = csv.DictWriter(fh, fieldnames=list(rows[0]), lineterminator="\n")
             w.writeheader()
             w.writerows(rows)
+
+
+def write_npz(path: str | Path, *, compressed: bool = False, **arrays) -> None:
+    """Write ``arrays`` as an .npz file (what ``np.savez`` / ``np.savez_compressed`` write, and
+    ``np.load`` reads), atomically and reproducibly: the zip entries carry a fixed date
+    (:data:`ZIP_DATE`), so that equal arrays give equal bytes (and DVC the same hash)."""
+    method = zipfile.ZIP_DEFLATED if compressed else zipfile.ZIP_STORED
+    with atomic_file(path, suffix=".npz") as tmp:
+        with zipfile.ZipFile(tmp, "w", compression=method) as zf:
+            for name, value in arrays.items():
+                info = zipfile.ZipInfo(f"{name}.npy", date_time=ZIP_DATE)
+                info.compress_type, info.external_attr = method, 0o644 << 16
+                with zf.open(info, "w", force_zip64=True) as fh:
+                    np.lib.format.write_array(fh, np.asanyarray(value), allow_pickle=False)

@@ -2,13 +2,19 @@
 
 ``say`` runs the workflow's ``render/say/<name>.mp4`` target of a trained corpus (only the
 speech and render jobs: the models are reused, never retrained) and copies the video to
-``--output``. Run it from the repository (or give ``--repo``).
+``--output`` (through a temporary file beside it, renamed into place: a failed copy leaves
+nothing under that name). ``--output`` is checked before any work. Calls on one corpus take
+turns (a lock file in its ``render/say/``): a second call waits for the first instead of failing.
+Run it from the repository (or give ``--repo``).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import fcntl
 import hashlib
+import os
 import shutil
 import subprocess
 import sys
@@ -20,8 +26,8 @@ import yaml
 from . import config
 from .artifacts import Analysis, Flows, SaidSentence
 from .errors import ParamsError
-from .phonetic.pronunciations import normalise
-from .say import espeak
+from .words import dropped_symbols, normalise
+from . import espeak
 
 #: The outputs of the training run that rendering needs (relative to results/<corpus>).
 TRAINED = ["trajectory/models.npz", "trajectory/articulator.npz", "render/noise.npz", Flows.PATTERN, Analysis.PATTERN]
@@ -69,12 +75,59 @@ def _merged(base: dict, overlay: dict) -> dict:
                        for k, v in overlay.items()}}
 
 
+def check_output(path: Path) -> None:
+    """Refuse an ``--output`` the video cannot be written to, before any work: a folder, a folder
+    that cannot be made, or one that cannot be written in."""
+    if path.is_dir():
+        raise CliError(f"{path}: is a folder; give the path of the .mp4 to write")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=path.parent, prefix=f".{path.name}.", suffix=".part"):
+            pass
+    except OSError as err:
+        raise CliError(f"{path}: cannot write there ({err.strerror or err})") from None
+
+
+def deliver(video: Path, path: Path) -> None:
+    """Copy ``video`` to ``path`` through a temporary file beside it, renamed into place; on any
+    failure (a full disk) the temporary file is removed and ``path`` left as it was."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
+    try:
+        with os.fdopen(fd, "wb") as out, open(video, "rb") as src:
+            shutil.copyfileobj(src, out)
+            out.flush()
+            os.fsync(out.fileno())
+        os.replace(tmp, path)
+    except OSError as err:
+        Path(tmp).unlink(missing_ok=True)
+        raise CliError(f"{path}: could not write the video ({err.strerror or err}); nothing was left there") from None
+
+
+@contextlib.contextmanager
+def one_at_a_time(folder: Path):
+    """Hold the lock of ``folder`` (a ``.lock`` file in it), waiting for another holder to finish:
+    Snakemake refuses two runs in one working folder at once."""
+    folder.mkdir(parents=True, exist_ok=True)
+    with open(folder / ".lock", "w") as fh:
+        try:
+            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            print("speechmorph say: another `speechmorph say` is rendering on this corpus; waiting for it",
+                  file=sys.stderr, flush=True)
+            fcntl.flock(fh, fcntl.LOCK_EX)
+        yield
+
+
 def say(args) -> Path:
     """Check the request, run the target, copy the video; returns the written path."""
     if not args.text.strip():
         raise CliError("empty text: nothing to say")
     if not normalise(args.text):
         raise CliError(f"no pronounceable word in {args.text!r}")
+    check_output(args.output)
+    dropped = dropped_symbols(args.text)
+    if dropped:
+        print(f"speechmorph say: warning: left out {' '.join(dropped)} (not words)", file=sys.stderr)
     if args.audio is not None and not args.audio.is_file():
         raise CliError(f"{args.audio}: no such recording")
     if args.audio is None:
@@ -103,12 +156,13 @@ def say(args) -> Path:
         cmd = [sys.executable, "-m", "snakemake", str(target.relative_to(repo)), "--cores", str(args.cores),
                "--workflow-profile", "profiles/default", "--configfile",
                *[str(f) for f in configfiles], str(request), "--allowed-rules", *SAY_RULES, "--quiet", "rules"]
-        proc = subprocess.run(cmd, cwd=repo)
+        with one_at_a_time(target.parent):
+            proc = subprocess.run(cmd, cwd=repo)
+            if proc.returncode == 0:
+                deliver(target, args.output)
     if proc.returncode != 0:
         raise CliError(f"the render failed (Snakemake exit {proc.returncode}); its log is under "
                        f"{results / 'logs' / 'render' / 'say'}")
-    args.output.parent.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(target, args.output)
     log = results / "logs" / "render" / "say" / f"{name}.log"
     if log.is_file() and log.read_text().strip():
         print(log.read_text().strip().splitlines()[-1].split(": ", 2)[-1])         # frames and speed

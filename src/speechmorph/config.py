@@ -36,20 +36,34 @@ def _key(path) -> str:
 
 
 def _typed_strings(config: dict, schema: dict) -> None:
-    """Read as YAML, in place, the string values of keys whose schema type is not a string:
-    Snakemake hands nested ``--config key='{sub: 0}'`` values over as strings ('0')."""
+    """Read as YAML, in place, the string values of keys whose schema type is not a string, at any
+    depth and in lists: Snakemake hands nested ``--config key='{sub: 0}'`` values over as strings
+    ('0'), list items too (``{orders: [1, 2]}`` arrives as ['1', '2'])."""
     for key, sub in schema.get("properties", {}).items():
-        if key not in config:
-            continue
-        value, types = config[key], sub.get("type", [])
-        types = [types] if isinstance(types, str) else types
-        if isinstance(value, dict) and "object" in types:
-            _typed_strings(value, sub)
-        elif isinstance(value, str) and types and "string" not in types:
+        if key in config:
+            config[key] = _typed(config[key], sub)
+
+
+def _typed(value, schema: dict):
+    """``value`` with the strings read as their schema type (see :func:`_typed_strings`)."""
+    types = schema.get("type", [])
+    types = [types] if isinstance(types, str) else types
+    if isinstance(value, dict) and "object" in types:
+        _typed_strings(value, schema)
+    elif isinstance(value, list) and "array" in types and isinstance(schema.get("items"), dict):
+        return [_typed(v, schema["items"]) for v in value]
+    elif isinstance(value, str) and types and "string" not in types:
+        try:
+            read = yaml.safe_load(value)
+        except yaml.YAMLError:
+            return value                            # the schema names the key and the type
+        if isinstance(read, str) and "number" in types:
             try:
-                config[key] = yaml.safe_load(value)
-            except yaml.YAMLError:
-                pass                                # the schema names the key and the type
+                return float(read)                  # 1e3, which YAML 1.1 reads as a string
+            except ValueError:
+                pass
+        return read
+    return value
 
 
 def validate(config: dict, root: str | Path = ".", schema: str | Path = SCHEMA) -> dict:
@@ -134,3 +148,19 @@ def check_corpus_limits(config: dict, ids: list[str]) -> None:
                         f"set it at most {training}")
     if problems:
         raise ParamsError("invalid parameters for this corpus:\n  " + "\n  ".join(problems))
+
+
+def check_usable_limits(config: dict, usable: int, held_out: int) -> None:
+    """:func:`check_corpus_limits` once skipped utterances are known: ``usable`` utterances were
+    not skipped, ``held_out`` of them are held out."""
+    problems = []
+    if not held_out:
+        problems.append(f"mmm.holdout_every: {config['mmm']['holdout_every']} holds out none of the {usable} "
+                        "utterances that were not skipped; the held-out renders, lip sync and Turing export need "
+                        "at least one: set it smaller")
+    folds, training = config["trajectory"]["sweep"]["folds"], usable - held_out
+    if folds > training:
+        problems.append(f"trajectory.sweep.folds: {folds} folds, but only {training} training utterances were not "
+                        f"skipped; set it at most {training}")
+    if problems:
+        raise ParamsError("invalid parameters for the usable utterances:\n  " + "\n  ".join(problems))

@@ -34,12 +34,18 @@ class Clip:
     fps : float, frames per second (from the stream's average rate)
     audio : (C, N) float32 in [-1, 1], at ``audio_rate``
     audio_rate : int, samples per second
+    declared_s : the video's duration in seconds as the file's headers declare it (the video
+        stream's duration or frame count, else the container's), None when they declare none;
+        decoding fewer frames than that means the file was cut short
+    declared_by : which header gave ``declared_s``: ``"stream"`` or ``"container"``
     """
 
     frames: np.ndarray
     fps: float
     audio: np.ndarray
     audio_rate: int
+    declared_s: float | None = None
+    declared_by: str | None = None
 
     @property
     def duration(self) -> float:
@@ -81,6 +87,7 @@ def decode_clip(path: str | Path) -> Clip:
         rate = vstream.average_rate or vstream.guessed_rate
         if not rate:
             raise InputError(path, "video stream declares no frame rate")
+        declared_s, declared_by = _declared_duration(container, vstream, float(Fraction(rate)))
         frames = []
         try:
             for frame in container.decode(video=0):
@@ -91,7 +98,20 @@ def decode_clip(path: str | Path) -> Clip:
     if not frames:
         raise InputError(path, "video stream has no frames")
     audio, audio_rate = _decode_audio(path)
-    return Clip(np.stack(frames), float(Fraction(rate)), audio, audio_rate)
+    return Clip(np.stack(frames), float(Fraction(rate)), audio, audio_rate, declared_s, declared_by)
+
+
+def _declared_duration(container, vstream, fps: float) -> tuple[float | None, str | None]:
+    """The video's duration (s) in the file's headers and which header says it (see :class:`Clip`).
+    A container whose duration FFmpeg estimates from the file size (MPEG-PS) is no evidence of a
+    cut: a cut file's estimate shrinks with it, so a cut GRID .mpg is found by its alignment."""
+    if vstream.frames:
+        return vstream.frames / fps, "stream"
+    if vstream.duration and vstream.time_base:
+        return float(vstream.duration * vstream.time_base), "stream"
+    if container.duration and container.format.name == "matroska,webm":     # Matroska's Duration element
+        return container.duration / av.time_base, "container"
+    return None, None
 
 
 def _decode_audio(path: Path, rate: int | None = None, layout: str | None = None) -> tuple[np.ndarray, int]:

@@ -43,6 +43,13 @@ properties:
         exclusiveMinimum: 0
         default: 25
         description: Frame rate of the corpus; a clip at another rate is bad input.
+      min_frames:
+        type: integer
+        minimum: 1
+        default: 10
+        description: >
+          A clip with fewer video frames is bad input (too short to model a mouth movement:
+          10 frames are 0.4 s at 25 fps).
       shard_size:
         type: integer
         minimum: 1

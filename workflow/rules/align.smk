@@ -12,6 +12,7 @@ rule check_vocabulary:
         vocabulary=f"{RESULTS}/align/vocabulary.json",
     params:
         extra=EXTRA_PRONUNCIATIONS,
+        on_error=CORPUS["on_error"],
         code=code_digest("check_vocabulary.py"),
     log:
         f"{RESULTS}/logs/align/check_vocabulary.log",
@@ -33,6 +34,7 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("align_utterance", [A
             extra=([EXTRA_PRONUNCIATIONS] if EXTRA_PRONUNCIATIONS else []),
         output:
             aligned=[directory(d) for d in per_utterance(Alignment.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
+            timing=timing_of("align_utterance", "shard").format(shard=shard),
         params:
             ids=UTTERANCE_SHARDS[shard],
             extra=EXTRA_PRONUNCIATIONS,
@@ -72,14 +74,41 @@ rule summarize_alignment:
         "../scripts/summarize_alignment.py"
 
 
+# The validation report comes after the alignment: it lists every utterance left out, whichever
+# stage left it out, once.
+rule validate_corpus:
+    input:
+        utterances=utterance_dirs,
+        aligned=expand(Alignment.pattern(RESULTS), uid=UTTERANCES),
+        vocabulary=rules.check_vocabulary.output.vocabulary,
+    output:
+        validation=f"{RESULTS}/corpus/validation.json",
+        validation_md=report(
+            f"{RESULTS}/corpus/validation.md",
+            caption="../report/corpus_validation.rst",
+            category="Corpus",
+        ),
+    params:
+        corpus_name=CORPUS["name"],
+        on_error=CORPUS["on_error"],
+        code=code_digest("validate_corpus.py"),
+    log:
+        f"{RESULTS}/logs/align/validate_corpus.log",
+    conda:
+        ENV
+    script:
+        "../scripts/validate_corpus.py"
+
+
 rule align:
     input:
         rules.summarize_alignment.output,
+        rules.validate_corpus.output,
 
 
 dvc_stage(
     "align",
-    rules=["check_vocabulary", *SHARDED_STEPS["align_utterance"]["rules"], "summarize_alignment"],
+    rules=["check_vocabulary", *SHARDED_STEPS["align_utterance"]["rules"], "summarize_alignment", "validate_corpus"],
     params=["align", "corpus.on_error"],
     after=["corpus"],
 )

@@ -45,6 +45,25 @@ except InputError as err:
     raise WorkflowError(f"corpus: {err}")
 
 
+
+def corpus_limits(wildcards=None):
+    """No files: checks, while Snakemake builds the DAG of a run that includes the MMM stage and
+    before any job starts, that the corpus can meet mmm.holdout_every and the sweep's folds (a
+    corpus-only run of a small corpus is not stopped by them)."""
+    try:
+        params_schema.check_corpus_limits(config, UTTERANCES)
+    except ParamsError as err:
+        raise WorkflowError(str(err))
+    return []
+
+
+# With the MMM region made already the check runs whenever the workflow is read: Snakemake gives
+# an existing output to the jobs that read it without building the job that made it, so the
+# input function above would not be called (at 8766ae5 `mmm={holdout_every: 30}` ran 4 jobs then).
+if Region(Region.pattern(RESULTS)).box_path.exists():
+    corpus_limits()
+
+
 #: Shard name -> its utterance ids: the per-utterance steps run one job per shard.
 UTTERANCE_SHARDS = utterance_shards(UTTERANCES, CORPUS["shard_size"])
 
@@ -69,15 +88,33 @@ wildcard_constraints:
     uid="[A-Za-z0-9_.-]+",
 
 
-def corpus_limits(wildcards=None):
-    """No files: checks, while Snakemake builds the DAG of a run that includes the MMM stage and
-    before any job starts, that the corpus can meet mmm.holdout_every and the sweep's folds
-    (a corpus-only run of a small corpus is not stopped by them)."""
+def heldout_ids(wildcards=None) -> list[str]:
+    """The held-out utterances of the MMM evaluation, renders, lip sync and Turing stages, sorted:
+    every mmm.holdout_every-th utterance of the corpus that was not skipped (the region of the
+    checkpoint extract_region holds exactly those). Known once that checkpoint has run; then the
+    corpus' limits are checked again on the usable utterances."""
+    region = Region(checkpoints.extract_region.get().output.region)
+    box = json.loads(region.box_path.read_text())
     try:
-        params_schema.check_corpus_limits(config, UTTERANCES)
+        params_schema.check_usable_limits(config, box["utterances"], len(box["holdout_utterances"]))
     except ParamsError as err:
-        raise WorkflowError(str(err))
-    return []
+        raise WorkflowError(f"{region.box_path}: {err}")
+    return sorted(box["holdout_utterances"])
+
+
+def rendered_ids(wildcards=None) -> list[str]:
+    """The held-out utterances re-synthesised for the error table (the first render.heldout_utterances)."""
+    return heldout_ids()[: config["render"]["heldout_utterances"]]
+
+
+def side_by_side_ids(wildcards=None) -> list[str]:
+    """The held-out utterances of the side-by-side videos (the first render.side_by_side rendered ones)."""
+    return rendered_ids()[: config["render"]["side_by_side"]]
+
+
+def turing_ids(wildcards=None) -> list[str]:
+    """The utterances of the Turing tests: the first turing.utterances held-out ones."""
+    return heldout_ids()[: config["turing"]["utterances"]]
 
 
 def code_digest(script):
@@ -147,6 +184,13 @@ def benchmark_of(rule, *wildcards):
     (``job.tsv`` for a rule without wildcards)."""
     name = "_".join(f"{{{w}}}" for w in wildcards) or "job"
     return f"{RESULTS}/benchmarks/{rule}/{name}.tsv"
+
+
+def timing_of(rule, *wildcards):
+    """The one timing file scheme (:mod:`speechmorph.timing`): ``timing/<rule>/<wildcard values
+    joined by _>.json`` (``job.json`` for a rule without wildcards); DVC does not track timing/."""
+    name = "_".join(f"{{{w}}}" for w in wildcards) or "job"
+    return f"{RESULTS}/timing/{rule}/{name}.json"
 
 
 def shard_benchmark(step, shard):

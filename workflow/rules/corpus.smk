@@ -90,12 +90,6 @@ rule write_manifest:
         utterances=utterance_dirs,
     output:
         manifest=f"{RESULTS}/corpus/manifest.tsv",
-        validation=f"{RESULTS}/corpus/validation.json",
-        validation_md=report(
-            f"{RESULTS}/corpus/validation.md",
-            caption="../report/corpus_validation.rst",
-            category="Corpus",
-        ),
         metrics=f"{RESULTS}/metrics/corpus.json",
     params:
         corpus=CORPUS,

@@ -3,13 +3,16 @@
 # from-audio renders of both articulation methods; the table, metrics and figure.
 
 LIPSYNC_DIR = f"{RESULTS}/lipsync"
-LIPSYNC_SETS = {**{f"heldout_{m}": expand(rules.render_heldout.output.video, method=[m], uid=RENDERED) for m in METHODS},
-                **{f"from_audio_{m}": expand(rules.render_from_audio.output.renders, method=[m]) for m in METHODS}}
+#: Clip set name -> a function of no argument giving its videos.
+LIPSYNC_SETS = {**{f"heldout_{m}": (lambda m=m: expand(rules.render_heldout.output.video, method=[m], uid=rendered_ids()))
+                   for m in METHODS},
+                **{f"from_audio_{m}": (lambda m=m: expand(rules.render_from_audio.output.renders, method=[m]))
+                   for m in METHODS}}
 
 
 rule lipsync_real_landmarks:
     input:
-        videos=expand(IngestedUtterance.pattern(RESULTS), uid=HELDOUT),
+        videos=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=heldout_ids()),
     output:
         landmarks=f"{LIPSYNC_DIR}/landmarks/real.npz",
         reencoded=f"{LIPSYNC_DIR}/landmarks/reencoded.npz",
@@ -31,7 +34,7 @@ rule lipsync_real_landmarks:
 
 rule lipsync_landmarks:
     input:
-        videos=lambda wc: LIPSYNC_SETS[wc.clips],
+        videos=lambda wc: LIPSYNC_SETS[wc.clips](),
     output:
         landmarks=f"{LIPSYNC_DIR}/landmarks/{{clips}}.npz",
     params:

@@ -6,9 +6,12 @@ MMM_DIR = f"{RESULTS}/mmm"
 SHARDS = list(range(config["analysis"]["shards"]))
 
 
-rule extract_region:
+# A checkpoint: the held-out set of the later stages is the region's (heldout_ids in common.smk),
+# which leaves out every utterance skipped at ingest, alignment or stabilisation.
+checkpoint extract_region:
     input:
         stable=expand(StabilisedUtterance.pattern(RESULTS), uid=UTTERANCES),
+        aligned=expand(Alignment.pattern(RESULTS), uid=UTTERANCES),
         limits=corpus_limits,
         masks=rules.derive_masks.output.masks,
         crop=rules.choose_crop.output.crop,
@@ -36,6 +39,7 @@ rule fit_pca:
         region=rules.extract_region.output.region,
     output:
         pca=directory(Pca.pattern(RESULTS)),
+        timing=timing_of("fit_pca"),
     params:
         pca=config["pca"],
         seed=config["seed"],
@@ -82,6 +86,7 @@ rule compute_flows:
     output:
         flows=directory(Flows.pattern(RESULTS)),
         correspondences=temp(Correspondences.pattern(RESULTS)),
+        timing=timing_of("compute_flows"),
     params:
         flows=config["flows"],
         code=code_digest("compute_flows.py"),
@@ -130,6 +135,7 @@ rule merge_analysis:
         region=rules.extract_region.output.region,
     output:
         analysis=directory(Analysis.pattern(RESULTS)),
+        timing=timing_of("merge_analysis"),
     params:
         code=code_digest("merge_analysis.py"),
     log:
@@ -156,6 +162,7 @@ rule evaluate_mmm:
         table=f"{MMM_DIR}/evaluation/reconstruction.csv",
         markdown=f"{MMM_DIR}/evaluation/reconstruction.md",
         examples=f"{MMM_DIR}/evaluation/examples.npz",
+        timing=timing_of("evaluate_mmm"),
     params:
         analysis=config["analysis"],
         flow_backend=config["flows"]["flow_backend"],

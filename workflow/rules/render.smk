@@ -14,9 +14,7 @@ METHODS = list(ARTICULATION_METHODS)
 METHOD = config["articulation"]["method"]
 ARTICULATORS = {"thesis": rules.train_trajectory_models.output.models,
                 "default": rules.train_trajectory_models.output.articulator}
-HELDOUT = sorted(holdout_ids(UTTERANCES, config["mmm"]["holdout_every"]))
-RENDERED = HELDOUT[: RENDER["heldout_utterances"]]
-SIDE_BY_SIDE = RENDERED[: RENDER["side_by_side"]]
+
 if RENDER["background"] is not None and RENDER["background"] not in UTTERANCES:
     raise WorkflowError(f"params: render.background: {RENDER['background']} is not an utterance of the corpus")
 #: render.say: name -> entry (text, optional recording).
@@ -70,6 +68,7 @@ rule render_heldout:
     output:
         video=f"{RENDER_DIR}/heldout/{{method}}/{{uid}}.mp4",
         comparison=f"{RENDER_DIR}/heldout/{{method}}/{{uid}}.npz",
+        timing=timing_of("render_heldout", "method", "uid"),
     params:
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
@@ -92,8 +91,9 @@ rule render_heldout:
 
 rule evaluate_renders:
     input:
-        comparisons=expand(rules.render_heldout.output.comparison, method=METHODS, uid=RENDERED),
-        videos=expand(rules.render_heldout.output.video, method=[METHOD], uid=RENDERED),
+        comparisons=lambda wc: expand(rules.render_heldout.output.comparison, method=METHODS, uid=rendered_ids()),
+        videos=lambda wc: expand(rules.render_heldout.output.video, method=[METHOD], uid=rendered_ids()),
+        timings=lambda wc: expand(rules.render_heldout.output.timing, method=METHODS, uid=rendered_ids()),
     output:
         metrics=f"{RESULTS}/metrics/render.json",
         table=f"{RENDER_DIR}/heldout_table.md",
@@ -101,6 +101,7 @@ rule evaluate_renders:
                       category="Rendering"),
         compositing=report(f"{RESULTS}/report/figure_8-2_compositing.png", caption="../report/figure_8-2.rst",
                            category="Rendering"),
+        timing=timing_of("evaluate_renders"),
     params:
         corpus_name=CORPUS["name"],
         method=METHOD,
@@ -242,7 +243,7 @@ rule render_from_audio:
     input:
         **RENDER_COMMON,
         articulator=lambda wc: ARTICULATORS[wc.method],
-        utterances=expand(IngestedUtterance.pattern(RESULTS), uid=HELDOUT),
+        utterances=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=heldout_ids()),
     output:
         renders=directory(f"{RENDER_DIR}/from_audio/{{method}}"),
     params:
@@ -288,7 +289,8 @@ rule side_by_side:
 rule render:
     input:
         rules.evaluate_renders.output,
-        expand(rules.side_by_side.output.video, uid=SIDE_BY_SIDE),
+        expand(rules.render_from_audio.output.renders, method=METHODS),
+        lambda wc: expand(rules.side_by_side.output.video, uid=side_by_side_ids()),
         expand(rules.render_novel.output.video, name=NOVEL),
 
 

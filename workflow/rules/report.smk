@@ -33,22 +33,26 @@ BENCHMARK_FILES += [f for step in SHARDED_STEPS for f in expand(benchmark_of(ste
 BENCHMARK_FILES += expand(benchmark_of("analyze_shard", "shard"), shard=SHARDS)
 BENCHMARK_FILES += expand(benchmark_of("trajectory_sweep_point", "lam", "order"), lam=SWEEP_LAMBDAS,
                           order=TRAJ["sweep"]["orders"])
-BENCHMARK_FILES += expand(benchmark_of("render_heldout", "method", "uid"), method=METHODS, uid=RENDERED)
 BENCHMARK_FILES += expand(benchmark_of("render_from_audio", "method"), method=METHODS)
 BENCHMARK_FILES += expand(benchmark_of("lipsync_landmarks", "clips"), clips=list(LIPSYNC_SETS))
 
 
+# The timing files the table reads (speechmorph.timing): the per-utterance steps' shards and the
+# corpus-wide jobs that time their own loops.
+TIMING_FILES = [timing_of(step, "shard").format(shard=s) for step in ("align_utterance", "estimate_head_motion",
+                                                                      "stabilize_utterance") for s in UTTERANCE_SHARDS]
+TIMING_FILES += [timing_of(r) for r in ("compute_flows", "merge_analysis", "evaluate_renders")]
+
+
+# Its output lies in timing/, which DVC does not track: every run's times differ.
 rule timing_table:
     input:
-        stabilize=f"{RESULTS}/metrics/stabilize.json",
-        mmm=f"{RESULTS}/metrics/mmm.json",
-        render=f"{RESULTS}/metrics/render.json",
-        trajectory=f"{RESULTS}/metrics/trajectory.json",
-        turing=f"{RESULTS}/metrics/turing.json",
-        manifest=rules.write_manifest.output.manifest,
-        benchmarks=BENCHMARK_FILES,
+        timings=TIMING_FILES,
+        metrics=[f"{RESULTS}/metrics/{stage}.json" for stage in ("stabilize", "mmm", "render", "trajectory", "turing")],
+        benchmarks=lambda wc: BENCHMARK_FILES + expand(benchmark_of("render_heldout", "method", "uid"), method=METHODS,
+                                                       uid=rendered_ids()),
     output:
-        table=report(f"{RESULTS}/report/table_timing.md", caption="../report/table_timing.rst", category="Timing"),
+        table=report(f"{RESULTS}/timing/table_timing.md", caption="../report/table_timing.rst", category="Timing"),
     params:
         corpus_name=CORPUS["name"],
         code=code_digest("timing_table.py"),

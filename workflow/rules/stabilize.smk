@@ -17,6 +17,7 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("estimate_head_motion
             masks=MASKS_INPUT,
         output:
             motion=[directory(d) for d in per_utterance(Motion.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
+            timing=timing_of("estimate_head_motion", "shard").format(shard=shard),
         params:
             ids=UTTERANCE_SHARDS[shard],
             stabilize=STAB,
@@ -65,6 +66,7 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("stabilize_utterance"
             crop=CROP_INPUT,
         output:
             stable=[directory(d) for d in per_utterance(StabilisedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
+            timing=timing_of("stabilize_utterance", "shard").format(shard=shard),
         params:
             ids=UTTERANCE_SHARDS[shard],
             stabilize=STAB,

@@ -20,6 +20,7 @@ rule trajectory_sweep_point:
         pca=rules.fit_pca.output.pca,
     output:
         point=SWEEP_POINT,
+        timing=timing_of("trajectory_sweep_point", "lam", "order"),
     params:
         trajectory=TRAJ,
         articulation=config["articulation"],
@@ -90,6 +91,7 @@ rule train_trajectory_models:
         metrics=f"{RESULTS}/metrics/trajectory.json",
         ablation=f"{TRAJ_DIR}/articulation_table.md",
         examples=f"{TRAJ_DIR}/examples.npz",
+        timing=timing_of("train_trajectory_models"),
     params:
         trajectory=TRAJ,
         articulation=config["articulation"],

@@ -5,7 +5,7 @@
 
 TURING = config["turing"]
 TURING_DIR = f"{RESULTS}/turing"
-TURING_UIDS = sorted(holdout_ids(UTTERANCES, config["mmm"]["holdout_every"]))[: TURING["utterances"]]
+
 #: A real experiment's response CSVs (turing.responses), analysed instead of the simulated run.
 TURING_RESPONSES = sorted(str(p) for p in Path(TURING["responses"]).glob("*.csv")) if TURING["responses"] else []
 if TURING["responses"] and not TURING_RESPONSES:
@@ -29,14 +29,14 @@ rule encode_real_clip:
 
 rule export_turing:
     input:
-        real=expand(rules.encode_real_clip.output.video, uid=TURING_UIDS),
-        synthetic=expand(rules.render_heldout.output.video, method=[METHOD], uid=TURING_UIDS),
+        real=lambda wc: expand(rules.encode_real_clip.output.video, uid=turing_ids()),
+        synthetic=lambda wc: expand(rules.render_heldout.output.video, method=[METHOD], uid=turing_ids()),
         node_modules=f"{TURING['node_modules']}/.installed",
     output:
         export=directory(f"{TURING_DIR}/export"),
     params:
-        uids=TURING_UIDS,
-        turing=TURING,
+        uids=turing_ids,
+        subjects=TURING["subjects"],
         seed=config["seed"],
         code=code_digest("export_turing.py"),
     log:
@@ -50,7 +50,7 @@ rule export_turing:
 rule analyze_turing:
     input:
         export=rules.export_turing.output.export,
-        comparisons=expand(rules.render_heldout.output.comparison, method=METHODS, uid=TURING_UIDS),
+        comparisons=lambda wc: expand(rules.render_heldout.output.comparison, method=METHODS, uid=turing_ids()),
         region=rules.extract_region.output.region,
         responses=TURING_RESPONSES,
     output:
@@ -58,7 +58,7 @@ rule analyze_turing:
         table=report(f"{RESULTS}/report/table_10-1.md", caption="../report/table_10-1.rst", category="Turing tests"),
         simulated=directory(f"{TURING_DIR}/simulated"),
     params:
-        uids=TURING_UIDS,
+        uids=turing_ids,
         turing=TURING,
         method=METHOD,
         seed=config["seed"],

@@ -3,11 +3,10 @@
 import numpy as np
 
 from speechmorph.logs import start_job
-from speechmorph.stabilize.stage import estimate_motion
+from speechmorph.stabilize.stage import each_utterance, estimate_motion
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log = start_job(sm)
+start_job(sm)
 masks = dict(np.load(sm.input.masks))
-for uid, utterance, out_dir in zip(sm.params.ids, sm.input.utterances, sm.output.motion):
-    record = estimate_motion(utterance, masks, cfg=sm.params.stabilize, out_dir=out_dir)
-    log.info("%s: %s", uid, record.get("reason") or f"{record['frames']} frames in {record['seconds']} s")
+each_utterance(lambda utterance, out_dir: estimate_motion(utterance, masks, cfg=sm.params.stabilize, out_dir=out_dir),
+               sm.params.ids, sm.input.utterances, sm.output.motion, timing_out=sm.output.timing)

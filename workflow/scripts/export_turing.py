@@ -10,6 +10,6 @@ log = start_job(sm)
 clips = {}
 for uid, real, synthetic in zip(sm.params.uids, sm.input.real, sm.input.synthetic):
     clips[(uid, "real")], clips[(uid, "synthetic")] = Path(real), Path(synthetic)
-info = export(clips, Path(sm.input.node_modules).parent, subjects=sm.params.turing["subjects"], seed=sm.params.seed,
+info = export(clips, Path(sm.input.node_modules).parent, subjects=sm.params.subjects, seed=sm.params.seed,
               out_dir=Path(sm.output.export))
 log.info("Turing export: %s", info)

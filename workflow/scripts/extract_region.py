@@ -1,4 +1,4 @@
-"""Rule extract_region: every stabilised frame cut to the MMM region (mouth box by default)."""
+"""Checkpoint extract_region: every stabilised frame of the usable utterances cut to the MMM region."""
 
 import numpy as np
 
@@ -8,8 +8,7 @@ from speechmorph.mmm.stage import extract_region
 from speechmorph.split import holdout_ids
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log = start_job(sm)
+start_job(sm)
 held = holdout_ids(list(sm.params.ids), sm.params.mmm["holdout_every"])
-box = extract_region(sm.input.stable, dict(np.load(sm.input.masks)), sm.output.region,
-                     margin=read_json(sm.input.crop)["margin_px"], cfg=sm.params.mmm, holdout=held)
-log.info("region %s; %d utterances held out", box, len(held))
+extract_region(sm.input.stable, sm.input.aligned, dict(np.load(sm.input.masks)), sm.output.region,
+               margin=read_json(sm.input.crop)["margin_px"], cfg=sm.params.mmm, holdout=held)

@@ -4,12 +4,11 @@ from speechmorph.artifacts import CorpusMasks
 from speechmorph.atomic import read_json
 from speechmorph.logs import start_job
 from speechmorph.region_box import box_for
-from speechmorph.stabilize.stage import stabilize_utterance
+from speechmorph.stabilize.stage import each_utterance, stabilize_utterance
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log = start_job(sm)
+start_job(sm)
 masks, margin = CorpusMasks(sm.input.masks).arrays(), read_json(sm.input.crop)["margin_px"]
 box = box_for(masks, sm.params.region, margin)                  # the MMM region: the stabilised pixels kept
-for uid, utterance, motion, out_dir in zip(sm.params.ids, sm.input.utterances, sm.input.motion, sm.output.stable):
-    record = stabilize_utterance(utterance, motion, masks, cfg=sm.params.stabilize, out_dir=out_dir, box=box)
-    log.info("%s: %s", uid, record.get("reason") or f"{record['frames']} frames in {record['seconds']} s")
+each_utterance(lambda u, m, o: stabilize_utterance(u, m, masks, cfg=sm.params.stabilize, out_dir=o, box=box),
+               sm.params.ids, sm.input.utterances, sm.input.motion, sm.output.stable, timing_out=sm.output.timing)

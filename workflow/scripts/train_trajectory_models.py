@@ -12,4 +12,4 @@ trained = stage.train_final(i.region, i.analysis, i.aligned, i.pca, i.flows, opt
                             sweep_rows=stage.read_sweep_rows(i.table), truth=SyntheticTruth.among(i.truth),
                             cfg=sm.params.trajectory, articulation_cfg=sm.params.articulation)
 stage.save_final(trained, models=o.models, articulator_path=o.articulator, ablation=o.ablation, metrics=o.metrics,
-                 examples=o.examples)
+                 examples=o.examples, timing_out=o.timing)

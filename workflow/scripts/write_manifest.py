@@ -1,4 +1,4 @@
-"""Rule write_manifest: the corpus manifest, validation report and metrics."""
+"""Rule write_manifest: the corpus manifest and metrics."""
 
 from speechmorph.corpus import manifest
 from speechmorph.logs import start_job
@@ -7,6 +7,5 @@ sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
 out = sm.output
 summary = manifest.write_outputs(sm.params.corpus["name"], records=manifest.read_records(sm.input.utterances),
-                                 on_error=sm.params.corpus["on_error"], manifest=out.manifest,
-                                 report_json=out.validation, report_md=out.validation_md, metrics=out.metrics)
+                                 on_error=sm.params.corpus["on_error"], manifest=out.manifest, metrics=out.metrics)
 log.info("manifest: %d ok, %d skipped, %d frames", summary["ok"], summary["skipped"], summary["frames"])

@@ -1,4 +1,4 @@
-"""The corpus manifest and validation report, from the per-utterance ingest records."""
+"""The corpus manifest and its metrics, from the per-utterance ingest records."""
 
 from __future__ import annotations
 
@@ -83,32 +83,14 @@ def summary(records: list[dict]) -> dict:
     }
 
 
-def report_markdown(corpus_name: str, records: list[dict]) -> str:
-    """The human-readable validation report."""
-    s = summary(records)
-    lines = [f"# Corpus validation: {corpus_name}", "",
-             f"- utterances found: {s['utterances']}",
-             f"- ingested: {s['ok']}, skipped: {s['skipped']}",
-             f"- frames: {s['frames']} ({s['duration_s'] / 60:.2f} min); frame size {', '.join(s['frame_size']) or '-'}; "
-             f"fps {', '.join(f'{f:g}' for f in s['fps']) or '-'}", ""]
-    skipped = [r for r in records if r["status"] != "ok"]
-    if skipped:
-        lines += ["## Skipped", "", "| id | file | reason |", "|---|---|---|"]
-        lines += [f"| {r['id']} | {r['path']} | {r['reason'].replace('|', '/')} |" for r in skipped]
-        lines.append("")
-    return "\n".join(lines)
-
-
 def write_outputs(corpus_name: str, *, records: list[dict], on_error: str, manifest: str | Path,
-                  report_json: str | Path, report_md: str | Path, metrics: str | Path) -> dict:
-    """Check frame sizes and write the manifest, the validation report (JSON, Markdown) and the metrics."""
+                  metrics: str | Path) -> dict:
+    """Check frame sizes and write the manifest and the metrics (the validation report comes after the
+    alignment: :mod:`.validation`)."""
     records = check_frame_sizes(records, on_error)
     s = summary(records)
     if s["ok"] == 0:
         raise InputError(corpus_name, "no utterance could be ingested; see the reasons in the log")
     write_text(manifest, manifest_tsv(records))
-    write_json(report_json, {"corpus": corpus_name, "summary": s,
-                             "skipped": [r for r in records if r["status"] != "ok"]})
-    write_text(report_md, report_markdown(corpus_name, records))
     write_json(metrics, {k: v for k, v in s.items() if isinstance(v, (int, float))})
     return s

@@ -16,7 +16,7 @@ import numpy as np
 
 from .. import media
 from ..artifacts import IngestedUtterance
-from ..atomic import atomic_file, write_json, write_text
+from ..atomic import write_json, write_npz, write_text
 from ..render.encode import write_mp4
 from . import evaluation
 from .landmarks import LandmarkDetector
@@ -56,8 +56,7 @@ def real_and_reencoded_landmarks(paths: dict[str, Path], *, fps: float, detector
 
 def save(path: Path, landmarks: dict[str, np.ndarray]) -> None:
     """Write landmarks (uid -> (T, 68, 2)) as .npz, atomically."""
-    with atomic_file(path) as tmp:
-        np.savez_compressed(tmp, **landmarks)
+    write_npz(path, compressed=True, **landmarks)
 
 
 def load(path: Path) -> dict[str, np.ndarray]:

@@ -16,7 +16,7 @@ import numpy as np
 
 from ..alignment import SILENCE
 from ..artifacts import Alignment, IngestedUtterance, SyntheticTruth
-from ..atomic import atomic_file
+from ..atomic import write_npz
 from ..errors import InputError
 from ..media import frame_at, iter_frames
 from ..logs import Progress
@@ -59,8 +59,7 @@ def derive(reference: np.ndarray, utterances: list[tuple[Path, Path]], max_utter
 def save(path: str | Path, masks: dict[str, np.ndarray], reference: np.ndarray, *, feather_px: float) -> None:
     arrays = {k: v for k, v in masks.items()}
     arrays.update({f"{k}_soft": auto.feather(v, feather_px) for k, v in masks.items()})
-    with atomic_file(path) as tmp:
-        np.savez_compressed(tmp, reference=reference, **arrays)
+    write_npz(path, compressed=True, reference=reference, **arrays)
 
 
 def truth_iou(masks: dict[str, np.ndarray], truth: SyntheticTruth, reference: dict) -> dict[str, float]:

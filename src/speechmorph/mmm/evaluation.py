@@ -25,7 +25,9 @@ import cv2
 import numpy as np
 
 from ..artifacts import Analysis, Correspondences, Flows, Pca, Prototypes, Region, SyntheticTruth
-from ..atomic import atomic_file, read_json, write_csv, write_json, write_text
+from .. import timing
+from ..timing import untimed
+from ..atomic import read_json, write_csv, write_json, write_npz, write_text
 from ..image_metrics import psnr, ssim
 from ..logs import Progress
 from . import qp
@@ -230,8 +232,8 @@ def evaluate_outputs(region_dir: Path, pca_dir: Path, prototypes_dir: Path, flow
                      cfg: dict, top_k: int) -> dict:
     """:func:`evaluate` on the outputs of the MMM stages; ``reference``: ``reference.json``; ``cfg``:
     the ``mmm.analysis`` params; ``correspondences``: the concatenated ones, read only with a
-    ``truth`` to measure them against. Returns {"table", "examples", "metrics"} (``metrics``: what
-    ``metrics/mmm.json`` holds)."""
+    ``truth`` to measure them against. Returns {"table", "examples", "metrics", "timing"}
+    (``metrics``: what ``metrics/mmm.json`` holds; ``timing``: the solvers' ms per solve)."""
     from ..flow import FlowEstimator
     from .stage import load_model
 
@@ -248,16 +250,20 @@ def evaluate_outputs(region_dir: Path, pca_dir: Path, prototypes_dir: Path, flow
                "pca": read_json(Pca(pca_dir).validation_path), "graph": read_json(flows.graph_path),
                "analysis": read_json(analysis.info_path),
                "reconstruction": {r["method"]: {k: r[k] for k in ("psnr_mean_db", "ssim_mean")} for r in table},
-               "beta_solver_vs_cvxpy": result["solver"]}
+               "beta_solver_vs_cvxpy": untimed(result["solver"])}
     if result["flow_error"]:
         metrics["flow_error_vs_truth"] = result["flow_error"]
-    return {"table": table, "examples": result["examples"], "metrics": metrics}
+    return {"table": table, "examples": result["examples"], "metrics": metrics,
+            "timing": {"ms_per_solve": result["solver"]["ms_per_solve"]}}
 
 
-def save_evaluation(result: dict, *, table: Path, markdown_path: Path, examples: Path, metrics: Path) -> None:
-    """Write :func:`evaluate_outputs`' result: the table (CSV, Markdown), the examples (.npz), the metrics."""
+def save_evaluation(result: dict, *, table: Path, markdown_path: Path, examples: Path, metrics: Path,
+                    timing_out: Path) -> None:
+    """Write :func:`evaluate_outputs`' result: the table (CSV, Markdown), the examples (.npz), the
+    metrics, and the solvers' times to the timing file ``timing_out``."""
+    timing.write(timing_out, result["timing"])
     write_csv(table, result["table"])
     write_text(markdown_path, markdown(result["table"]))
-    with atomic_file(examples) as tmp:
-        np.savez(tmp, **result["examples"])
+    log.info("MMM evaluation:\n%s", markdown(result["table"]))
+    write_npz(examples, **result["examples"])
     write_json(metrics, result["metrics"])

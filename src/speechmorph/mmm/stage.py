@@ -29,8 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..artifacts import Analysis, Correspondences, Flows, Pca, Prototypes, Region
-from ..atomic import atomic_dir, atomic_file, write_json
+from ..artifacts import Alignment, Analysis, Correspondences, Flows, Pca, Prototypes, Region
+from ..timing import untimed
+from ..atomic import atomic_dir, atomic_file, write_json, write_npz
 from ..flow import FlowEstimator
 from .. import region_box
 from ..logs import Progress
@@ -43,15 +44,19 @@ log = logging.getLogger(__name__)
 CHUNK_FRAMES = 256
 
 
-def extract_region(stable_dirs: list[Path], masks: dict, out_dir: Path, *, margin: int, cfg: dict,
-                   holdout: set[str]) -> dict:
-    """Cut every stabilised frame to the MMM region (``cfg`` = the ``mmm`` params block)."""
+def extract_region(stable_dirs: list[Path], aligned_dirs: list[Path], masks: dict, out_dir: Path, *, margin: int,
+                   cfg: dict, holdout: set[str]) -> dict:
+    """Cut every stabilised frame of the utterances that were aligned (the two lists pairwise) to the
+    MMM region (``cfg`` = the ``mmm`` params block): an utterance skipped at alignment takes no
+    part in any later stage, not even as a held-out one."""
     box = region_box.box_for(masks, cfg, margin)
+    aligned = [s for s, a in zip(stable_dirs, map(Alignment, aligned_dirs)) if a.ok]
     with atomic_dir(out_dir) as tmp:
-        total = region.extract(stable_dirs, box, holdout, out_dir=tmp)
-        np.savez_compressed(Region(tmp).masks_path, **{k: region_box.cut_reference(v, box) for k, v in masks.items()
-                                                  if k != "reference"})
-    log.info("region %dx%d at (%d, %d): %d frames", box["width"], box["height"], box["x"], box["y"], total)
+        total = region.extract(aligned, box, holdout, out_dir=tmp)
+        write_npz(Region(tmp).masks_path, compressed=True,
+                  **{k: region_box.cut_reference(v, box) for k, v in masks.items() if k != "reference"})
+    log.info("region %dx%d at (%d, %d): %d frames; held out: %s", box["width"], box["height"], box["x"], box["y"],
+             total, ", ".join(Region(out_dir).box()["holdout_utterances"]))
     return box
 
 
@@ -103,9 +108,9 @@ def _fit_pca(frames: NpyRows, index: dict, out_dir: Path, *, cfg: dict, seed: in
                   "fit_seconds": round(fit_s, 2), "training_frames": int(train.sum())}
     with atomic_dir(out_dir) as tmp:
         out = Pca(tmp)
-        np.savez(out.model_path, mean=model.mean, components=model.components, variances=model.variances)
+        write_npz(out.model_path, mean=model.mean, components=model.components, variances=model.variances)
         np.save(out.coefficients_path, coeffs)
-        write_json(out.validation_path, validation)
+        write_json(out.validation_path, untimed(validation))
     return validation
 
 
@@ -144,7 +149,7 @@ def choose_prototypes(region_dir: Path, pca_dir: Path, reference: dict, *, out_d
                             "cluster_size": int((chosen["labels"] == i).sum())} for i, r in enumerate(rows)]}
     with atomic_dir(out_dir) as tmp:
         out = Prototypes(tmp)
-        np.savez(out.arrays_path, rows=rows, centres=chosen["centres"])
+        write_npz(out.arrays_path, rows=rows, centres=chosen["centres"])
         write_json(out.info_path, info)
     return info
 
@@ -153,7 +158,8 @@ def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, *, out_
                   cfg: dict, workers: int = 1) -> dict:
     """Corpus graph, Dijkstra tree from I_1 and the prototype flows (``out_dir``), concatenated
     correspondences of every frame (the file ``correspondences``); the edge flows computed by
-    ``workers`` threads. ``flows_per_second`` is per core: frames over the flow loop's CPU time."""
+    ``workers`` threads. Returns ``graph.json``'s figures with the times it leaves out (``seconds``,
+    ``flows_per_second``: per core, frames over the flow loop's CPU time)."""
     z = Pca(pca_dir).whitened()
     rows = Prototypes(prototypes_dir).rows()
     t0 = time.perf_counter()
@@ -171,8 +177,8 @@ def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, *, out_
             model_flows = out[rows]
         images = np.asarray(frames[rows], np.float32) / 255
         direct = flows.direct(frames, root=int(rows[0]), rows=rows, est=est)
-        np.savez(written.model_path, images=images, flows=model_flows, direct_flows=direct, rows=rows)
-        np.savez(written.tree_path, parent=tree.parent, distance=tree.distance, depth=tree.depth, order=tree.order)
+        write_npz(written.model_path, images=images, flows=model_flows, direct_flows=direct, rows=rows)
+        write_npz(written.tree_path, parent=tree.parent, distance=tree.distance, depth=tree.depth, order=tree.order)
         info = {"frames": int(len(frames)), "neighbours": cfg["neighbours"], "bridges": tree.bridges,
                 "flow_backend": cfg["flow_backend"],
                 "path_hops": {"median": float(np.median(tree.depth)), "max": int(tree.depth.max()),
@@ -180,7 +186,7 @@ def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, *, out_
                               "prototypes_max": int(tree.depth[rows].max())},
                 "seconds": {"graph": round(graph_s, 2), "flows": round(flow_s, 2)},
                 "flows_per_second": round(len(frames) / max(flow_cpu, 1e-9), 1), "workers": workers}
-        write_json(written.graph_path, info)
+        write_json(written.graph_path, untimed(info))
     return info
 
 
@@ -211,13 +217,13 @@ def analyze_shard(region_dir: Path, flows_dir: Path, correspondences: Path, out:
         alpha[n], beta[n] = model.analyze(np.asarray(frames[r], np.float32) / 255, np.asarray(corr[r]), solver)
         progress.step()
     seconds = time.perf_counter() - t0
-    with atomic_file(out) as tmp:
-        np.savez(tmp, rows=rows, alpha=alpha, beta=beta, seconds=seconds)
+    write_npz(out, rows=rows, alpha=alpha, beta=beta, seconds=seconds)
     return {"frames": int(len(rows)), "seconds": round(seconds, 2)}
 
 
 def merge_analysis(shard_files: list[Path], total: int, out_dir: Path) -> dict:
-    """Concatenate the shards into ``alpha.npy``, ``beta.npy`` (S, N) and ``analysis.json``."""
+    """Concatenate the shards into ``alpha.npy``, ``beta.npy`` (S, N) and ``analysis.json``; returns
+    its figures with the speed it leaves out (``frames_per_second_one_core``)."""
     parts = [np.load(p) for p in shard_files]
     rows = np.concatenate([p["rows"] for p in parts])
     if not np.array_equal(np.sort(rows), np.arange(total)):
@@ -235,7 +241,7 @@ def merge_analysis(shard_files: list[Path], total: int, out_dir: Path) -> dict:
         out = Analysis(tmp)
         np.save(out.alpha_path, alpha)
         np.save(out.beta_path, beta)
-        write_json(out.info_path, info)
+        write_json(out.info_path, untimed(info))
     return info
 
 

@@ -41,7 +41,11 @@ class ForcedAligner:
 
     def __init__(self, extra: dict[str, str] | None = None):
         self.decoder = Decoder(bestpath=False, lm=None, loglevel="FATAL")
-        for word, phones in (extra or {}).items():
+        self.add(extra or {})
+
+    def add(self, pronunciations: dict[str, str]) -> None:
+        """Add ``{word: "PH ON ES"}`` to the dictionary."""
+        for word, phones in pronunciations.items():
             self.decoder.add_word(word, phones, True)
 
     def knows(self, word: str) -> bool:

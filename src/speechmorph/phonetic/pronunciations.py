@@ -1,4 +1,6 @@
-"""Pronunciations: the CMU dictionary shipped with pocketsphinx, plus a user file for other words."""
+"""Pronunciations: the CMU dictionary shipped with pocketsphinx, a user file for other words,
+and eSpeak NG's pronunciations (in ARPAbet) for words neither has. Transcripts are split into
+words by :func:`speechmorph.words.normalise`."""
 
 from __future__ import annotations
 
@@ -6,15 +8,10 @@ import re
 from collections import defaultdict
 from pathlib import Path
 
+from .. import espeak
 from ..errors import InputError
-
-_WORD = re.compile(r"[^a-z0-9']+")
-
-
-def normalise(transcript: str) -> list[str]:
-    """Words of a transcript as the dictionary spells them: lower case, punctuation dropped."""
-    return [w for w in (_WORD.sub("", t) for t in transcript.lower().split()) if w]
-
+from ..words import normalise
+from .arpabet import to_arpabet
 
 def read_pronunciations(path: str | Path) -> dict[str, str]:
     """A pronunciation file: ``word PH1 PH2 ...`` per line (ARPAbet, CMU style), ``#`` comments.
@@ -54,3 +51,20 @@ def oov_message(missing: dict[str, list[str]]) -> str:
     lines = [f"  {w!r}: {', '.join(ids[:8])}{' ...' if len(ids) > 8 else ''}" for w, ids in missing.items()]
     return (f"{len(missing)} word(s) have no pronunciation; add them to the file named by "
             f"align.dictionary_extra ('word PH ON ES' per line):\n" + "\n".join(lines))
+
+
+def espeak_pronunciations(words: list[str], *, voice: str = "en-us") -> dict[str, str]:
+    """``{word: "PH ON ES"}``: eSpeak NG's pronunciation of each word, mapped to the dictionary's
+    ARPAbet (:mod:`.arpabet`); a word with a phoneme the map lacks is left out. Raises
+    :class:`speechmorph.espeak.SpeechError` when eSpeak NG is missing or has no such voice."""
+    if not words:
+        return {}
+    out = {}
+    for word, phonemes in espeak.phonemes(list(words), voice=voice).items():
+        try:
+            phones = to_arpabet(phonemes)
+        except ValueError:
+            continue
+        if phones:
+            out[word] = " ".join(phones)
+    return out

@@ -30,7 +30,6 @@ def summarize(align_dirs: list[Path], ingest_dirs: list[Path], fps: float) -> tu
     words_err, phones_err = [], []
     counts = {"utterances": 0, "aligned": 0, "skipped": 0, "check_failed": 0}
     skipped = []
-    align_s = audio_s = 0.0
     for d in map(Alignment, align_dirs):
         rec = d.record
         counts["utterances"] += 1
@@ -39,8 +38,6 @@ def summarize(align_dirs: list[Path], ingest_dirs: list[Path], fps: float) -> tu
             skipped.append({"id": rec["id"], "path": rec.get("path"), "reason": rec["reason"]})
             continue
         counts["aligned"] += 1
-        align_s += rec["align_s"]
-        audio_s += rec["audio_s"]
         if "check_error" in rec:
             counts["check_failed"] += 1
             continue
@@ -58,7 +55,6 @@ def summarize(align_dirs: list[Path], ingest_dirs: list[Path], fps: float) -> tu
     words_all = np.concatenate(words_err) if words_err else np.zeros(0)
     phones_all = np.concatenate(phones_err) if phones_err else np.zeros(0)
     metrics = dict(counts, skipped_utterances=skipped)
-    metrics["real_time_factor"] = round(align_s / audio_s, 4) if audio_s else None
     metrics["word_boundary_error"] = _stats(words_all, 1 / fps)
     if phones_err:
         metrics["phone_boundary_error"] = _stats(phones_all, 1 / fps)

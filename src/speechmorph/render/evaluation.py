@@ -11,15 +11,12 @@ def summarize(parts: list) -> dict:
     rows = [{"utterance": str(p["id"]), "frames": int(p["frames"]), "psnr_db": float(np.mean(p["psnr_db"])),
              "ssim": float(np.mean(p["ssim"])), "lip_opening_correlation": float(p["lip_correlation"])} for p in parts]
     frames = sum(r["frames"] for r in rows)
-    seconds = float(sum(float(p["seconds"]) for p in parts))
     lip = np.array([r["lip_opening_correlation"] for r in rows])
     return {"utterances": len(rows), "frames": frames,
             "psnr_db_mean": round(float(np.concatenate([p["psnr_db"] for p in parts]).mean()), 3),
             "ssim_mean": round(float(np.concatenate([p["ssim"] for p in parts]).mean()), 4),
             "lip_opening_correlation_mean": round(float(np.nanmean(lip)), 4),
             "lip_opening_correlation_median": round(float(np.nanmedian(lip)), 4),
-            "render_frames_per_second_one_core": round(frames / seconds, 2),
-            "render_includes": "trajectory, MMM synthesis, noise, compositing, H.264 + AAC encoding",
             "per_utterance": rows}
 
 

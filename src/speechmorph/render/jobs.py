@@ -11,7 +11,8 @@ import numpy as np
 
 from .. import media
 from ..artifacts import Alignment, Analysis, IngestedUtterance, Motion, Region
-from ..atomic import atomic_dir, atomic_file, write_json, write_text
+from .. import timing
+from ..atomic import atomic_dir, write_json, write_npz, write_text
 from ..logs import Progress
 from ..errors import InputError
 from ..phonetic.stage import load_aligner
@@ -103,12 +104,11 @@ def render_heldout(renderer: Renderer, ingest_dir: Path, aligned_dir: Path, moti
     real = np.asarray(region.frames()[rows], np.float32) / 255
     cmp = compare(real, result["regions"], renderer.mouth.masks["mouth"])
     mid = len(real) // 2
-    with atomic_file(comparison) as tmp:
-        np.savez(tmp, id=ingest.name, psnr_db=cmp["psnr_db"], ssim=cmp["ssim"], lip_real=cmp["lip_opening_real"],
-                 lip_synthetic=cmp["lip_opening_synthetic"], lip_correlation=cmp["lip_opening_correlation"],
-                 frames=result["frames"], seconds=result["seconds"], real_example=real[mid],
-                 synthetic_example=result["regions"][mid], background=backgrounds[mid],
-                 synthetic_regions=np.clip(np.round(result["regions"] * 255), 0, 255).astype(np.uint8))
+    write_npz(comparison, id=ingest.name, psnr_db=cmp["psnr_db"], ssim=cmp["ssim"], lip_real=cmp["lip_opening_real"],
+              lip_synthetic=cmp["lip_opening_synthetic"], lip_correlation=cmp["lip_opening_correlation"],
+              frames=result["frames"], real_example=real[mid],
+              synthetic_example=result["regions"][mid], background=backgrounds[mid],
+              synthetic_regions=np.clip(np.round(result["regions"] * 255), 0, 255).astype(np.uint8))
     return {"frames": result["frames"], "seconds": result["seconds"], "psnr_db": float(np.mean(cmp["psnr_db"])),
             "ssim": float(np.mean(cmp["ssim"])), "lip_correlation": cmp["lip_opening_correlation"]}
 
@@ -153,10 +153,13 @@ def encode_real_clip(ingest_dir: Path, out: Path) -> int:
                      audio_rate=rate)
 
 
-def evaluate_heldout(comparisons: list[Path], videos: list[Path], *, method: str, metrics: Path, table: Path) -> dict:
+def evaluate_heldout(comparisons: list[Path], videos: list[Path], timings: list[Path], *, method: str, metrics: Path,
+                     table: Path, timing_out: Path) -> dict:
     """The held-out table of every method (the comparisons' folder name) and ``metrics/render.json``
-    (the chosen ``method``'s figures); returns {"summaries", "parts", "video"}: the chosen method's
-    comparisons and the video of its first for the figures."""
+    (the chosen ``method``'s figures); the render speed of each method from the render jobs' timing
+    files ``timings`` (``<method>_<uid>.json``, frames and seconds) to ``timing_out``; returns
+    {"summaries", "parts", "video"}: the chosen method's comparisons and the video of its first for
+    the figures."""
     by_method = {}
     for path in map(Path, comparisons):
         by_method.setdefault(path.parent.name, []).append(np.load(path))
@@ -166,6 +169,14 @@ def evaluate_heldout(comparisons: list[Path], videos: list[Path], *, method: str
     summaries = {m: summarize(parts) for m, parts in by_method.items()}
     write_json(metrics, summaries[method] | {"method": method, "methods": summaries})
     write_text(table, markdown(summaries))
+    spent = {}
+    for path, figures in zip(map(Path, timings), timing.read(timings)):
+        kind = path.stem.split("_", 1)[0]
+        frames, seconds = spent.get(kind, (0, 0.0))
+        spent[kind] = (frames + figures["frames"], seconds + figures["seconds"])
+    timing.write(timing_out, {"render_frames_per_s_one_core": {m: round(f / max(t, 1e-9), 2)
+                                                               for m, (f, t) in sorted(spent.items())},
+                              "method": method})
     parts = by_method[method]
     video = next(p for p in map(Path, videos) if p.stem == str(parts[0]["id"]))
     return {"summaries": summaries, "parts": parts, "video": video}

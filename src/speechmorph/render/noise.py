@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from ..atomic import atomic_file
+from ..atomic import write_npz
 
 CHEEK_GROW_PX = 6
 
@@ -93,9 +93,8 @@ def cheeks(mouth: np.ndarray) -> np.ndarray:
 def save(path, model: NoiseModel) -> None:
     """Write a noise model as .npz (``mean``, ``std``, ``raw_mean``, ``raw_std``, ``scale``, ``rho``,
     ``contrast``), atomically."""
-    with atomic_file(path) as tmp:
-        np.savez(tmp, mean=model.mean, std=model.std, raw_mean=model.raw_mean, raw_std=model.raw_std,
-                 scale=model.scale, rho=model.rho, contrast=model.contrast)
+    write_npz(path, mean=model.mean, std=model.std, raw_mean=model.raw_mean, raw_std=model.raw_std,
+              scale=model.scale, rho=model.rho, contrast=model.contrast)
 
 
 def load(path) -> NoiseModel:

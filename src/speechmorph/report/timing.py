@@ -1,5 +1,5 @@
 """The timing table of a run (thesis chapter 9): time and memory of each rule from Snakemake's
-benchmark files, with the per-frame speeds the metrics record.
+benchmark files, with the per-frame speeds the jobs' timing files record.
 
 Benchmark files are ``results/<corpus>/benchmarks/<rule>/<wildcard values>.tsv``; per rule:
 the number of jobs, the summed job time (s, as if run one after another on one core), the
@@ -11,6 +11,8 @@ from __future__ import annotations
 import csv
 from collections import defaultdict
 from pathlib import Path
+
+from ..atomic import read_json
 
 def rule_costs(benchmark_files: list[Path]) -> list[dict]:
     """Rows (rule, jobs, summed_s, longest_s, peak_mb) of a run's benchmark files (the rule is
@@ -25,14 +27,30 @@ def rule_costs(benchmark_files: list[Path]) -> list[dict]:
             for rule, v in jobs.items()]
 
 
-def speeds(stabilize: dict, mmm: dict, render: dict) -> dict[str, float]:
-    """The per-frame speeds (frames/s on one core) the stages' metrics record."""
-    stab = stabilize["frames_per_second_one_core"]
-    return {"stabilisation: head tracking": stab["motion"], "stabilisation: warping": stab["warp"],
-            "MMM analysis (alpha, one warp per prototype, beta QP)": mmm["analysis"]["frames_per_second_one_core"],
-            "concatenated flows": mmm["graph"]["flows_per_second"],
-            "rendering (trajectory, synthesis, noise, compositing, encoding)":
-                render["render_frames_per_second_one_core"]}
+def speeds(timing_files: list[Path]) -> dict[str, float]:
+    """The per-frame speeds (frames/s on one core) and the aligner's real-time factor, from the jobs'
+    timing files (:mod:`speechmorph.timing`; the rule is the name of the file's folder)."""
+    by_rule = defaultdict(list)
+    for path in map(Path, timing_files):
+        by_rule[path.parent.name].append(read_json(path))
+
+    def per_utterance(rule: str, key: str) -> float:
+        figures = [f for shard in by_rule[rule] for f in shard.values()]
+        return sum(f[key] for f in figures)
+
+    def rate(rule: str) -> float:
+        return round(per_utterance(rule, "frames") / max(per_utterance(rule, "seconds"), 1e-9), 1)
+
+    out = {"stabilisation: head tracking": rate("estimate_head_motion"), "stabilisation: warping": rate("stabilize_utterance"),
+           "MMM analysis (alpha, one warp per prototype, beta QP)": by_rule["merge_analysis"][0]["frames_per_s_one_core"],
+           "concatenated flows": by_rule["compute_flows"][0]["flows_per_s_one_core"]}
+    renders = by_rule["evaluate_renders"][0]
+    out |= {f"rendering, {m} method (trajectory, synthesis, noise, compositing, encoding)": v
+            for m, v in renders["render_frames_per_s_one_core"].items()}
+    audio = per_utterance("align_utterance", "audio_s")
+    out["alignment: real-time factor (aligner seconds per second of audio)"] = (
+        round(per_utterance("align_utterance", "align_s") / audio, 4) if audio else float("nan"))
+    return out
 
 
 def markdown(rows: list[dict], speeds: dict[str, float] | None = None) -> str:
@@ -40,6 +58,6 @@ def markdown(rows: list[dict], speeds: dict[str, float] | None = None) -> str:
     lines = ["| rule | jobs | summed time (s) | longest job (s) | peak memory (MB) |", "|---|---:|---:|---:|---:|"]
     lines += [f"| {r['rule']} | {r['jobs']} | {r['summed_s']:.1f} | {r['longest_s']:.1f} | {r['peak_mb']} |" for r in rows]
     if speeds:
-        lines += ["", "| per-frame work | frames/s on one core |", "|---|---:|"]
-        lines += [f"| {k} | {v:.1f} |" for k, v in speeds.items()]
+        lines += ["", "| per-frame work | frames/s on one core (real-time factor: s per s of audio) |", "|---|---:|"]
+        lines += [f"| {k} | {v:g} |" for k, v in speeds.items()]
     return "\n".join(lines) + "\n"

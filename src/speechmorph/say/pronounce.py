@@ -5,8 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..atomic import write_text
-from ..phonetic.pronunciations import normalise
-from . import arpabet, espeak
+from ..phonetic.pronunciations import espeak_pronunciations, normalise
 
 
 def missing_pronunciations(text: str, known, *, voice: str) -> dict[str, str]:
@@ -18,7 +17,7 @@ def missing_pronunciations(text: str, known, *, voice: str) -> dict[str, str]:
     unknown = [w for w in dict.fromkeys(words) if not known(w)]
     if not unknown:
         return {}
-    return {w: " ".join(arpabet.to_arpabet(ph)) for w, ph in espeak.phonemes(unknown, voice=voice).items()}
+    return espeak_pronunciations(unknown, voice=voice)
 
 
 def write_dictionary(path: Path, entries: dict[str, str], extra: Path | None = None) -> None:

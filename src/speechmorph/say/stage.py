@@ -18,7 +18,8 @@ from ..phonetic.aligner import AlignmentFailed, ForcedAligner
 from ..phonetic.pronunciations import read_pronunciations
 from ..render.jobs import Renderer
 from ..render.novel import phones_from_audio
-from . import espeak, pronounce
+from .. import espeak
+from . import pronounce
 
 log = logging.getLogger(__name__)
 

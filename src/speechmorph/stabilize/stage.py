@@ -36,6 +36,8 @@ from .. import media
 from ..artifacts import IngestedUtterance, Motion, Recorded, StabilisedUtterance, SyntheticTruth
 from ..atomic import atomic_dir
 from ..region_box import cut_reference
+from .. import timing
+from ..timing import untimed
 from . import homography, warp
 from ..flow import FlowEstimator, to_grey
 from .register import Registrar
@@ -146,7 +148,7 @@ def estimate_motion(ingest_dir: Path, masks: dict, *, cfg: dict, out_dir: Path) 
         out = Motion(tmp)
         np.save(out.homographies, homs)
         np.save(out.own_reference, own_ref)
-        out.write_record(record)
+        out.write_record(untimed(record))
     return record
 
 
@@ -213,8 +215,20 @@ def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, *, cfg:
         record = {"id": rec["id"], "status": "ok", "frames": len(homs), "margin_px": box["margin_px"], "box": box,
                   "seconds": round(time.perf_counter() - t0, 3), "residual_after_px": _rounded(after),
                   "within_after_px": _rounded(within)}
-        out.write_record(record)
+        out.write_record(untimed(record))
     return record
+
+
+def each_utterance(job, ids: list[str], *folders: list[Path], timing_out: Path) -> dict[str, dict]:
+    """A per-utterance shard job: ``job(*each)`` for each utterance (``folders``: lists of the
+    utterances' folders, pairwise with ``ids``), its frames and seconds logged and written to the
+    shard's timing file ``timing_out``. Returns the records by id."""
+    records = {}
+    for uid, *each in zip(ids, *folders):
+        records[uid] = r = job(*each)
+        log.info("%s: %s", uid, r.get("reason") or f"{r['frames']} frames in {r['seconds']} s")
+    timing.write(timing_out, timing.of_records(records))
+    return records
 
 
 def truth_corner_errors(motion_dirs: list[Path], truth: SyntheticTruth, reference: dict,
@@ -268,8 +282,6 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingests: dict[st
 
     every = cfg["metric_every"]
     frames = sum(s["frames"] for _, s, _ in ok)
-    motion_s = sum(m["seconds"] for m, _, _ in ok)
-    warp_s = sum(s["seconds"] for _, s, _ in ok)
     metrics = {
         "utterances": len(stable), "stabilized": len(ok), "skipped": len(stable) - len(ok), "frames": frames,
         "crop": crop,
@@ -285,8 +297,6 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingests: dict[st
                          "correlation_min": min(m["registration"]["correlation"] for m, _, _ in ok)},
         "tracking": {"restarted_frames": sum(m["restarted_frames"] for m, _, _ in ok),
                      "held_frames": sum(m["held_frames"] for m, _, _ in ok)},
-        "frames_per_second_one_core": {"motion": round(frames / motion_s, 2), "warp": round(frames / warp_s, 2),
-                                       "total": round(frames / (motion_s + warp_s), 2)},
     }
     acc = MeanStd()
     for _, _, d in ok:

@@ -27,7 +27,7 @@ import numpy as np
 
 from .. import media
 from ..alignment import write_textgrid
-from ..atomic import atomic_file, write_text
+from ..atomic import write_npz, write_text
 from . import articulation, audio, face as face_mod, motion, script
 from .ids import utterance_index
 
@@ -46,8 +46,7 @@ def make_face(cfg: dict, seed: int) -> face_mod.Face:
 def save_face(face: face_mod.Face, path: str | Path) -> None:
     arrays = {"neutral": face.neutral, "background": face.background, "layer_alpha": face.layer_alpha}
     arrays.update({f"mask_{k}": v for k, v in face.masks.items()})
-    with atomic_file(path) as tmp:
-        np.savez_compressed(tmp, **arrays)
+    write_npz(path, compressed=True, **arrays)
 
 
 def render_frames(face: face_mod.Face, params: np.ndarray, blink: np.ndarray, homographies: np.ndarray,
@@ -87,8 +86,7 @@ def generate_utterance(uid: str, *, cfg: dict, fps: float, seed: int, face: face
                       audio=sound[None], audio_rate=cfg["audio_rate"])
     write_text(source_dir / f"{uid}.txt", text + "\n")
     write_textgrid(source_dir / f"{uid}.TextGrid", {"words": words, "phones": phones}, duration)
-    with atomic_file(truth_dir / f"{uid}.npz") as tmp:
-        np.savez_compressed(tmp, articulation=params, homographies=homs, blink=blink,
-                            displacement=np.stack(fields), phones=np.array(script.phone_at(phones, centres)))
+    write_npz(truth_dir / f"{uid}.npz", compressed=True, articulation=params, homographies=homs, blink=blink,
+              displacement=np.stack(fields), phones=np.array(script.phone_at(phones, centres)))
     log.info("%s: %r, %d frames (%.2f s)", uid, text, n_frames, duration)
     return {"id": uid, "text": text, "frames": n_frames}

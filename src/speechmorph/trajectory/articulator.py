@@ -33,6 +33,7 @@ import numpy as np
 from scipy.ndimage import gaussian_filter1d
 
 from . import context, joint, training
+from ..atomic import write_npz
 from . import window as window_regression
 
 @dataclass
@@ -156,7 +157,7 @@ def fit(utterances, flows: np.ndarray, *, cfg: dict, lam: float, order: int, lea
 def save(path, art: ShapeArticulator) -> None:
     """Write a :class:`ShapeArticulator` as .npz (``method`` = "default")."""
     model = art.window.to_arrays("window_") if art.window is not None else art.models.to_arrays("models_")
-    np.savez(path, method="default", lam=art.lam, order=art.order, gv_gain=art.gv_gain, bank_x=art.bank_x,
+    write_npz(path, method="default", lam=art.lam, order=art.order, gv_gain=art.gv_gain, bank_x=art.bank_x,
              bank_beta=art.bank_beta.astype(np.float32), neighbours=art.neighbours,
              beta_smooth_frames=art.beta_smooth_frames, states=art.labeller.states,
              min_frames=art.labeller.min_frames, kept=np.array(sorted(art.labeller.kept)),

@@ -15,6 +15,7 @@ import numpy as np
 
 from . import articulator, dominance, training
 from .crossval import KINDS, _pairs
+from ..atomic import write_npz
 from .data import Utterance
 
 
@@ -59,7 +60,7 @@ def save_models(path, result: dict, *, lam: float, order: int) -> None:
         arrays |= {f"{kind}_phones": np.array(t.phones), f"{kind}_means": t.means, f"{kind}_variances": t.variances,
                    f"{kind}_sample_means": s.means, f"{kind}_sample_variances": s.variances, f"{kind}_floor": t.floor,
                    f"{kind}_pooled_mean": s.pooled[0], f"{kind}_pooled_variance": s.pooled[1]}
-    np.savez(path, **arrays)
+    write_npz(path, **arrays)
 
 
 def load_models(path, kind: str, trained: bool = True) -> tuple[training.PhoneModels, float, int]:

@@ -13,7 +13,9 @@ from pathlib import Path
 import numpy as np
 
 from ..artifacts import Flows, SyntheticTruth
-from ..atomic import atomic_file, read_json, write_csv, write_json, write_text
+from .. import timing
+from ..timing import untimed
+from ..atomic import atomic_file, read_json, write_csv, write_json, write_npz, write_text
 from . import articulation, articulator, crossval, data, final, report
 
 log = logging.getLogger(__name__)
@@ -118,17 +120,18 @@ def _examples(test: list, result: dict, default: dict, chosen: dict) -> dict:
 
 
 def save_final(trained: dict, *, models: Path, articulator_path: Path, ablation: Path, metrics: Path,
-               examples: Path) -> None:
-    """Write :func:`train_final`'s result."""
+               examples: Path, timing_out: Path) -> None:
+    """Write :func:`train_final`'s result (the metrics' ``training_seconds`` to the timing file
+    ``timing_out``)."""
+    timing.write(timing_out, {"training_s": trained["metrics"]["training_seconds"]})
     with atomic_file(models) as tmp:
         final.save_models(tmp, trained["models"], lam=trained["lambda"], order=trained["order"])
     with atomic_file(articulator_path) as tmp:
         articulator.save(tmp, trained["articulator"])
     write_text(ablation, trained["ablation"])
-    write_json(metrics, trained["metrics"])
+    write_json(metrics, untimed(trained["metrics"]))
     log.info("trajectory: %s", json.dumps(trained["metrics"], indent=1))
-    with atomic_file(examples) as tmp:
-        np.savez(tmp, **trained["examples"])
+    write_npz(examples, **trained["examples"])
 
 
 def read_sweep_rows(path: Path) -> list[dict]:

@@ -6,7 +6,8 @@ Layout (``out_dir``):
 - ``experiment/``: self-contained, served by its ``server.py`` on 127.0.0.1:
   ``index.html``, ``experiment.js``, ``jspsych/`` (jsPsych and its video plugin, copied
   from ``node_modules``), ``stimuli/clip_NNN.mp4`` (anonymous names), ``trials/<paradigm>_<n>.json``
-  (clip names only), ``data/`` (where the answers land);
+  (clip names only); its ``server.py`` saves the answers outside it, in ``answers/`` beside
+  ``out_dir`` (see :mod:`speechmorph.turing.web.server`), so that a new export never deletes them;
 - ``answer_key.csv`` (clip, utterance, kind) and ``conditions_<paradigm>.csv`` (subject, trial,
   stimulus_1, stimulus_2, correct_key) beside it, never inside ``experiment/``.
 """
@@ -47,7 +48,7 @@ def export(clips: dict[tuple[str, str], Path], node_modules: Path, *, subjects: 
     names = clip_names(uids, seed)
     with atomic_dir(out_dir) as tmp:
         exp = tmp / "experiment"
-        for sub in ("stimuli", "trials", "jspsych", "data"):
+        for sub in ("stimuli", "trials", "jspsych"):
             (exp / sub).mkdir(parents=True)
         web = resources.files("speechmorph.turing") / "web"
         for name in ("index.html", "experiment.js", "server.py"):

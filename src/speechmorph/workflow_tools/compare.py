@@ -3,9 +3,10 @@ for the reproducibility tests and for checking that a change left the numbers al
 
     python -m speechmorph.workflow_tools.compare results_a/synthetic results_b/synthetic
 
-Logs, benchmarks and the timing table are left out; JSON files are compared without their
-timing keys (wall times and rates: ``fit_s``, ``seconds``, ``frames_per_second``,
-``real_time_factor``, ``ms_per_solve``), ``.npz`` files array by array without such keys;
+Logs, benchmarks and the timing files (``timing/``, with the timing table) are left out; JSON
+files are compared without timing keys (wall times and rates: ``fit_s``, ``seconds``,
+``frames_per_second``, ``real_time_factor``, ``ms_per_solve``; outputs have none since the times
+moved to ``timing/``, but older runs do), ``.npz`` files array by array without such keys;
 every other file byte for byte.
 """
 
@@ -21,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 TIMING_KEY = re.compile(r"(^|_)s$|second|time_factor|^ms_")
-LEFT_OUT = ("logs/", "benchmarks/", "report/table_timing.md")
+LEFT_OUT = ("logs/", "benchmarks/", "timing/", "report/table_timing.md")
 
 
 def without_timings(value):

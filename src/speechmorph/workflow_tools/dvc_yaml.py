@@ -91,11 +91,14 @@ def stages(workflow, root: Path = REPO) -> dict:
     sharded = workflow.globals["SHARDED_STEPS"]
     step_of = {r: step for step, decl in sharded.items() for r in decl["rules"]}
 
+    timing_dir = workflow.globals["RESULTS"] + "/timing/"
+
     def outputs_of(rule) -> list[str]:
-        """A rule's outputs; for a shard rule, its step's per-utterance patterns; temp() ones left out."""
+        """A rule's outputs; for a shard rule, its step's per-utterance patterns; temp() ones and the
+        timing files (timing/, times differ on every run: :mod:`speechmorph.timing`) left out."""
         if rule.name in step_of:
             return sharded[step_of[rule.name]]["outputs"]
-        return [str(f) for f in rule.output if not is_flagged(f, "temp")]
+        return [str(f) for f in rule.output if not is_flagged(f, "temp") and not str(f).startswith(timing_dir)]
     metrics_dir = workflow.globals["RESULTS"] + "/metrics/"
     result: dict = {}
     outs_of: dict[str, list[str]] = {}

@@ -1,7 +1,8 @@
 // Visual Turing test (Ezzat 2002, chapter 10), run with jsPsych.
 // URL: index.html?paradigm=single|fast|double&subject=<n>. The trial list comes from
 // trials/<paradigm>_<subject>.json (clip names only; the answer key is not in this folder).
-// At the end the responses are POSTed as CSV to /save (server.py writes data/<paradigm>_<subject>.csv).
+// At the end the responses are POSTed as CSV to /save (server.py writes <paradigm>_<subject>.csv in its answers
+// folder, outside this one).
 const INSTRUCTIONS = {
   single: "You will see short videos of a talker, one at a time. After each video press R if you think it is a real recording, S if you think it is synthetic.",
   fast: "You will see short videos of a talker, one after another without pauses. While each video plays press R (real) or S (synthetic) as fast as you can.",
@@ -12,7 +13,7 @@ function params() {
   const q = new URLSearchParams(window.location.search);
   const paradigm = q.get("paradigm") || "single";
   const subject = q.get("subject") || "0";
-  if (!(paradigm in INSTRUCTIONS) || !/^[0-9]+$/.test(subject)) {
+  if (!(paradigm in INSTRUCTIONS) || !/^[0-9]{1,12}$/.test(subject)) {
     throw new Error("bad paradigm or subject in the URL: " + window.location.search);
   }
   return {paradigm, subject};

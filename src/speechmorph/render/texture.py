@@ -1,0 +1,105 @@
+"""The default method's mouth texture from real frames, its shape from the model
+(``render.texture: samples``; beyond the thesis, after Suwajanakorn et al. 2017).
+
+MMM synthesis (6.7) blends up to K prototypes, each warped by a bilinear forward splat: the
+blend averages the teeth away and every resampling softens the lips. Here each output frame t
+of a trajectory (z_t in the default method's session-normalised space, its shape α_t) takes
+
+1. the ``candidates`` training frames nearest to z_t in that space (the sample bank of
+   :mod:`.selection`, with its session term), weighted w_j = exp(-d_j² / (2 s²)), s the median
+   distance of the candidates;
+2. each candidate's pixels from the *texture bank*: the training frames' regions resampled once
+   from the camera frames with a Lanczos kernel (:func:`texture_regions`; the region frames of
+   the MMM stages went through a bilinear warp, which keeps 0.69 of the lips' Laplacian energy
+   on GRID, the Lanczos one 0.97);
+3. each warped from its own analysed shape C(α_j) to C(α_t) by one backward Lanczos resampling
+   (:func:`warp_to_shape`: the target pixel q takes the source at p + C(α_j)(p), p the point of
+   the reference with p + C(α_t)(p) = q, found by fixed-point iteration);
+4. the weighted per-pixel median of the warped candidates (:mod:`.median`), which keeps an edge
+   (a tooth, the lip line) that most candidates agree on where a mean would blur it.
+
+Shapes: regions (h, w, 3) float32 in [0, 1]; flows (2, h, w) float32 (dx, dy), the package's
+convention (the pixel at p of the reference I_1 corresponds to p + C(p)).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from ..mmm.model import MMM
+from .median import weighted_median
+from .selection import SampleBank
+
+#: Fixed-point iterations that invert the target flow (3 leave < 0.01 px on GRID's flows).
+INVERSE_ITERATIONS = 3
+
+
+def _grid(h: int, w: int) -> tuple[np.ndarray, np.ndarray]:
+    y, x = np.mgrid[0:h, 0:w].astype(np.float32)
+    return x, y
+
+
+def reference_points(flow: np.ndarray, iterations: int = INVERSE_ITERATIONS) -> tuple[np.ndarray, np.ndarray]:
+    """For every pixel q of an image of shape ``flow`` (2, h, w), the reference point p (x, y maps
+    (h, w) float32) with p + flow(p) = q (fixed-point iteration p <- q - flow(p))."""
+    h, w = flow.shape[1:]
+    qx, qy = _grid(h, w)
+    px, py = qx - flow[0], qy - flow[1]
+    for _ in range(iterations - 1):
+        fx = cv2.remap(flow[0], px, py, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+        fy = cv2.remap(flow[1], px, py, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+        px, py = qx - fx, qy - fy
+    return px, py
+
+
+def warp_to_shape(image: np.ndarray, own: np.ndarray, target: np.ndarray,
+                  points: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+    """``image`` (h, w, 3) of shape ``own`` (its flow from the reference, (2, h, w)) resampled to
+    the shape ``target`` (2, h, w) by one Lanczos-4 remap; ``points``: :func:`reference_points`
+    of ``target`` when computed already. (h, w, 3) float32."""
+    px, py = points if points is not None else reference_points(target)
+    sx = px + cv2.remap(own[0], px, py, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    sy = py + cv2.remap(own[1], px, py, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    return cv2.remap(np.asarray(image, np.float32), sx, sy, cv2.INTER_LANCZOS4, borderMode=cv2.BORDER_REPLICATE)
+
+
+@dataclass(frozen=True)
+class TextureSettings:
+    """``candidates``: training frames per output frame; ``session_weight``: the weight of the
+    session term in the distance (as :class:`.selection.Costs`)."""
+
+    candidates: int = 8
+    session_weight: float = 1.0
+
+
+def nearest(bank: SampleBank, z: np.ndarray, session: np.ndarray, settings: TextureSettings) -> tuple[np.ndarray, np.ndarray]:
+    """Per frame of the trajectory ``z`` (T, d) in a session of mean ``session`` (d,): the indices
+    (T, K) of the K bank frames nearest and their weights (T, K), summing to 1 (module text)."""
+    d2 = ((z ** 2).sum(1)[:, None] - 2 * z @ bank.z.T + (bank.z ** 2).sum(1)[None]
+          + settings.session_weight * ((bank.sessions - session) ** 2).sum(1)[bank.utterance][None])
+    k = min(settings.candidates, len(bank.z))
+    idx = np.argpartition(d2, k - 1, axis=1)[:, :k]
+    dist = np.take_along_axis(np.maximum(d2, 0), idx, 1)
+    order = np.argsort(dist, axis=1)
+    idx, dist = np.take_along_axis(idx, order, 1), np.take_along_axis(dist, order, 1)
+    scale = np.maximum(np.median(dist, axis=1, keepdims=True), 1e-9)
+    w = np.exp(-dist / (2 * scale))
+    return idx, w / w.sum(1, keepdims=True)
+
+
+def textures(bank: SampleBank, frames: np.ndarray, mmm: MMM, z: np.ndarray, alpha: np.ndarray, session: np.ndarray,
+             settings: TextureSettings = TextureSettings()) -> np.ndarray:
+    """The mouths (T, h, w, 3) float32 in [0, 1] of a trajectory ``z`` (T, d) with shapes ``alpha``
+    (T, N), from the texture bank ``frames`` (S, h, w, 3) uint8, rows as the region's (module text)."""
+    idx, weights = nearest(bank, z, session, settings)
+    out = []
+    for t in range(len(z)):
+        target = mmm.synth_flow(alpha[t])
+        points = reference_points(target)
+        warped = [warp_to_shape(np.asarray(frames[bank.rows[j]], np.float32) / 255, mmm.synth_flow(bank.alpha[j]),
+                                target, points) for j in idx[t]]
+        out.append(weighted_median(np.stack(warped), weights[t]))
+    return np.clip(np.stack(out), 0, 1).astype(np.float32)
