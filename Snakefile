@@ -32,6 +32,7 @@ localrules:
     plot_mmm_figures,
     plot_trajectory_figures,
     timing_table,
+    plot_mouth_detail,
 
 
 rule all:

@@ -520,11 +520,13 @@ stages:
     - workflow/scripts/evaluate_lipsync.py
     - workflow/scripts/lipsync_landmarks.py
     - workflow/scripts/lipsync_real_landmarks.py
+    - workflow/scripts/plot_mouth_detail.py
     - src/speechmorph/__init__.py
     - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
     - src/speechmorph/lipsync/__init__.py
+    - src/speechmorph/lipsync/appearance.py
     - src/speechmorph/lipsync/evaluation.py
     - src/speechmorph/lipsync/landmarks.py
     - src/speechmorph/lipsync/measures.py
@@ -538,6 +540,7 @@ stages:
     - src/speechmorph/render/encode.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/lipsync_figures.py
+    - src/speechmorph/report/mouth_detail.py
     - src/speechmorph/trajectory/__init__.py
     - results/synthetic/render/noise.npz
     - results/synthetic/report/figure_8-1_noise.png
@@ -554,9 +557,13 @@ stages:
     outs:
     - results/synthetic/lipsync/landmarks:
         persist: true
+    - results/synthetic/lipsync/appearance:
+        persist: true
     - results/synthetic/render/lipsync_table.md:
         persist: true
     - results/synthetic/report/lipsync_openings.png:
+        persist: true
+    - results/synthetic/report/mouth_detail.png:
         persist: true
     metrics:
     - results/synthetic/metrics/lipsync.json:

@@ -1,6 +1,7 @@
 # Lip-sync evaluation by facial landmarks (dlib 68 points): the real held-out clips (and the
 # same clips through the renders' encoder: the ceiling), the re-synthesised and the
-# from-audio renders of both articulation methods; the table, metrics and figure.
+# from-audio renders of both articulation methods; the lip sync and mouth appearance (teeth,
+# sharpness, lip colour, frame-to-frame change) in one table, metrics and figures.
 
 LIPSYNC_DIR = f"{RESULTS}/lipsync"
 #: Clip set name -> a function of no argument giving its videos.
@@ -12,10 +13,12 @@ LIPSYNC_SETS = {**{f"heldout_{m}": (lambda m=m: expand(rules.render_heldout.outp
 
 rule lipsync_real_landmarks:
     input:
-        videos=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=heldout_ids()),
+        videos=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=sorted({*heldout_ids(), background_uid()})),
     output:
         landmarks=f"{LIPSYNC_DIR}/landmarks/real.npz",
         reencoded=f"{LIPSYNC_DIR}/landmarks/reencoded.npz",
+        appearance=f"{LIPSYNC_DIR}/appearance/real.npz",
+        reencoded_appearance=f"{LIPSYNC_DIR}/appearance/reencoded.npz",
     params:
         fps=CORPUS["fps"],
         code=code_digest("lipsync_real_landmarks.py"),
@@ -37,6 +40,7 @@ rule lipsync_landmarks:
         videos=lambda wc: LIPSYNC_SETS[wc.clips](),
     output:
         landmarks=f"{LIPSYNC_DIR}/landmarks/{{clips}}.npz",
+        appearance=f"{LIPSYNC_DIR}/appearance/{{clips}}.npz",
     params:
         fps=CORPUS["fps"],
         code=code_digest("lipsync_landmarks.py"),
@@ -59,13 +63,18 @@ rule evaluate_lipsync:
     input:
         real=rules.lipsync_real_landmarks.output.landmarks,
         reencoded=rules.lipsync_real_landmarks.output.reencoded,
+        real_appearance=rules.lipsync_real_landmarks.output.appearance,
+        reencoded_appearance=rules.lipsync_real_landmarks.output.reencoded_appearance,
         **{name: f"{LIPSYNC_DIR}/landmarks/{name}.npz" for name in LIPSYNC_SETS},
+        **{f"{name}_appearance": f"{LIPSYNC_DIR}/appearance/{name}.npz" for name in LIPSYNC_SETS},
+        background=rules.choose_background.output.background,
     output:
         table=f"{RENDER_DIR}/lipsync_table.md",
         metrics=f"{RESULTS}/metrics/lipsync.json",
         figure=report(f"{RESULTS}/report/lipsync_openings.png", caption="../report/lipsync.rst", category="Rendering"),
     params:
         max_lag=5,
+        sets=["real", "reencoded", *LIPSYNC_SETS],
         corpus_name=CORPUS["name"],
         code=code_digest("evaluate_lipsync.py"),
     log:
@@ -76,14 +85,35 @@ rule evaluate_lipsync:
         "../scripts/evaluate_lipsync.py"
 
 
+rule plot_mouth_detail:
+    input:
+        landmarks=rules.lipsync_real_landmarks.output.landmarks,
+        appearance=rules.lipsync_real_landmarks.output.appearance,
+        utterances=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=rendered_ids()),
+        thesis=lambda wc: expand(rules.render_heldout.output.video, method=["thesis"], uid=rendered_ids()),
+        default=lambda wc: expand(rules.render_heldout.output.video, method=["default"], uid=rendered_ids()),
+    output:
+        figure=report(f"{RESULTS}/report/mouth_detail.png", caption="../report/mouth_detail.rst", category="Rendering"),
+    params:
+        corpus_name=CORPUS["name"],
+        code=code_digest("plot_mouth_detail.py"),
+    log:
+        f"{RESULTS}/logs/lipsync/plot_mouth_detail.log",
+    conda:
+        ENV
+    script:
+        "../scripts/plot_mouth_detail.py"
+
+
 rule lipsync:
     input:
         rules.evaluate_lipsync.output,
+        rules.plot_mouth_detail.output,
 
 
 dvc_stage(
     "lipsync",
-    rules=["lipsync_real_landmarks", "lipsync_landmarks", "evaluate_lipsync"],
+    rules=["lipsync_real_landmarks", "lipsync_landmarks", "evaluate_lipsync", "plot_mouth_detail"],
     params=["seed", "articulation"],
     after=["render"],
 )

@@ -31,6 +31,7 @@ rule export_turing:
     input:
         real=lambda wc: expand(rules.encode_real_clip.output.video, uid=turing_ids()),
         synthetic=lambda wc: expand(rules.render_heldout.output.video, method=[METHOD], uid=turing_ids()),
+        region=rules.extract_region.output.region,               # the checkpoint the utterances come from
         node_modules=f"{TURING['node_modules']}/.installed",
     output:
         export=directory(f"{TURING_DIR}/export"),

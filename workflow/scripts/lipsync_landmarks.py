@@ -1,4 +1,4 @@
-"""Rule lipsync_landmarks: dlib 68-point landmarks of every clip of one set of renders."""
+"""Rule lipsync_landmarks: dlib 68-point landmarks and the mouth appearance of every clip of one set of renders."""
 
 from speechmorph.lipsync import stage
 from speechmorph.lipsync.landmarks import LandmarkDetector
@@ -7,5 +7,7 @@ from speechmorph.logs import Progress, start_job
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
 paths = stage.clip_paths(sm.input.videos)
-found = stage.landmarks_of_videos(paths, LandmarkDetector(), Progress(log, f"landmarks of {sm.wildcards.clips}", len(paths)))
+found, looks = stage.landmarks_of_videos(paths, LandmarkDetector(),
+                                         Progress(log, f"landmarks of {sm.wildcards.clips}", len(paths)))
 stage.save(sm.output.landmarks, found)
+stage.save_appearance(sm.output.appearance, looks)

@@ -144,3 +144,31 @@ def summary(rows: list[dict]) -> dict:
             "real_teeth_frames": real_teeth, "teeth_frames": teeth,
             "teeth_ratio": ratio["teeth"], "sharpness_ratio": ratio["sharpness"], "change_ratio": ratio["change"],
             "lip_delta_e": float(np.nanmean([r["lip_delta_e"] for r in rows])) if rows else float("nan")}
+
+
+def frozen(real: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """The frozen floor: the real clip's first frame with a face held for the whole clip (no teeth
+    where the first frame has none, no change)."""
+    found = np.flatnonzero(np.isfinite(real["teeth"]))
+    t0 = found[0] if len(found) else 0
+    n = len(real["teeth"])
+    return {"teeth": np.full(n, real["teeth"][t0]), "sharpness": np.full(n, real["sharpness"][t0]),
+            "lip_lab": np.tile(real["lip_lab"][t0], (n, 1)), "change": np.r_[np.nan, np.zeros(max(n - 1, 0))]}
+
+
+def markdown(summaries: dict[str, dict], order: list[str], notes: dict[str, str]) -> str:
+    """The appearance table: per setting the clip kinds of ``order`` (those present), ``notes`` naming each."""
+    lines = ["| setting | clip | teeth recall | teeth precision | teeth share / real | sharpness / real | "
+             "frame change / real | lip ΔE |", "|---|---|---:|---:|---:|---:|---:|---:|"]
+
+    def num(v, fmt=".2f"):
+        return "—" if v is None or not np.isfinite(v) else format(v, fmt)
+
+    for setting, kinds in summaries.items():
+        for name in order:
+            if name in kinds:
+                s = kinds[name]
+                lines.append(f"| {setting} | {name}: {notes.get(name, '')} | {num(s['teeth_recall'])} | "
+                             f"{num(s['teeth_precision'])} | {num(s['teeth_ratio'])} | {num(s['sharpness_ratio'])} | "
+                             f"{num(s['change_ratio'])} | {num(s['lip_delta_e'], '.1f')} |")
+    return "\n".join(lines) + "\n"

@@ -27,10 +27,12 @@ def _at(corner: tuple[int, int]) -> np.ndarray:
     return np.array([[1, 0, corner[0]], [0, 1, corner[1]], [0, 0, 1]], float)
 
 
-def warp_region(image: np.ndarray, *, corner: tuple[int, int], h: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+def warp_region(image: np.ndarray, *, corner: tuple[int, int], h: np.ndarray, size: tuple[int, int],
+                interpolation: int = cv2.INTER_LINEAR) -> np.ndarray:
     """``image`` (h, w, C) placed at ``corner`` (x, y) of the reference frame, warped by the
-    homography ``h`` (reference -> frame) into a frame of (height, width) ``size``; float32."""
-    out = cv2.warpPerspective(image.astype(np.float32), h @ _at(corner), (size[1], size[0]), flags=cv2.INTER_LINEAR,
+    homography ``h`` (reference -> frame) into a frame of (height, width) ``size`` with OpenCV's
+    ``interpolation`` kernel; float32."""
+    out = cv2.warpPerspective(image.astype(np.float32), h @ _at(corner), (size[1], size[0]), flags=interpolation,
                               borderMode=cv2.BORDER_CONSTANT, borderValue=0)
     return out if out.ndim == 3 else out[..., None]
 
@@ -53,12 +55,13 @@ def colour_transform(synthetic: np.ndarray, background: np.ndarray, ring: np.nda
 
 
 def composite(background: np.ndarray, synthetic: np.ndarray, mouth_soft: np.ndarray,
-              *, corner: tuple[int, int], h: np.ndarray) -> np.ndarray:
+              *, corner: tuple[int, int], h: np.ndarray, interpolation: int = cv2.INTER_LINEAR) -> np.ndarray:
     """One composite frame (H, W, 3) uint8: ``synthetic`` (h, w, 3) float [0, 1] region in
-    reference coordinates (colour already matched) warped by ``h`` (reference -> frame) onto
-    the ``background`` (H, W, 3) uint8 frame through the warped feathered ``mouth_soft`` (h, w)."""
+    reference coordinates (colour already matched) warped by ``h`` (reference -> frame) with the
+    ``interpolation`` kernel (the mask always bilinearly) onto the ``background`` (H, W, 3) uint8
+    frame through the warped feathered ``mouth_soft`` (h, w)."""
     size = background.shape[:2]
-    warped = warp_region(synthetic, corner=corner, h=h, size=size)
+    warped = np.clip(warp_region(synthetic, corner=corner, h=h, size=size, interpolation=interpolation), 0, 1)
     alpha = warp_region(mouth_soft.astype(np.float32), corner=corner, h=h, size=size)
     out = background.astype(np.float32) / 255 * (1 - alpha) + warped * alpha
     return np.clip(np.round(out * 255), 0, 255).astype(np.uint8)

@@ -20,6 +20,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 from .. import media
@@ -148,11 +149,14 @@ def colour_matched(mouths: np.ndarray, backgrounds: np.ndarray, homographies: np
     return np.clip(mouths * gain + offset, 0, 1).astype(np.float32)
 
 
-def composited(shown: np.ndarray, backgrounds: np.ndarray, homographies: np.ndarray, mouth: MouthModel):
+def composited(shown: np.ndarray, backgrounds: np.ndarray, homographies: np.ndarray, mouth: MouthModel,
+               interpolation: int = cv2.INTER_LINEAR):
     """The frames (H, W, 3) uint8, one per region of ``shown`` (T, h, w, 3), with the region
-    blended into its background through the feathered mouth mask (a generator)."""
+    blended into its background through the feathered mouth mask, warped with OpenCV's
+    ``interpolation`` kernel (a generator)."""
     corner = composite.corner_of(mouth.box)
-    return (composite.composite(backgrounds[t], shown[t], mouth.masks["mouth_soft"], corner=corner, h=homographies[t])
+    return (composite.composite(backgrounds[t], shown[t], mouth.masks["mouth_soft"], corner=corner, h=homographies[t],
+                                interpolation=interpolation)
             for t in range(len(shown)))
 
 

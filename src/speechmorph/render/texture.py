@@ -30,11 +30,27 @@ import cv2
 import numpy as np
 
 from ..mmm.model import MMM
+from ..region_box import cut_reference
+from ..stabilize.warp import paste
 from .median import weighted_median
 from .selection import SampleBank
 
 #: Fixed-point iterations that invert the target flow (3 leave < 0.01 px on GRID's flows).
 INVERSE_ITERATIONS = 3
+
+
+def texture_regions(frames, homographies: np.ndarray, masks: dict, box: dict) -> np.ndarray:
+    """The MMM region of each camera frame (``frames``: T images (H, W, 3) uint8, ``homographies``
+    (T, 3, 3) reference -> frame) resampled once onto the reference with Lanczos-4, the reference
+    eyes pasted as the stabilised regions have them: (T, height, width, 3) uint8, pixel for pixel
+    where the stabilize stage's bilinear regions are."""
+    m = box["margin_px"]
+    corner = np.array([[1.0, 0.0, m + box["x"]], [0.0, 1.0, m + box["y"]], [0.0, 0.0, 1.0]])
+    eyes, reference = cut_reference(masks["eyes_soft"], box), cut_reference(masks["reference"], box)
+    out = [paste(cv2.warpPerspective(frame, h @ corner, (box["width"], box["height"]),
+                                     flags=cv2.INTER_LANCZOS4 | cv2.WARP_INVERSE_MAP, borderMode=cv2.BORDER_REPLICATE),
+                 reference, eyes) for frame, h in zip(frames, homographies)]
+    return np.stack(out) if out else np.zeros((0, box["height"], box["width"], 3), np.uint8)
 
 
 def _grid(h: int, w: int) -> tuple[np.ndarray, np.ndarray]:

@@ -246,6 +246,11 @@ def inner_mouth(g: FaceGeometry, params: np.ndarray, x: np.ndarray, y: np.ndarra
 
     The upper teeth are fixed to the head; the lower teeth and tongue ride the jaw.
     """
+    return _inner_mouth(g, params, x, y)[0]
+
+
+def _inner_mouth(g: FaceGeometry, params: np.ndarray, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`inner_mouth`'s colour and its teeth mask (H, W) bool."""
     jaw = float(params[0])
     s = g.scale
     u = (x - g.cx) / g.mouth_half
@@ -259,9 +264,21 @@ def inner_mouth(g: FaceGeometry, params: np.ndarray, x: np.ndarray, y: np.ndarra
     lower_t = (y > g.mouth_cy + 0.7 * drop - 2.2 * s) & (y < g.mouth_cy + 0.7 * drop + 0.8 * s) & (np.abs(u) < 0.6)
     tongue = _ellipse(x, y, g.cx, g.mouth_cy + 0.95 * drop, 0.6 * g.mouth_half, 2.0 * s + 0.2 * drop) <= 1
     col[tongue] = np.array([0.62, 0.26, 0.3], np.float32)
-    teeth = (upper_t | lower_t)
+    teeth = upper_t | lower_t
     col[teeth] = (np.array([0.93, 0.9, 0.8], np.float32) * gaps[..., None])[teeth]
-    return col
+    return col, teeth
+
+
+def visible_teeth(face: Face, params: np.ndarray) -> int:
+    """How many pixels of teeth the face shows (reference coordinates) at articulation ``params``:
+    teeth of the inner mouth where neither lip covers it (the ground truth of a teeth measure)."""
+    g = face.geometry
+    x, y = _grid(g.height, g.width)
+    x, y = x[face.roi], y[face.roi]
+    _, uy = _invert(g, params, x, y, lower=False)
+    _, ly = _invert(g, params, x, y, lower=True)
+    cavity = ~((uy < g.mouth_cy) | ((ly >= g.mouth_cy) & ~(uy < g.mouth_cy)))
+    return int((_inner_mouth(g, params, x, y)[1] & cavity).sum())
 
 
 def articulate_face(face: Face, params: np.ndarray, blink: float) -> np.ndarray:

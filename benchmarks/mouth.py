@@ -1,0 +1,151 @@
+"""The default method's mouth texture, measured on a validation split of the training utterances
+(or on the held-out ones), one line per variant: landmark lip sync and mouth appearance.
+
+    .venv/bin/python benchmarks/mouth.py --configfile configs/grid_s1.yaml [--split validation|heldout]
+        [--utterances 27] [--variant NAME ...]
+
+Needs a finished run under ``--results`` (default ``results/<corpus.name>``). ``--split
+validation`` (the default, where settings are chosen): every 10th training utterance is a
+validation utterance; the default articulator is fitted on the other training utterances at the
+run's optimum, and its sample bank and texture bank hold only their frames. ``--split heldout``:
+the articulator is fitted on every training utterance and the held-out utterances are measured
+(for the record, never to choose a setting). Each evaluated utterance is re-synthesised from its
+own alignment onto its own frames as the render stage does (colour matched, composited; not
+encoded) and measured against its real clip: by dlib landmarks the opening correlation and LMD
+(:mod:`speechmorph.lipsync.measures`), by :mod:`speechmorph.lipsync.appearance` teeth recall and
+precision, the teeth share, sharpness and frame-to-frame change as ratios to the real clip's,
+lip ΔE; and mouth-region PSNR / SSIM against the real (stabilised) region.
+"""
+
+from __future__ import annotations
+
+import os
+
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import cv2  # noqa: E402
+import numpy as np  # noqa: E402
+
+from speechmorph import config, media  # noqa: E402
+from speechmorph.artifacts import Alignment, Analysis, CorpusMasks, Flows, IngestedUtterance, Motion, Pca, Region  # noqa: E402
+from speechmorph.lipsync import appearance, measures  # noqa: E402
+from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
+from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
+from speechmorph.render import texture  # noqa: E402
+from speechmorph.render.selection import SampleBank  # noqa: E402
+from speechmorph.render.stage import MouthModel, colour_matched, compare, composited, positive_beta  # noqa: E402
+from speechmorph.trajectory import articulator, data  # noqa: E402
+
+REPO = Path(__file__).resolve().parents[1]
+LANCZOS = cv2.INTER_LANCZOS4
+#: name -> (mouths: mmm | samples, texture bank: region | lanczos, candidates, noise level, compositing kernel)
+VARIANTS = {
+    "MMM synthesis (the default today)": ("mmm", None, 0, 1.0, cv2.INTER_LINEAR),
+    "MMM synthesis, Lanczos compositing": ("mmm", None, 0, 1.0, LANCZOS),
+    "samples 8, region bank, bilinear compositing": ("samples", "region", 8, 0.0, cv2.INTER_LINEAR),
+    "samples 8, Lanczos bank, Lanczos compositing": ("samples", "lanczos", 8, 0.0, LANCZOS),
+    "samples 4, Lanczos bank, Lanczos compositing": ("samples", "lanczos", 4, 0.0, LANCZOS),
+    "samples 16, Lanczos bank, Lanczos compositing": ("samples", "lanczos", 16, 0.0, LANCZOS),
+    "samples 8, Lanczos bank, Lanczos, noise 0.5": ("samples", "lanczos", 8, 0.5, LANCZOS),
+}
+
+
+def lanczos_bank(r: Path, index: dict, ids: set[str], masks: dict, box: dict) -> np.ndarray:
+    """(S, h, w, 3) uint8 in the region's row order: the Lanczos texture regions of utterances ``ids``
+    (zeros elsewhere)."""
+    bank = np.zeros((len(index["utterance"]), box["height"], box["width"], 3), np.uint8)
+    for uid in sorted(ids):
+        rows = np.flatnonzero(index["utterance"] == uid)
+        frames = media.read_frames(IngestedUtterance.of(r, uid=uid).frames)[: len(rows)]
+        bank[rows] = texture.texture_regions(frames, np.load(Motion.of(r, uid=uid).homographies), masks, box)
+    return bank
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--configfile", action="append", default=[], help="overlays on params.yaml, as for snakemake")
+    ap.add_argument("--results", type=Path, default=None)
+    ap.add_argument("--split", choices=("validation", "heldout"), default="validation")
+    ap.add_argument("--utterances", type=int, default=27)
+    ap.add_argument("--variant", action="append", choices=list(VARIANTS))
+    args = ap.parse_args()
+    cv2.setNumThreads(1)
+    params = config.load([REPO / "params.yaml", *args.configfile], root=REPO)
+    r = args.results or REPO / "results" / params["corpus"]["name"]
+    region = Region.of(r)
+    index, box = dict(region.index()), region.box()
+    utts = data.load(region, Analysis.of(r), Alignment.every(r), pca_dir=Pca.of(r))
+    train, heldout, _ = data.split_usable(utts)
+    if args.split == "validation":
+        test = sorted(train, key=lambda u: u.id)[::10][: args.utterances]
+        fit = [u for u in train if u not in test]
+        index["holdout"] = index["holdout"] | np.isin(index["utterance"], [u.id for u in test])
+    else:
+        test, fit = sorted(heldout, key=lambda u: u.id)[: args.utterances], train
+    best = json.loads((r / "trajectory" / "optimum.json").read_text())["default"]
+    traj = params["trajectory"]
+    art = articulator.fit(fit, Flows.of(r).arrays()["flows"], cfg=params["articulation"], lam=best["lambda"],
+                          order=best["order"], learning_rate=traj["learning_rate"], iterations=traj["iterations"],
+                          every=train + heldout)
+    mouth = MouthModel.load(region.path, Flows.of(r).path, r / "render" / "noise.npz", method="default")
+    bank = SampleBank.of(art, index, Analysis.of(r).alpha())
+    t0 = time.perf_counter()
+    masks = CorpusMasks.of(r).arrays()
+    banks = {"region": region.frames(), "lanczos": lanczos_bank(r, index, {u.id for u in fit}, masks, box)}
+    print(f"{args.split}: {len(test)} utterances, articulator on {len(fit)}; Lanczos bank of "
+          f"{len(bank.rows)} frames in {time.perf_counter() - t0:.0f} s", flush=True)
+    real_lm = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz") if args.split == "heldout" else {}
+    detector, frames = LandmarkDetector(), region.frames()
+    real_of = {}
+    for u in test:
+        video = media.read_frames(IngestedUtterance.of(r, uid=u.id).frames)
+        lm = real_lm.get(u.id)
+        lm = detector.clip(video) if lm is None else lm
+        real_of[u.id] = (video, np.load(Motion.of(r, uid=u.id).homographies), lm,
+                         appearance.clip_measures(list(video), lm))
+    print(f"{'variant':48s} {'PSNR':>6s} {'SSIM':>6s} {'r':>6s} {'LMD':>5s} {'recall':>6s} {'prec.':>6s} {'teeth':>6s} "
+          f"{'sharp':>6s} {'change':>6s} {'ΔE':>5s} {'fps':>5s}")
+    for name in args.variant or VARIANTS:
+        kind, which, k, level, kernel = VARIANTS[name]
+        rows, lips, images, spent, count = [], [], [], 0.0, 0
+        for u in test:
+            video, homs, lm, real_look = real_of[u.id]
+            z = art.trajectory(u.phones)
+            alpha, beta = art.parameters_of(z, u.id)
+            t1 = time.perf_counter()
+            if kind == "mmm":
+                syn = np.stack([mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), params["synthesis"]["top_k_beta"])
+                                for t in range(len(alpha))])
+            else:
+                session = art.space.place(np.zeros((1, z.shape[1])), u.id)[0] / art.space.scale
+                syn = texture.textures(bank, banks[which], mouth.mmm, z, alpha, session,
+                                       texture.TextureSettings(candidates=k))
+            if level:
+                syn = mouth.noise.temporal(mouth.noise.scale * level, mouth.noise.rho, mouth.noise.contrast
+                                           ).add_to_clip(syn, np.random.default_rng(0))
+            shown = colour_matched(syn, video, homs, mouth)
+            out = list(composited(shown, video, homs, mouth, kernel))
+            spent, count = spent + time.perf_counter() - t1, count + len(out)
+            got = detector.clip(out)
+            canonical = measures.canonical_rigid(lm)
+            lips.append(measures.compare(measures.normalise(lm, canonical),
+                                         measures.normalise(measures.fit_length(got, len(lm)), canonical)))
+            rows.append(appearance.compare(real_look, appearance.clip_measures(out, got)))
+            real = np.asarray(frames[np.flatnonzero(region.index()["utterance"] == u.id)], np.float32) / 255
+            image = compare(real, shown, mouth.masks["mouth"])
+            images.append((np.mean(image["psnr_db"]), np.mean(image["ssim"])))
+        s = appearance.summary(rows)
+        print(f"{name:48s} {np.mean([i[0] for i in images]):6.2f} {np.mean([i[1] for i in images]):6.3f} "
+              f"{np.nanmean([x['opening_r'] for x in lips]):6.3f} {np.nanmean([x['lmd'] for x in lips]):5.2f} "
+              f"{s['teeth_recall']:6.2f} {s['teeth_precision']:6.2f} {s['teeth_ratio']:6.2f} {s['sharpness_ratio']:6.2f} "
+              f"{s['change_ratio']:6.2f} {s['lip_delta_e']:5.1f} {count / spent:5.0f}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
