@@ -9,5 +9,4 @@ log = start_job(sm)
 paths = stage.clip_paths(sm.input.videos)
 found, looks = stage.landmarks_of_videos(paths, LandmarkDetector(),
                                          Progress(log, f"landmarks of {sm.wildcards.clips}", len(paths)))
-stage.save(sm.output.landmarks, found)
-stage.save_appearance(sm.output.appearance, looks)
+stage.save_measured(sm.output.landmarks, sm.output.appearance, found, looks)

@@ -80,6 +80,12 @@ def save_appearance(path: Path, looks: dict[str, dict[str, np.ndarray]]) -> None
     write_npz(path, compressed=True, **{f"{uid}.{k}": v for uid, m in looks.items() for k, v in m.items()})
 
 
+def save_measured(landmarks_path: Path, appearance_path: Path, landmarks: dict, looks: dict) -> None:
+    """:func:`save` the landmarks and :func:`save_appearance` the appearance of a clip set."""
+    save(landmarks_path, landmarks)
+    save_appearance(appearance_path, looks)
+
+
 def load_appearance(path: Path) -> dict[str, dict[str, np.ndarray]]:
     """:func:`save_appearance`'s file as uid -> measure -> array."""
     out: dict[str, dict[str, np.ndarray]] = {}
