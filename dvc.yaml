@@ -401,6 +401,7 @@ stages:
     - workflow/rules/render.smk
     - workflow/scripts/choose_background.py
     - workflow/scripts/evaluate_renders.py
+    - workflow/scripts/extract_texture_bank.py
     - workflow/scripts/fit_noise.py
     - workflow/scripts/render_from_audio.py
     - workflow/scripts/render_heldout.py
@@ -438,12 +439,16 @@ stages:
     - src/speechmorph/render/encode.py
     - src/speechmorph/render/evaluation.py
     - src/speechmorph/render/jobs.py
+    - src/speechmorph/render/median.py
     - src/speechmorph/render/noise.py
     - src/speechmorph/render/novel.py
     - src/speechmorph/render/selection.py
     - src/speechmorph/render/stage.py
+    - src/speechmorph/render/texture.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/render_figures.py
+    - src/speechmorph/stabilize/__init__.py
+    - src/speechmorph/stabilize/warp.py
     - src/speechmorph/timing.py
     - src/speechmorph/trajectory/__init__.py
     - src/speechmorph/trajectory/articulator.py
@@ -495,6 +500,8 @@ stages:
         persist: true
     - results/synthetic/report/figure_8-1_noise.png:
         persist: true
+    - results/synthetic/render/texture_bank.npy:
+        persist: true
     - results/synthetic/render/heldout:
         persist: true
     - results/synthetic/render/heldout_table.md:
@@ -544,6 +551,7 @@ stages:
     - src/speechmorph/trajectory/__init__.py
     - results/synthetic/render/noise.npz
     - results/synthetic/report/figure_8-1_noise.png
+    - results/synthetic/render/texture_bank.npy
     - results/synthetic/render/heldout
     - results/synthetic/render/heldout_table.md
     - results/synthetic/report/render_heldout_frames.png
@@ -586,6 +594,12 @@ stages:
     - src/speechmorph/espeak.py
     - src/speechmorph/flow.py
     - src/speechmorph/image_metrics.py
+    - src/speechmorph/lipsync/__init__.py
+    - src/speechmorph/lipsync/appearance.py
+    - src/speechmorph/lipsync/evaluation.py
+    - src/speechmorph/lipsync/landmarks.py
+    - src/speechmorph/lipsync/measures.py
+    - src/speechmorph/lipsync/stage.py
     - src/speechmorph/logs.py
     - src/speechmorph/media.py
     - src/speechmorph/mmm/__init__.py
@@ -612,10 +626,14 @@ stages:
     - src/speechmorph/render/encode.py
     - src/speechmorph/render/evaluation.py
     - src/speechmorph/render/jobs.py
+    - src/speechmorph/render/median.py
     - src/speechmorph/render/noise.py
     - src/speechmorph/render/novel.py
     - src/speechmorph/render/selection.py
     - src/speechmorph/render/stage.py
+    - src/speechmorph/render/texture.py
+    - src/speechmorph/stabilize/__init__.py
+    - src/speechmorph/stabilize/warp.py
     - src/speechmorph/timing.py
     - src/speechmorph/trajectory/__init__.py
     - src/speechmorph/trajectory/articulator.py
@@ -640,6 +658,7 @@ stages:
     - package-lock.json
     - results/synthetic/render/noise.npz
     - results/synthetic/report/figure_8-1_noise.png
+    - results/synthetic/render/texture_bank.npy
     - results/synthetic/render/heldout
     - results/synthetic/render/heldout_table.md
     - results/synthetic/report/render_heldout_frames.png
@@ -647,6 +666,12 @@ stages:
     - results/synthetic/render/background.json
     - results/synthetic/render/from_audio
     - results/synthetic/metrics/render.json
+    - results/synthetic/lipsync/landmarks
+    - results/synthetic/lipsync/appearance
+    - results/synthetic/render/lipsync_table.md
+    - results/synthetic/report/lipsync_openings.png
+    - results/synthetic/report/mouth_detail.png
+    - results/synthetic/metrics/lipsync.json
     params:
     - seed
     - turing
@@ -720,6 +745,7 @@ stages:
     - results/synthetic/metrics/trajectory_sweep.csv
     - results/synthetic/render/noise.npz
     - results/synthetic/report/figure_8-1_noise.png
+    - results/synthetic/render/texture_bank.npy
     - results/synthetic/render/heldout
     - results/synthetic/render/heldout_table.md
     - results/synthetic/report/render_heldout_frames.png

@@ -115,9 +115,17 @@ render:                     # chapter 8
   noise_level: 1.0          # articulation.method default: that level (fitted on the cheeks) times this for the region
   temporal_contrast: 0.0    # and c: each pixel's deviation from its mean over the clip scaled by 1 + c before the
                             # noise (the blend averages motion away); GRID: 0.6 and 0.2 (README "Articulation")
-  synthesis: mmm            # articulation.method default, its mouths: mmm (MMM synthesis 6.7 and the camera noise) or
+  synthesis: samples        # articulation.method default, its mouths: mmm (MMM synthesis 6.7 and the camera noise),
                             # selection (real training frames chosen along the trajectory and warped to its shape,
-                            # Wang et al. 2010; render/selection.py); the thesis-exact path is always mmm
+                            # Wang et al. 2010; render/selection.py) or samples (the training frames nearest the
+                            # trajectory from the Lanczos texture bank, warped to its shape, weighted per-pixel
+                            # median; render/texture.py); the thesis-exact path is always mmm
+  samples:                  # render.synthesis samples (chosen on a validation split of GRID's training utterances)
+    candidates: 1           # training frames nearest the trajectory per frame
+    window: 2               # frame t also takes those of frames t-2 .. t+2: no jumps from frame to frame
+    query_gain: 2.0         # the trajectory's deviations scaled by this to find them (a predicted one is too smooth)
+    session_weight: 1.0     # times the squared distance between a frame's session mean and the footage's
+  compositing: lanczos      # articulation.method default: the compositing warp's kernel (linear | lanczos); thesis: linear
   selection:                # render.synthesis selection: the Viterbi search's costs (whitened units of the space)
     candidates: 40          # nearest training frames considered per frame
     jump_cost: 2.0          # for not continuing with the next frame of the same utterance
@@ -136,7 +144,7 @@ turing:                     # chapter 10
   subjects: 24              # trial lists written per paradigm
   simulated_subjects: 22    # the simulated (chance-level) run analysed by the pipeline
   observer_fold_seeds: 8    # the objective observer's accuracy also averaged over this many assignments of utterances to folds
-  responses: null           # folder of jsPsych CSVs from a real experiment (its data/ folder) to analyse instead
+  responses: null           # folder of jsPsych CSVs of a real experiment (server.py saves them in turing/answers/) to analyse instead
   node_modules: node_modules
 
 report:

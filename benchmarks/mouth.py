@@ -27,6 +27,7 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMB
 import argparse  # noqa: E402
 import json  # noqa: E402
 import time  # noqa: E402
+from dataclasses import replace  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import cv2  # noqa: E402
@@ -44,15 +45,25 @@ from speechmorph.trajectory import articulator, data  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 LANCZOS = cv2.INTER_LANCZOS4
-#: name -> (mouths: mmm | samples, texture bank: region | lanczos, candidates, noise level, compositing kernel)
+SAMPLES = texture.TextureSettings()                 # the render.samples defaults
+#: name -> (mouths: mmm | samples | oracle (samples along the utterance's own analysed coordinates), texture bank:
+#: region | lanczos, the texture settings, the compositing kernel, articulation.global_variance (None: the run's))
 VARIANTS = {
-    "MMM synthesis (the default today)": ("mmm", None, 0, 1.0, cv2.INTER_LINEAR),
-    "MMM synthesis, Lanczos compositing": ("mmm", None, 0, 1.0, LANCZOS),
-    "samples 8, region bank, bilinear compositing": ("samples", "region", 8, 0.0, cv2.INTER_LINEAR),
-    "samples 8, Lanczos bank, Lanczos compositing": ("samples", "lanczos", 8, 0.0, LANCZOS),
-    "samples 4, Lanczos bank, Lanczos compositing": ("samples", "lanczos", 4, 0.0, LANCZOS),
-    "samples 16, Lanczos bank, Lanczos compositing": ("samples", "lanczos", 16, 0.0, LANCZOS),
-    "samples 8, Lanczos bank, Lanczos, noise 0.5": ("samples", "lanczos", 8, 0.5, LANCZOS),
+    "MMM synthesis (the default before)": ("mmm", None, None, cv2.INTER_LINEAR, None),
+    "MMM synthesis, Lanczos compositing": ("mmm", None, None, LANCZOS, None),
+    "samples (render.samples defaults)": ("samples", "lanczos", SAMPLES, LANCZOS, None),
+    "samples, region bank, bilinear compositing": ("samples", "region", SAMPLES, cv2.INTER_LINEAR, None),
+    "samples, oracle trajectory": ("oracle", "lanczos", SAMPLES, LANCZOS, None),
+    "samples, no window": ("samples", "lanczos", replace(SAMPLES, window=0), LANCZOS, None),
+    "samples, window 3": ("samples", "lanczos", replace(SAMPLES, window=3), LANCZOS, None),
+    "samples, query gain 1": ("samples", "lanczos", replace(SAMPLES, query_gain=1.0), LANCZOS, None),
+    "samples, query gain 1.5": ("samples", "lanczos", replace(SAMPLES, query_gain=1.5), LANCZOS, None),
+    "samples, query gain 2.5": ("samples", "lanczos", replace(SAMPLES, query_gain=2.5), LANCZOS, None),
+    "samples, 2 candidates": ("samples", "lanczos", replace(SAMPLES, candidates=2), LANCZOS, None),
+    "samples, 8 candidates, no window, query gain 1": ("samples", "lanczos",
+                                                        texture.TextureSettings(8, 1.0, 0, 1.0), LANCZOS, None),
+    "samples, compensation 1": ("samples", "lanczos", SAMPLES, LANCZOS, 1.0),
+    "samples, compensation 0.5": ("samples", "lanczos", SAMPLES, LANCZOS, 0.5),
 }
 
 
@@ -90,14 +101,24 @@ def main() -> None:
         test, fit = sorted(heldout, key=lambda u: u.id)[: args.utterances], train
     best = json.loads((r / "trajectory" / "optimum.json").read_text())["default"]
     traj = params["trajectory"]
-    art = articulator.fit(fit, Flows.of(r).arrays()["flows"], cfg=params["articulation"], lam=best["lambda"],
-                          order=best["order"], learning_rate=traj["learning_rate"], iterations=traj["iterations"],
-                          every=train + heldout)
+    flows = Flows.of(r).arrays()["flows"]
+    arts = {}
+
+    def art_of(gv: float | None):
+        """The default articulator fitted on ``fit`` (``gv``: another articulation.global_variance)."""
+        key = params["articulation"]["global_variance"] if gv is None else gv
+        if key not in arts:
+            arts[key] = articulator.fit(fit, flows, cfg=params["articulation"] | {"global_variance": key},
+                                        lam=best["lambda"], order=best["order"], learning_rate=traj["learning_rate"],
+                                        iterations=traj["iterations"], every=train + heldout)
+        return arts[key]
+
+    art = art_of(None)
     mouth = MouthModel.load(region.path, Flows.of(r).path, r / "render" / "noise.npz", method="default")
     bank = SampleBank.of(art, index, Analysis.of(r).alpha())
     t0 = time.perf_counter()
-    masks = CorpusMasks.of(r).arrays()
-    banks = {"region": region.frames(), "lanczos": lanczos_bank(r, index, {u.id for u in fit}, masks, box)}
+    banks = {"region": region.frames(), "lanczos": lanczos_bank(r, index, {u.id for u in fit}, CorpusMasks.of(r).arrays(),
+                                                                 box)}
     print(f"{args.split}: {len(test)} utterances, articulator on {len(fit)}; Lanczos bank of "
           f"{len(bank.rows)} frames in {time.perf_counter() - t0:.0f} s", flush=True)
     real_lm = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz") if args.split == "heldout" else {}
@@ -109,26 +130,25 @@ def main() -> None:
         lm = detector.clip(video) if lm is None else lm
         real_of[u.id] = (video, np.load(Motion.of(r, uid=u.id).homographies), lm,
                          appearance.clip_measures(list(video), lm))
-    print(f"{'variant':48s} {'PSNR':>6s} {'SSIM':>6s} {'r':>6s} {'LMD':>5s} {'recall':>6s} {'prec.':>6s} {'teeth':>6s} "
-          f"{'sharp':>6s} {'change':>6s} {'ΔE':>5s} {'fps':>5s}")
+    print(f"{'variant':48s} {'PSNR':>6s} {'SSIM':>6s} {'r':>6s} {'LMD':>5s} {'ampl.':>5s} {'recall':>6s} {'prec.':>6s} "
+          f"{'teeth':>6s} {'sharp':>6s} {'change':>6s} {'ΔE':>5s} {'fps':>5s}")
     for name in args.variant or VARIANTS:
-        kind, which, k, level, kernel = VARIANTS[name]
+        kind, which, settings, kernel, gv = VARIANTS[name]
+        art = art_of(gv)
         rows, lips, images, spent, count = [], [], [], 0.0, 0
         for u in test:
             video, homs, lm, real_look = real_of[u.id]
-            z = art.trajectory(u.phones)
+            z = (art.space.normalised(art.space.coordinates(u.alpha, u.coeffs)) if kind == "oracle"
+                 else art.trajectory(u.phones))
             alpha, beta = art.parameters_of(z, u.id)
             t1 = time.perf_counter()
             if kind == "mmm":
                 syn = np.stack([mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), params["synthesis"]["top_k_beta"])
                                 for t in range(len(alpha))])
+                syn = mouth.noise.add_to_clip(syn, np.random.default_rng(0))
             else:
                 session = art.space.place(np.zeros((1, z.shape[1])), u.id)[0] / art.space.scale
-                syn = texture.textures(bank, banks[which], mouth.mmm, z, alpha, session,
-                                       texture.TextureSettings(candidates=k))
-            if level:
-                syn = mouth.noise.temporal(mouth.noise.scale * level, mouth.noise.rho, mouth.noise.contrast
-                                           ).add_to_clip(syn, np.random.default_rng(0))
+                syn = texture.textures(bank, banks[which], mouth.mmm, z, alpha, session, settings)
             shown = colour_matched(syn, video, homs, mouth)
             out = list(composited(shown, video, homs, mouth, kernel))
             spent, count = spent + time.perf_counter() - t1, count + len(out)
@@ -143,6 +163,7 @@ def main() -> None:
         s = appearance.summary(rows)
         print(f"{name:48s} {np.mean([i[0] for i in images]):6.2f} {np.mean([i[1] for i in images]):6.3f} "
               f"{np.nanmean([x['opening_r'] for x in lips]):6.3f} {np.nanmean([x['lmd'] for x in lips]):5.2f} "
+              f"{np.nanmean([x['amplitude_ratio'] for x in lips]):5.2f} "
               f"{s['teeth_recall']:6.2f} {s['teeth_precision']:6.2f} {s['teeth_ratio']:6.2f} {s['sharpness_ratio']:6.2f} "
               f"{s['change_ratio']:6.2f} {s['lip_delta_e']:5.1f} {count / spent:5.0f}", flush=True)
 

@@ -9,5 +9,6 @@ corpus:
 articulation:
   global_variance: 2.0      # GRID's mouths open to the real amplitude at 2 (README "Articulation")
 render:
+  heldout_utterances: 30    # every held-out utterance re-synthesised: the lip-sync, appearance and observer figures on 30
   noise_level: 0.6          # the default's camera noise at 0.6 of its cheek-fitted level and its clips' temporal
   temporal_contrast: 0.2    # contrast raised by 0.2: fine noise and frame-change std as the real clips' (README "Articulation")

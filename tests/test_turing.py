@@ -89,3 +89,45 @@ def test_observer_over_fold_seeds_averages_the_accuracies_of_each_fold_assignmen
     assert seen["accuracy_over_fold_seeds"] == {"seeds": 3, "mean": round(float(np.mean(each)), 4),
                                                 "min": min(each), "max": max(each)}
     assert "accuracy_over_fold_seeds" not in analysis.observe(real, synthetic, mask, folds=4, seed=5)
+
+
+def _mouth_clip(teeth: bool, blur: bool, seed: int):
+    """A clip of 10 frames (60, 80) with lips drawn at known landmarks: a red lip ring, a dark inner
+    mouth, white teeth in it when ``teeth``; blurred when ``blur``."""
+    import cv2
+
+    from speechmorph.lipsync import appearance
+
+    rng = np.random.default_rng(seed)
+    outer, inner = np.linspace(0, 2 * np.pi, 12, endpoint=False), np.linspace(0, 2 * np.pi, 8, endpoint=False)
+    frames, marks, looks = [], [], None
+    for t in range(10):
+        pts = np.zeros((68, 2))
+        pts[27:48] = rng.normal([40, 15], 0.3, (21, 2))                   # a still nose and eyes
+        pts[36:42], pts[42:48] = [25, 14], [55, 14]
+        pts[48:60] = np.c_[40 + 20 * np.cos(outer), 40 + 9 * np.sin(outer)]
+        pts[60:68] = np.c_[40 + 12 * np.cos(inner), 40 + (3 + t % 3) * np.sin(inner)]
+        image = np.full((60, 80, 3), (200, 160, 130), np.uint8) + rng.integers(0, 12, (60, 80, 3)).astype(np.uint8)
+        cv2.fillPoly(image, [np.round(pts[48:60]).astype(np.int32)], (170, 60, 70))
+        cv2.fillPoly(image, [np.round(pts[60:68]).astype(np.int32)], (240, 240, 235) if teeth else (40, 10, 15))
+        frames.append(cv2.GaussianBlur(image, (5, 5), 1.5) if blur else image)
+        marks.append(pts)
+    frames, marks = np.stack(frames), np.stack(marks)
+    return frames, marks, appearance.clip_measures(list(frames), marks)
+
+
+def test_viewer_features_see_teeth_and_blur():
+    names = analysis.VIEWER_FEATURES
+    sharp_teeth = dict(zip(names, analysis.viewer_features(*_mouth_clip(True, False, 0))))
+    blurred_dark = dict(zip(names, analysis.viewer_features(*_mouth_clip(False, True, 0))))
+    assert sharp_teeth["teeth_frames"] == 1 and blurred_dark["teeth_frames"] == 0
+    assert sharp_teeth["teeth_share"] > 0.2 > blurred_dark["teeth_share"]
+    assert sharp_teeth["lip_sharpness"] > 3 * blurred_dark["lip_sharpness"]
+    assert sharp_teeth["fine_noise"] > blurred_dark["fine_noise"] and sharp_teeth["opening_std"] > 0
+
+
+def test_the_observer_of_viewer_features_tells_teeth_from_none():
+    pairs = {f"u{i}": (analysis.viewer_features(*_mouth_clip(True, False, i)),
+                       analysis.viewer_features(*_mouth_clip(False, False, 100 + i))) for i in range(6)}
+    seen = analysis.observe_features(pairs, analysis.VIEWER_FEATURES, folds=3, seed=0)
+    assert seen["accuracy"] == 1.0 and seen["feature_means"]["real"]["teeth_frames"] == 1

@@ -162,7 +162,7 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
     _a_dvc_experiment_applies_cleanly(repo)
     _corpus_limits_are_checked_whatever_results_exist(repo)
     _answers_survive_a_new_export(repo)
-    _the_default_renders_by_sample_selection(repo)
+    _the_default_mouths_by_each_synthesis(repo)
 
 
 def _a_dvc_experiment_applies_cleanly(repo: Path) -> None:
@@ -213,21 +213,26 @@ def _answers_survive_a_new_export(repo: Path) -> None:
     assert next(r for r in turing["table_10_1"] if r["paradigm"] == "single")["subjects"] == 1
 
 
-def _the_default_renders_by_sample_selection(repo: Path) -> None:
-    """render.synthesis selection re-renders the default method's held-out clip (another mouth,
-    still close to the real one) and leaves the thesis-exact render alone."""
+def _the_default_mouths_by_each_synthesis(repo: Path) -> None:
+    """render.synthesis switches the default method's mouths (samples, the default; MMM synthesis;
+    sample selection): each another mouth, still close to the real one, and the thesis-exact render
+    is never made again (its path is MMM synthesis composited bilinearly whatever the switch says)."""
     import numpy as np
 
     heldout = repo / "results" / "ci" / "render" / "heldout"
-    mmm, thesis = np.load(heldout / "default" / "syn0002.npz"), heldout / "thesis" / "syn0002.npz"
+    samples, thesis = np.load(heldout / "default" / "syn0002.npz"), heldout / "thesis" / "syn0002.npz"
     thesis_written = thesis.stat().st_mtime_ns
-    run(repo, str((heldout / "default" / "syn0002.npz").relative_to(repo)), str(thesis.relative_to(repo)),
-        overlay={"render": {"synthesis": "selection"}})
-    chosen = np.load(heldout / "default" / "syn0002.npz")
+    targets = str((heldout / "default" / "syn0002.npz").relative_to(repo)), str(thesis.relative_to(repo))
+    regions = {"samples": samples["synthetic_regions"]}
+    for synthesis in ("mmm", "selection"):
+        run(repo, *targets, overlay={"render": {"synthesis": synthesis}})
+        chosen = np.load(heldout / "default" / "syn0002.npz")
+        assert chosen["synthetic_regions"].shape == samples["synthetic_regions"].shape
+        assert np.mean(chosen["psnr_db"]) > 25
+        regions[synthesis] = chosen["synthetic_regions"]
     assert thesis.stat().st_mtime_ns == thesis_written
-    assert chosen["synthetic_regions"].shape == mmm["synthetic_regions"].shape
-    assert not np.array_equal(chosen["synthetic_regions"], mmm["synthetic_regions"])
-    assert np.mean(chosen["psnr_db"]) > 25
+    assert not np.array_equal(regions["samples"], regions["mmm"])
+    assert not np.array_equal(regions["mmm"], regions["selection"])
 
 
 def test_real_grid_clips(repo, grid_subset):

@@ -191,6 +191,18 @@ class Region(Artifact):
         return dict(np.load(self.masks_path))
 
 
+class TextureBank(Artifact):
+    """The default method's texture bank (render stage; :mod:`speechmorph.render.texture`): the
+    region of every training frame resampled once from the camera frame with Lanczos-4, (S,
+    height, width, 3) uint8 in the region's row order (zeros at the held-out and blank frames)."""
+
+    PATTERN = "render/texture_bank.npy"
+
+    def frames(self) -> np.ndarray:
+        """The bank, memory-mapped (S, height, width, 3) uint8."""
+        return np.load(self.path, mmap_mode="r")
+
+
 class Pca(Artifact):
     """EM-PCA of the region frames (mmm stage)."""
 

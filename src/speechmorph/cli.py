@@ -32,7 +32,7 @@ from . import espeak
 #: The outputs of the training run that rendering needs (relative to results/<corpus>).
 TRAINED = ["trajectory/models.npz", "trajectory/articulator.npz", "render/noise.npz", Flows.PATTERN, Analysis.PATTERN]
 #: The jobs `say` may run.
-SAY_RULES = ["say_speech", "render_say", "choose_background"]
+SAY_RULES = ["say_speech", "render_say", "choose_background", "extract_texture_bank"]
 
 
 class CliError(Exception):

@@ -255,7 +255,18 @@ properties:
       noise_clips: {type: integer, minimum: 1, default: 6, description: "Training utterances whose real frames, against their reconstructions, give the temporal noise model's level and frame-to-frame correlation."}
       noise_level: {type: number, exclusiveMinimum: 0, default: 1.0, description: "articulation.method default, its temporal camera noise: the level, fitted on the cheeks, times this for the whole region (configs/grid_s1.yaml 0.6)."}
       temporal_contrast: {type: number, minimum: 0, default: 0.0, description: "articulation.method default, the rendered clip before the noise: each pixel's deviation from its mean over the clip scaled by 1 + c (the blend of prototypes averages part of the mouth's motion away; configs/grid_s1.yaml 0.2)."}
-      synthesis: {enum: [mmm, selection], default: mmm, description: "articulation.method default, its mouths: MMM synthesis (6.7) with the camera noise, or trajectory-guided sample selection (Wang et al. 2010: real training frames chosen along the trajectory by a Viterbi search and warped to its shape; render/selection.py). The thesis-exact path is always MMM synthesis."}
+      synthesis: {enum: [mmm, selection, samples], default: samples, description: "articulation.method default, its mouths: MMM synthesis (6.7) with the camera noise; trajectory-guided sample selection (Wang et al. 2010: real training frames chosen along the trajectory by a Viterbi search and warped to its shape; render/selection.py); or samples: the texture of the training frames nearest the trajectory, from the texture bank (the frames resampled once with Lanczos-4), warped to its shape and combined by a weighted per-pixel median (render/texture.py). The thesis-exact path is always MMM synthesis."}
+      samples:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "render.synthesis samples: which training frames texture each output frame (chosen on a validation split of the training utterances, benchmarks/mouth.py)."
+        properties:
+          candidates: {type: integer, minimum: 1, default: 1, description: "Training frames nearest the trajectory taken per frame."}
+          window: {type: integer, minimum: 0, default: 2, description: "Frame t also takes the candidates of frames t - window .. t + window (weighted 1 / (1 + offset)): the median does not jump from frame to frame."}
+          query_gain: {type: number, exclusiveMinimum: 0, default: 2.0, description: "The trajectory's deviations from the space's mean are scaled by this to find the candidates (a predicted trajectory is smoother than a real one: its nearest frames open less and show fewer teeth)."}
+          session_weight: {type: number, minimum: 0, default: 1.0, description: "Weight of the squared distance between a frame's session mean and the footage's."}
+      compositing: {enum: [linear, lanczos], default: lanczos, description: "articulation.method default, the kernel of the compositing warp (bilinear keeps 0.62 of the lips' detail at a sub-pixel shift, Lanczos-4 0.98: FACTS). The thesis-exact path is always bilinear."}
       selection:
         type: object
         additionalProperties: false
@@ -295,7 +306,7 @@ properties:
       subjects: {type: integer, minimum: 1, default: 24, description: Per-subject trial lists written for each paradigm.}
       simulated_subjects: {type: integer, minimum: 2, default: 22, description: "Subjects of the simulated run (chance-level answers) whose Table 10.1 the pipeline reports."}
       observer_fold_seeds: {type: integer, minimum: 1, default: 8, description: "The objective observer's accuracy is also given as the mean, min and max over this many assignments of the utterances to its folds (seeds from the params' seed on): one assignment's accuracy on 32 clips moves by a few clips."}
-      responses: {type: [string, "null"], default: null, description: "A folder of jsPsych CSV files from a real experiment (the experiment's data/ folder); null analyses the simulated run."}
+      responses: {type: [string, "null"], default: null, description: "A folder of jsPsych CSV files from a real experiment (server.py saves them in results/<corpus>/turing/answers/); null analyses the simulated run."}
       node_modules: {type: string, default: node_modules, description: "Where `make node_modules` installed jsPsych (relative to the repository)."}
 
   report:

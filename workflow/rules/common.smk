@@ -7,7 +7,7 @@ from snakemake.exceptions import WorkflowError
 import speechmorph
 from speechmorph import config as params_schema
 from speechmorph.artifacts import (Alignment, Analysis, CorpusMasks, Correspondences, Flows, IngestedUtterance, Motion, Pca, Prototypes, Region,
-                                   SaidSentence, StabilisedUtterance, SyntheticTruth)
+                                   SaidSentence, StabilisedUtterance, SyntheticTruth, TextureBank)
 from speechmorph.errors import InputError, ParamsError
 from speechmorph.split import holdout_ids
 from speechmorph.trajectory import METHODS as ARTICULATION_METHODS
@@ -226,11 +226,22 @@ def background_uid() -> str:
 
 def synthesis_of(method):
     """The render params of the mouths' synthesis for ``method`` (None: the rule's method
-    wildcard). render.synthesis applies to the default method only; the thesis-exact path is
-    MMM synthesis, so that a change to it reruns only the default's renders."""
+    wildcard). render.synthesis, its settings and render.compositing apply to the default method
+    only; the thesis-exact path is MMM synthesis composited bilinearly, so that a change to them
+    reruns only the default's renders."""
+    keys = ("synthesis", "selection", "samples", "compositing")
     if method is None:
-        return dict(synthesis=lambda wc: synthesis_of(wc.method)["synthesis"],
-                    selection=lambda wc: synthesis_of(wc.method)["selection"])
-    default = method == "default"
+        return {k: (lambda wc, k=k: synthesis_of(wc.method)[k]) for k in keys}
     render = config["render"]
-    return dict(synthesis=render["synthesis"] if default else "mmm", selection=render["selection"] if default else {})
+    if method == "default":
+        return {k: render[k] for k in keys}
+    return {"synthesis": "mmm", "selection": {}, "samples": {}, "compositing": "linear"}
+
+
+def texture_of(method):
+    """The texture bank a render of ``method`` reads (None: the rule's method wildcard): the default
+    method's with render.synthesis samples, none otherwise."""
+    if method is None:
+        return lambda wc: texture_of(wc.method)
+    used = method == "default" and config["render"]["synthesis"] == "samples"
+    return [TextureBank.pattern(RESULTS)] if used else []

@@ -55,6 +55,31 @@ rule fit_noise:
         "../scripts/fit_noise.py"
 
 
+# The default method's texture bank (render.synthesis samples): every training frame's region
+# resampled once from its camera frame with Lanczos-4.
+rule extract_texture_bank:
+    input:
+        region=rules.extract_region.output.region,
+        utterances=utterance_dirs,
+        motion=expand(Motion.pattern(RESULTS), uid=UTTERANCES),
+        masks=rules.derive_masks.output.masks,
+    output:
+        bank=TextureBank.pattern(RESULTS),
+    params:
+        code=code_digest("extract_texture_bank.py"),
+    threads: 1
+    resources:
+        mem_mb=800,
+    log:
+        f"{RESULTS}/logs/render/extract_texture_bank.log",
+    benchmark:
+        benchmark_of("extract_texture_bank")
+    conda:
+        ENV
+    script:
+        "../scripts/extract_texture_bank.py"
+
+
 rule render_heldout:
     input:
         utterance=IngestedUtterance.pattern(RESULTS),
@@ -65,6 +90,7 @@ rule render_heldout:
         articulator=lambda wc: ARTICULATORS[wc.method],
         noise=rules.fit_noise.output.noise,
         analysis=rules.merge_analysis.output.analysis,
+        texture=texture_of(None),
     output:
         video=f"{RENDER_DIR}/heldout/{{method}}/{{uid}}.mp4",
         comparison=f"{RENDER_DIR}/heldout/{{method}}/{{uid}}.npz",
@@ -138,11 +164,13 @@ RENDER_COMMON = dict(
     noise=rules.fit_noise.output.noise,
     analysis=rules.merge_analysis.output.analysis,
 )
+#: The on-request renders' inputs: those of RENDER_COMMON and the texture bank of articulation.method.
+RENDER_ON_REQUEST = dict(**RENDER_COMMON, texture=texture_of(METHOD))
 
 
 rule render_utterance:
     input:
-        **RENDER_COMMON,
+        **RENDER_ON_REQUEST,
         articulator=ARTICULATORS[METHOD],
         utterance=IngestedUtterance.pattern(RESULTS),
         aligned=Alignment.pattern(RESULTS),
@@ -165,7 +193,7 @@ rule render_utterance:
 
 rule render_novel:
     input:
-        **RENDER_COMMON,
+        **RENDER_ON_REQUEST,
         articulator=ARTICULATORS[METHOD],
         sources=lambda wc: sorted(str(p) for p in Path(RENDER["inputs"]).glob(f"{wc.name}.*")),
     output:
@@ -210,7 +238,7 @@ rule say_speech:
 
 rule render_say:
     input:
-        **RENDER_COMMON,
+        **RENDER_ON_REQUEST,
         articulator=ARTICULATORS[METHOD],
         wav=rules.say_speech.output.wav,
         text=rules.say_speech.output.text,
@@ -242,6 +270,7 @@ rule say:
 rule render_from_audio:
     input:
         **RENDER_COMMON,
+        texture=texture_of(None),
         articulator=lambda wc: ARTICULATORS[wc.method],
         utterances=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=heldout_ids()),
     output:
@@ -298,7 +327,8 @@ dvc_stage(
     "render",
     # render_utterance, render_novel and the say rules are on-request targets: their videos are not stage outputs;
     # the side-by-side videos are made by the stage's command but live in report/, another stage's folder
-    rules=["fit_noise", "render_heldout", "evaluate_renders", "choose_background", "render_from_audio"],
+    rules=["fit_noise", "extract_texture_bank", "render_heldout", "evaluate_renders", "choose_background",
+           "render_from_audio"],
     params=["seed", "render", "synthesis"],
     after=["mmm", "trajectory", "stabilize"],
 )

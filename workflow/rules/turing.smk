@@ -1,7 +1,7 @@
 # Turing stage (thesis chapter 10): real and synthetic clips of M held-out utterances,
 # per-subject trial lists for the three paradigms, a jsPsych experiment folder with its
 # answer key kept apart, Table 10.1 (from a simulated run, or a real experiment's CSVs),
-# and an objective observer.
+# and an objective observer of the encoded clips of every held-out utterance rendered.
 
 TURING = config["turing"]
 TURING_DIR = f"{RESULTS}/turing"
@@ -48,12 +48,19 @@ rule export_turing:
         "../scripts/export_turing.py"
 
 
+# Table 10.1, and the objective observer on the encoded clips of every held-out utterance rendered
+# (render.heldout_utterances), with the landmarks and mouth appearance of the lip-sync stage.
 rule analyze_turing:
     input:
         export=rules.export_turing.output.export,
-        comparisons=lambda wc: expand(rules.render_heldout.output.comparison, method=METHODS, uid=turing_ids()),
         region=rules.extract_region.output.region,
         responses=TURING_RESPONSES,
+        real=lambda wc: expand(rules.encode_real_clip.output.video, uid=rendered_ids()),
+        real_landmarks=rules.lipsync_real_landmarks.output.reencoded,
+        real_appearance=rules.lipsync_real_landmarks.output.reencoded_appearance,
+        **{m: (lambda wc, m=m: expand(rules.render_heldout.output.video, method=[m], uid=rendered_ids())) for m in METHODS},
+        **{f"{m}_landmarks": f"{LIPSYNC_DIR}/landmarks/heldout_{m}.npz" for m in METHODS},
+        **{f"{m}_appearance": f"{LIPSYNC_DIR}/appearance/heldout_{m}.npz" for m in METHODS},
     output:
         metrics=f"{RESULTS}/metrics/turing.json",
         table=report(f"{RESULTS}/report/table_10-1.md", caption="../report/table_10-1.rst", category="Turing tests"),
@@ -61,7 +68,9 @@ rule analyze_turing:
     params:
         uids=turing_ids,
         turing=TURING,
+        methods=METHODS,
         method=METHOD,
+        fold_seeds=TURING["observer_fold_seeds"],
         seed=config["seed"],
         code=code_digest("analyze_turing.py"),
     threads: 1
@@ -85,6 +94,6 @@ dvc_stage(
     "turing",
     rules=["encode_real_clip", "export_turing", "analyze_turing"],
     params=["seed", "turing"],
-    after=["render"],
+    after=["render", "lipsync"],
     extra=["package.json", "package-lock.json"],
 )

@@ -41,21 +41,42 @@ class LandmarkDetector:
         self._detect = dlib.get_frontal_face_detector()
         self._predict = dlib.shape_predictor(str(model_path()))
 
-    def frame(self, image: np.ndarray) -> np.ndarray | None:
-        """Landmarks (68, 2) float64 of ``image`` (H, W, 3) uint8 RGB, or None if no face is found
-        (the detector is retried on the image upsampled once)."""
-        image = np.ascontiguousarray(image)
+    def face(self, image: np.ndarray):
+        """The largest face's box (a dlib rectangle) in ``image`` (H, W, 3) uint8 RGB, or None (the
+        detector is retried on the image upsampled once)."""
         faces = self._detect(image, 0) or self._detect(image, 1)
-        if not faces:
-            return None
-        face = max(faces, key=lambda r: r.width() * r.height())
+        return max(faces, key=lambda r: r.width() * r.height()) if faces else None
+
+    def points(self, image: np.ndarray, face) -> np.ndarray:
+        """Landmarks (68, 2) float64 of the face in box ``face`` of ``image``."""
         shape = self._predict(image, face)
         return np.array([[shape.part(i).x, shape.part(i).y] for i in range(POINTS)], np.float64)
 
-    def clip(self, frames) -> np.ndarray:
-        """Landmarks (T, 68, 2) of an iterable of frames; NaN where no face was found."""
-        out = []
-        for image in frames:
-            pts = self.frame(image)
+    def frame(self, image: np.ndarray) -> np.ndarray | None:
+        """Landmarks (68, 2) float64 of ``image`` (H, W, 3) uint8 RGB, or None if no face is found."""
+        image = np.ascontiguousarray(image)
+        face = self.face(image)
+        return None if face is None else self.points(image, face)
+
+    def clip(self, frames, every: int = 1) -> np.ndarray:
+        """Landmarks (T, 68, 2) of an iterable of frames; NaN where no face was found. The face is
+        detected on every ``every``-th frame (1: every frame, as the lip-sync measures are taken);
+        in between the last box is moved with the nose and eye points (the 68-point fit takes about
+        a tenth of the detector's time)."""
+        import dlib
+
+        out, box, anchor = [], None, None
+        for t, image in enumerate(frames):
+            image = np.ascontiguousarray(image)
+            if t % every == 0 or box is None:
+                box, anchor = self.face(image), None
+            pts = None if box is None else self.points(image, box)
+            if pts is not None and every > 1:
+                centre = pts[27:48].mean(0)
+                if anchor is None:
+                    anchor = (box, centre)
+                dx, dy = np.round(centre - anchor[1]).astype(int)
+                b = anchor[0]
+                box = dlib.rectangle(b.left() + dx, b.top() + dy, b.right() + dx, b.bottom() + dy)
             out.append(np.full((POINTS, 2), np.nan) if pts is None else pts)
         return np.stack(out) if out else np.zeros((0, POINTS, 2))

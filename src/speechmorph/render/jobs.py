@@ -7,10 +7,11 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 from .. import media
-from ..artifacts import Alignment, Analysis, IngestedUtterance, Motion, Region
+from ..artifacts import Alignment, Analysis, IngestedUtterance, Motion, Region, TextureBank
 from .. import timing
 from ..atomic import atomic_dir, write_json, write_npz, write_text
 from ..logs import Progress
@@ -18,7 +19,7 @@ from ..errors import InputError
 from ..phonetic.stage import load_aligner
 from ..trajectory import articulator
 from ..trajectory.data import read_frame_phones
-from . import selection
+from . import selection, texture
 from .encode import write_mp4
 from .evaluation import markdown, summarize
 from .novel import phones_from_audio, phones_of, ping_pong
@@ -27,34 +28,50 @@ from .stage import MouthModel, audio_of, compare, render
 log = logging.getLogger(__name__)
 
 
+#: The kernels of the compositing warp (``render.compositing``), by name.
+KERNELS = {"linear": cv2.INTER_LINEAR, "lanczos": cv2.INTER_LANCZOS4}
+
+
 class Renderer:
     """An articulation method's articulator and mouth model (the MMM stages' ``region``,
     ``flows``, the fitted ``noise``), with the render settings ``fps``, ``top_k``, ``seed``; the
-    default method's mouths by ``synthesis`` "mmm" or "selection" (the ``render`` params
-    ``synthesis`` and ``selection``; selection needs the ``analysis``)."""
+    default method's mouths by ``synthesis`` "mmm", "selection" or "samples" (the ``render``
+    params ``synthesis``, ``selection`` and ``samples``; both need the ``analysis``, samples the
+    ``texture`` bank too), composited with the ``compositing`` kernel. The thesis-exact method is
+    always MMM synthesis composited bilinearly."""
 
     def __init__(self, region: Path, flows: Path, noise: Path, articulator_path: Path, method: str, *, fps: float,
                  top_k: int, seed: int, analysis: Path | None = None, synthesis: str = "mmm",
-                 selection_costs: dict | None = None):
+                 selection_costs: dict | None = None, samples: dict | None = None, texture_bank: Path | None = None,
+                 compositing: str = "linear"):
         self.mouth = MouthModel.load(Path(region), Path(flows), Path(noise), method=method)
         self.articulator = articulator.load(articulator_path)
         self.method, self.fps, self.top_k, self.seed = method, fps, top_k, seed
-        self.selector = None
-        if synthesis not in ("mmm", "selection"):
-            raise ValueError(f"render.synthesis {synthesis!r}: expected mmm or selection")
-        if method == "default" and synthesis == "selection":
+        self.selector = self.texturer = None
+        if synthesis not in ("mmm", "selection", "samples"):
+            raise ValueError(f"render.synthesis {synthesis!r}: expected mmm, selection or samples")
+        if compositing not in KERNELS:
+            raise ValueError(f"render.compositing {compositing!r}: expected one of {', '.join(KERNELS)}")
+        self.interpolation = KERNELS[compositing] if method == "default" else cv2.INTER_LINEAR
+        if method == "default" and synthesis != "mmm":
             mouth_region = Region(region)
             bank = selection.SampleBank.of(self.articulator, mouth_region.index(), Analysis(analysis).alpha())
-            self.selector = selection.Selector(bank, mouth_region.frames(), self.mouth.mmm,
-                                               selection.Costs(**(selection_costs or {})))
+            if synthesis == "selection":
+                self.selector = selection.Selector(bank, mouth_region.frames(), self.mouth.mmm,
+                                                   selection.Costs(**(selection_costs or {})))
+            else:
+                self.texturer = texture.Texturer(bank, TextureBank(texture_bank).frames(), self.mouth.mmm,
+                                                 texture.TextureSettings(**(samples or {})))
 
     @classmethod
     def from_rule(cls, inputs, params, method: str, *, fps: float | None) -> "Renderer":
-        """The renderer of a render rule's ``inputs`` (region, flows, noise, articulator, analysis)
-        and ``params`` (top_k, seed, synthesis, selection)."""
+        """The renderer of a render rule's ``inputs`` (region, flows, noise, articulator, analysis,
+        texture) and ``params`` (top_k, seed, synthesis, selection, samples, compositing)."""
+        bank = list(inputs.get("texture") or [])                # one file, or none (another synthesis)
         return cls(inputs.region, inputs.flows, inputs.noise, inputs.articulator, method, fps=fps, top_k=params.top_k,
                    seed=params.seed, analysis=inputs.analysis, synthesis=params.synthesis,
-                   selection_costs=dict(params.selection))
+                   selection_costs=dict(params.selection), samples=dict(params.samples),
+                   texture_bank=bank[0] if bank else None, compositing=params.compositing)
 
     def onto(self, phones: list[str], backgrounds: np.ndarray, homographies: np.ndarray, out: Path, *,
              audio: tuple | None, session: str, fps: float | None = None) -> dict:
@@ -63,7 +80,7 @@ class Renderer:
         order = ping_pong(len(backgrounds), len(phones))
         return render(phones, self.articulator, self.mouth, backgrounds[order], homographies[order], out=Path(out),
                       fps=fps or self.fps, top_k=self.top_k, seed=self.seed, audio=audio, session=session,
-                      selector=self.selector)
+                      selector=self.selector or self.texturer, interpolation=self.interpolation)
 
     def onto_utterance(self, phones: list[str], ingest_dir: Path, motion_dir: Path, out: Path, *,
                        audio: tuple | None) -> dict:

@@ -29,7 +29,7 @@ from ..image_metrics import psnr, ssim
 from ..mmm.model import MMM
 from ..mmm.stage import load_model
 from ..trajectory import METHODS
-from . import composite, noise, selection
+from . import composite, noise
 from .encode import write_mp4
 
 
@@ -113,13 +113,15 @@ def ring_of(mouth: np.ndarray) -> np.ndarray:
 
 def render(phones: list[str], articulator, mouth: MouthModel, backgrounds: np.ndarray, homographies: np.ndarray,
            *, out: Path, fps: float, top_k: int, seed: int, audio: tuple[np.ndarray, int] | None = None,
-           session: str | None = None, selector: selection.Selector | None = None) -> dict:
+           session: str | None = None, selector=None, interpolation: int = cv2.INTER_LINEAR) -> dict:
     """Render ``phones`` (T,) onto ``backgrounds`` (at least T frames (H, W, 3) uint8) whose
     homographies (>= T, 3, 3) map reference -> frame; write ``out`` (mp4). ``articulator`` gives
     α, β (``parameters(phones, session)``; ``session``: the corpus utterance the backgrounds are
-    from), the mouths made by MMM synthesis and the camera noise, or by ``selector`` (sample
-    selection, :mod:`.selection`) when given. Returns the synthetic regions as composited
-    ((T, h, w, 3) float32, colour matched to the background), the frame count and seconds."""
+    from), the mouths made by MMM synthesis and the camera noise, or by ``selector`` when given
+    (its ``mouths(articulator, phones, session)``: sample selection, :mod:`.selection`, or the
+    texture of real frames, :mod:`.texture`, which keep the camera's own noise); composited with
+    OpenCV's ``interpolation`` kernel. Returns the synthetic regions as composited ((T, h, w, 3)
+    float32, colour matched to the background), the frame count and seconds."""
     if len(backgrounds) < len(phones):
         raise ValueError(f"{out}: {len(backgrounds)} background frames for {len(phones)} phone frames")
     t0 = time.perf_counter()
@@ -131,7 +133,7 @@ def render(phones: list[str], articulator, mouth: MouthModel, backgrounds: np.nd
                           for t in range(len(phones))])
         mouths = mouth.noise.add_to_clip(clean, np.random.default_rng(seed))
     shown = colour_matched(mouths, backgrounds, homographies, mouth)
-    frames = composited(shown, backgrounds, homographies, mouth)
+    frames = composited(shown, backgrounds, homographies, mouth, interpolation)
     samples, rate = audio if audio is not None else (None, None)
     n = write_mp4(out, frames, fps=fps, size=backgrounds[0].shape[:2], audio=samples, audio_rate=rate)
     return {"regions": shown, "frames": n, "seconds": time.perf_counter() - t0}

@@ -24,18 +24,26 @@ convention (the pixel at p of the reference I_1 corresponds to p + C(p)).
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass
+from pathlib import Path
 
 import cv2
 import numpy as np
 
+from .. import media
+from ..artifacts import IngestedUtterance, Motion, Region
+from ..atomic import atomic_file
+from ..logs import Progress
 from ..mmm.model import MMM
 from ..region_box import cut_reference
 from ..stabilize.warp import paste
 from .median import weighted_median
 from .selection import SampleBank
 
-#: Fixed-point iterations that invert the target flow (3 leave < 0.01 px on GRID's flows).
+log = logging.getLogger(__name__)
+
+#: Fixed-point iterations that invert the target flow.
 INVERSE_ITERATIONS = 3
 
 
@@ -51,6 +59,32 @@ def texture_regions(frames, homographies: np.ndarray, masks: dict, box: dict) ->
                                      flags=cv2.INTER_LANCZOS4 | cv2.WARP_INVERSE_MAP, borderMode=cv2.BORDER_REPLICATE),
                  reference, eyes) for frame, h in zip(frames, homographies)]
     return np.stack(out) if out else np.zeros((0, box["height"], box["width"], 3), np.uint8)
+
+
+def write_bank(region_dir: Path, ingest_dirs: list[Path], motion_dirs: list[Path], masks: dict, out: Path) -> int:
+    """Write the texture bank (:class:`speechmorph.artifacts.TextureBank`) of the region ``region_dir``
+    from the utterances' camera frames and head motion (folders by utterance, pairwise; ``masks``:
+    the corpus masks); returns the number of training frames it holds."""
+    region = Region(region_dir)
+    index, box = region.index(), region.box()
+    wanted = index["valid"] & ~index["holdout"]
+    folders = {Path(i).name: (Path(i), Path(m)) for i, m in zip(ingest_dirs, motion_dirs)}
+    uids = list(dict.fromkeys(index["utterance"][wanted].tolist()))
+    progress = Progress(log, "texture bank: utterances resampled", len(uids))
+    with atomic_file(out) as tmp:
+        bank = np.lib.format.open_memmap(tmp, mode="w+", dtype=np.uint8,
+                                         shape=(len(wanted), box["height"], box["width"], 3))
+        for uid in uids:
+            rows = np.flatnonzero(wanted & (index["utterance"] == uid))
+            ingest, motion = folders[uid]
+            frames = media.read_frames(IngestedUtterance(ingest).frames)
+            homs = np.load(Motion(motion).homographies)
+            at = index["frame"][rows]
+            bank[rows] = texture_regions(frames[at], homs[at], masks, box)
+            progress.step()
+        bank.flush()
+        del bank
+    return int(wanted.sum())
 
 
 def _grid(h: int, w: int) -> tuple[np.ndarray, np.ndarray]:
@@ -85,15 +119,24 @@ def warp_to_shape(image: np.ndarray, own: np.ndarray, target: np.ndarray,
 @dataclass(frozen=True)
 class TextureSettings:
     """``candidates``: training frames per output frame; ``session_weight``: the weight of the
-    session term in the distance (as :class:`.selection.Costs`)."""
+    session term in the distance (as :class:`.selection.Costs`); ``window``: frame t also takes the
+    candidates of frames t - window .. t + window (weights x 1 / (1 + |offset|)), so that its median
+    does not jump from frame to frame as the nearest frames change; ``query_gain``: the
+    trajectory's deviations from the space's mean are scaled by it to find the candidates (a
+    predicted trajectory is smoother than a real one: its nearest frames open less and show fewer
+    teeth). The ``render.samples`` params."""
 
-    candidates: int = 8
+    candidates: int = 1
     session_weight: float = 1.0
+    window: int = 2
+    query_gain: float = 2.0
 
 
 def nearest(bank: SampleBank, z: np.ndarray, session: np.ndarray, settings: TextureSettings) -> tuple[np.ndarray, np.ndarray]:
     """Per frame of the trajectory ``z`` (T, d) in a session of mean ``session`` (d,): the indices
-    (T, K) of the K bank frames nearest and their weights (T, K), summing to 1 (module text)."""
+    (T, K) of the K bank frames nearest to ``settings.query_gain`` z and their weights (T, K),
+    summing to 1 (module text)."""
+    z = settings.query_gain * np.asarray(z, float)
     d2 = ((z ** 2).sum(1)[:, None] - 2 * z @ bank.z.T + (bank.z ** 2).sum(1)[None]
           + settings.session_weight * ((bank.sessions - session) ** 2).sum(1)[bank.utterance][None])
     k = min(settings.candidates, len(bank.z))
@@ -111,11 +154,36 @@ def textures(bank: SampleBank, frames: np.ndarray, mmm: MMM, z: np.ndarray, alph
     """The mouths (T, h, w, 3) float32 in [0, 1] of a trajectory ``z`` (T, d) with shapes ``alpha``
     (T, N), from the texture bank ``frames`` (S, h, w, 3) uint8, rows as the region's (module text)."""
     idx, weights = nearest(bank, z, session, settings)
-    out = []
+    out, w = [], settings.window
     for t in range(len(z)):
         target = mmm.synth_flow(alpha[t])
         points = reference_points(target)
+        near = range(max(t - w, 0), min(t + w, len(z) - 1) + 1)
+        chosen = np.concatenate([idx[s_] for s_ in near])
+        weight = np.concatenate([weights[s_] / (1 + abs(s_ - t)) for s_ in near])
         warped = [warp_to_shape(np.asarray(frames[bank.rows[j]], np.float32) / 255, mmm.synth_flow(bank.alpha[j]),
-                                target, points) for j in idx[t]]
-        out.append(weighted_median(np.stack(warped), weights[t]))
+                                target, points) for j in chosen]
+        out.append(weighted_median(np.stack(warped), weight))
     return np.clip(np.stack(out), 0, 1).astype(np.float32)
+
+
+@dataclass
+class Texturer:
+    """The default method's mouths from the texture bank (``render.synthesis: samples``): the sample
+    ``bank`` of its training frames (:class:`.selection.SampleBank`), the texture bank's ``frames``
+    (S, h, w, 3) uint8 (rows as the region's), the ``mmm`` whose flows shape them and the ``settings``."""
+
+    bank: SampleBank
+    frames: np.ndarray
+    mmm: MMM
+    settings: TextureSettings
+
+    def mouths(self, art, phones, session: str | None) -> np.ndarray:
+        """Regions (T, h, w, 3) float32 of ``phones`` (T,) rendered onto footage of ``session``."""
+        return self.along(art, art.trajectory(phones), session)
+
+    def along(self, art, z: np.ndarray, session: str | None) -> np.ndarray:
+        """Regions (T, h, w, 3) float32 along the trajectory ``z`` (T, d) of ``art``'s space, in the
+        session of ``session``."""
+        mean = art.space.place(np.zeros((1, z.shape[1])), session)[0] / art.space.scale
+        return textures(self.bank, self.frames, self.mmm, z, art.parameters_of(z, session)[0], mean, self.settings)

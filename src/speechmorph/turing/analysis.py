@@ -96,31 +96,68 @@ def clip_features(frames: np.ndarray, mouth: np.ndarray) -> np.ndarray:
 FEATURES = ("frame_change_mean", "frame_change_std", "sharpness", "fine_noise", "opening_std", "opening_speed")
 
 
+def viewer_features(frames: np.ndarray, landmarks: np.ndarray, looks: dict[str, np.ndarray]) -> np.ndarray:
+    """Clip-level features of what a viewer sees of the mouth (:data:`VIEWER_FEATURES`): the encoded
+    clip's frames (T, H, W, 3) uint8 with their landmarks (T, 68, 2) and mouth appearance
+    (:func:`speechmorph.lipsync.appearance.clip_measures`). Over the clip's fixed mouth box (the
+    landmarks' mouth boxes joined): the temporal change (mean and std of the frame difference),
+    sharpness (gradient energy) and fine noise of the luminance, as :func:`clip_features` has them
+    on the region; the landmark opening's std and speed (IOD units); the mean teeth share, the share
+    of frames showing teeth, the lips' sharpness (Laplacian variance) and colourfulness (CIELAB
+    chroma of the lip ring): the cues of teeth, blur and saturation a viewer sees first."""
+    import cv2
+
+    from ..lipsync import appearance, measures
+
+    found = ~np.isnan(landmarks).any((1, 2))
+    boxes = np.array([appearance.mouth_box(landmarks[t], frames.shape[1:3]) for t in np.flatnonzero(found)])
+    x0, y0 = boxes[:, :2].min(0)
+    x1, y1 = boxes[:, 2:].max(0)
+    grey = np.stack([cv2.cvtColor(np.ascontiguousarray(f[y0:y1, x0:x1]), cv2.COLOR_RGB2GRAY) for f in frames])
+    grey = grey.astype(np.float32) / 255
+    diff = np.abs(np.diff(grey, axis=0)).mean((1, 2)) if len(grey) > 1 else np.zeros(1)
+    gx, gy = np.gradient(grey, axis=(1, 2))
+    blur = np.stack([cv2.blur(g, (3, 3)) for g in grey])
+    opening = measures.opening(measures.normalise(landmarks[found], measures.canonical_rigid(landmarks)))
+    speed = np.abs(np.diff(opening)).mean() if len(opening) > 1 else 0.0
+    teeth = looks["teeth"][np.isfinite(looks["teeth"])]
+    chroma = np.hypot(looks["lip_lab"][:, 1], looks["lip_lab"][:, 2])
+    return np.array([diff.mean(), diff.std(), (gx ** 2 + gy ** 2).mean(), (grey - blur).std(), opening.std(), speed,
+                     teeth.mean() if len(teeth) else 0.0, (teeth > appearance.SHOWS_TEETH).mean() if len(teeth) else 0.0,
+                     float(np.nanmean(looks["sharpness"])), float(np.nanmean(chroma))])
+
+
+VIEWER_FEATURES = (*FEATURES, "teeth_share", "teeth_frames", "lip_sharpness", "lip_chroma")
+
+
 def observe(real: dict[str, np.ndarray], synthetic: dict[str, np.ndarray], mouth: np.ndarray, *, folds: int,
             seed: int, fold_seeds: int = 1) -> dict:
-    """The objective observer on real and synthetic region clips (uid -> (T, h, w, 3) float):
-    its cross-validated accuracy with the folds of ``seed``, and the mean of every feature per
-    kind of clip; with ``fold_seeds`` > 1 also the accuracy's mean, min and max over the fold
-    assignments of seeds ``seed`` .. ``seed + fold_seeds - 1`` (``accuracy_over_fold_seeds``: on
-    32 clips one assignment's accuracy moves by a few clips from seed to seed)."""
-    uids = sorted(synthetic)
-    features, labels, groups = [], [], []
-    for uid in uids:
-        for clip, label in ((real[uid], 1), (synthetic[uid], 0)):
-            features.append(clip_features(clip, mouth))
-            labels.append(label)
-            groups.append(uid)
-    features, labels = np.array(features), np.array(labels)
+    """The objective observer on real and synthetic region clips (uid -> (T, h, w, 3) float), by
+    :func:`clip_features`: :func:`observe_features`."""
+    pairs = {uid: (clip_features(real[uid], mouth), clip_features(synthetic[uid], mouth)) for uid in sorted(synthetic)}
+    return observe_features(pairs, FEATURES, folds=folds, seed=seed, fold_seeds=fold_seeds)
+
+
+def observe_features(pairs: dict[str, tuple[np.ndarray, np.ndarray]], names: tuple[str, ...], *, folds: int, seed: int,
+                     fold_seeds: int = 1) -> dict:
+    """The objective observer on the features of each utterance's (real, synthetic) clips
+    (``names`` naming them): its cross-validated accuracy with the folds of ``seed``, and the mean of
+    every feature per kind of clip; with ``fold_seeds`` > 1 also the accuracy's mean, min and max over
+    the fold assignments of seeds ``seed`` .. ``seed + fold_seeds - 1`` (``accuracy_over_fold_seeds``:
+    on 32 clips one assignment's accuracy moves by a few clips from seed to seed)."""
+    uids = sorted(pairs)
+    features = np.array([f for uid in uids for f in pairs[uid]])
+    labels = np.array([1, 0] * len(uids))
+    groups = np.repeat(uids, 2)
     if len(uids) < 2:
         return {"clips": len(labels), "accuracy": None, "note": "needs at least 2 utterances"}
-    out = observer_accuracy(features, labels, np.array(groups), folds=folds, seed=seed)
+    out = observer_accuracy(features, labels, groups, folds=folds, seed=seed)
     if fold_seeds > 1:
-        runs = [observer_accuracy(features, labels, np.array(groups), folds=folds, seed=seed + k)["accuracy"]
+        runs = [observer_accuracy(features, labels, groups, folds=folds, seed=seed + k)["accuracy"]
                 for k in range(fold_seeds)]
         out["accuracy_over_fold_seeds"] = {"seeds": fold_seeds, "mean": round(float(np.mean(runs)), 4),
                                            "min": min(runs), "max": max(runs)}
-    out["feature_means"] = {kind: {name: round(float(v), 6) for name, v in zip(FEATURES,
-                                                                               features[labels == lab].mean(0))}
+    out["feature_means"] = {kind: {name: round(float(v), 6) for name, v in zip(names, features[labels == lab].mean(0))}
                             for kind, lab in (("real", 1), ("synthetic", 0))}
     return out
 
