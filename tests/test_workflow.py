@@ -122,7 +122,10 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
     ceiling = lipsync["heldout"]["reencoded"]
     assert ceiling["frames_without_face"] == 0 and ceiling["opening_r_mean"] > 0.9
     assert ceiling["lmd_mean"] < lipsync["heldout"]["frozen"]["lmd_mean"]
-    assert (out / "render" / "lipsync_table.md").read_text().count("| from_audio |") == 5
+    assert (out / "render" / "lipsync_table.md").read_text().count("| from_audio |") == 10    # lip sync, appearance
+    looks = json.loads((out / "metrics" / "lipsync.json").read_text())["appearance"]["summary"]["heldout"]
+    assert looks["reencoded"]["teeth_recall"] >= 0.9 and looks["frozen"]["change_ratio"] == 0
+    assert looks["default"]["sharpness_ratio"] > looks["thesis"]["sharpness_ratio"]                 # the texture
     side = media.read_frames(out / "report" / "side_by_side_syn0002.mp4")
     assert side.shape[1:] == (120, 300, 3) and len(side) == render["frames"]
     traj_table = (out / "trajectory" / "articulation_table.md").read_text()
@@ -139,7 +142,7 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
     for fig in ("figure_5-1_masks.png", "stabilization.png", "align_boundary_errors.png", "figure_6-1_prototypes.png",
                 "figure_6-3_reconstructions.png", "figure_6-4_parameters.png", "figure_7-1_histograms.png",
                 "figure_7-2_trajectories.png", "figure_8-1_noise.png", "figure_8-2_compositing.png",
-                "render_heldout_frames.png", "lipsync_openings.png"):
+                "render_heldout_frames.png", "lipsync_openings.png", "mouth_detail.png"):
         assert (out / "report" / fig).stat().st_size > 10_000
     if shutil.which("espeak-ng"):             # make test installs it; the text front end end to end
         from speechmorph import cli
