@@ -650,6 +650,9 @@ stages:
     - src/speechmorph/turing/__init__.py
     - src/speechmorph/turing/analysis.py
     - src/speechmorph/turing/export.py
+    - src/speechmorph/turing/lipreading.py
+    - src/speechmorph/turing/power.py
+    - src/speechmorph/turing/silent.py
     - src/speechmorph/turing/simulate.py
     - src/speechmorph/turing/stage.py
     - src/speechmorph/turing/trials.py
@@ -681,6 +684,8 @@ stages:
     - results/synthetic/turing/export:
         persist: true
     - results/synthetic/report/table_10-1.md:
+        persist: true
+    - results/synthetic/report/table_intelligibility.md:
         persist: true
     - results/synthetic/turing/simulated:
         persist: true
@@ -756,6 +761,7 @@ stages:
     - results/synthetic/turing/real
     - results/synthetic/turing/export
     - results/synthetic/report/table_10-1.md
+    - results/synthetic/report/table_intelligibility.md
     - results/synthetic/turing/simulated
     - results/synthetic/metrics/turing.json
     params:

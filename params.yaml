@@ -145,6 +145,27 @@ turing:                     # chapter 10
   simulated_subjects: 22    # the simulated (chance-level) run analysed by the pipeline
   observer_fold_seeds: 8    # the objective observer's accuracy also averaged over this many assignments of utterances to folds
   responses: null           # folder of jsPsych CSVs of a real experiment (server.py saves them in turing/answers/) to analyse instead
+  lipreading:
+    response: auto          # auto: GRID's six-slot choices when every transcript is a GRID sentence, else typed words; grid | text
+  experiment:               # what participants see (the export's config.json)
+    title: A video study
+    information: "<p>You will watch short videos of a talker and answer a question about each. It takes about 10 minutes. Taking part is voluntary: you may stop at any time by closing this page. Your answers are stored without your name.</p>"
+    consent: I have read the information above and agree to take part.
+    instructions:
+      single: "You will see short videos of a talker, one at a time. Some are real recordings, some are synthetic. After each video press R if you think it is real, S if you think it is synthetic."
+      fast: "You will see short videos of a talker, one after another without pauses. Some are real, some are synthetic. While each video plays press R (real) or S (synthetic) as fast as you can."
+      double: "You will see pairs of videos of the same sentence: one is a real recording, one is synthetic. After the second video press 1 if the first was real, 2 if the second was real."
+      lipreading: "You will see short silent videos of a talker saying a sentence. After each video, report the words you think the talker said."
+    practice: 2             # practice utterances (held-out ones rendered beyond the test's; fewer if fewer are left)
+    attention_checks: 2     # instructed key presses per trial list
+    max_attention_failures: 0  # the exclusion rule: a subject who fails more checks is left out of the analysis
+    completion_code: null   # shown on the last page (e.g. the study's Prolific completion code)
+    completion_url: null    # where the last page leads (e.g. https://app.prolific.com/submissions/complete?cc=CODE)
+  power:                    # sample size: subjects needed per paradigm (two-sided t-tests over subjects)
+    accuracy: 0.6           # Turing tests: a true % correct to detect against 50 %
+    difference: 0.15        # lipreading: a word-accuracy difference, real minus synthetic, to detect
+    power: 0.8
+    alpha: 0.05
   node_modules: node_modules
 
 report:

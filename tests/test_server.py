@@ -17,8 +17,8 @@ SERVER = REPO / "src" / "speechmorph" / "turing" / "web" / "server.py"
 
 
 def answers(paradigm="single", subject="3", rows=2, tag="") -> bytes:
-    lines = ["paradigm,subject,trial,stimuli,response"]
-    lines += [f"{paradigm},{subject},{t},clip_00{t}.mp4{tag},r" for t in range(rows)]
+    lines = ["paradigm,subject,trial,stimuli,response,task,expected"]
+    lines += [f"{paradigm},{subject},{t},clip_00{t}.mp4{tag},r,response," for t in range(rows)]
     return ("\n".join(lines) + "\n").encode()
 
 
@@ -78,16 +78,28 @@ def test_the_experiment_files_are_served(server):
 @pytest.mark.parametrize("body, headers, refusal", [
     (b"x" * 1000, {"Content-Length": str(10 << 20)}, "413 answers of more than 1048576 bytes"),   # before it is read
     (b"\x89PNG\r\n\x1a\n\0\0\0garbage\xff", {}, "400 not a CSV file ('utf-8' codec can't decode byte 0x89"),
-    (b"name,value\nx,1\n", {}, "400 the CSV lacks the columns paradigm, subject, trial, stimuli, response"),
+    (b"name,value\nx,1\n", {}, "400 the CSV lacks the columns paradigm, subject, task, response"),
     (answers(subject="4"), {}, "400 rows of another paradigm or subject than single 3"),
     (answers(rows=0), {}, "400 no answers in the CSV"),
     (answers(), {"Content-Length": "-5"}, "400 a Content-Length (bytes) is required"),
-    (answers()[:-4] + b"\n", {}, "400 row 2 of the CSV is incomplete"),
+    (answers()[:-13] + b",,response,\n", {}, "400 row 2 of the CSV is incomplete"),
+    (answers() + b"single,3,2,,r,response,\n", {}, "400 row 3 of the CSV is incomplete"),   # an answer without its clip
 ])
 def test_bad_posts_are_refused_and_write_nothing(server, body, headers, refusal):
     data, port = server
     assert exchange(port, "POST", "/save?paradigm=single&subject=3", body, headers)[1].startswith(refusal)
     assert sorted(p.name for p in data.iterdir()) == ["single_1.csv"]
+
+
+def test_consent_check_and_attention_rows_need_no_clip(server):
+    """The rows of the consent form, the media check and the attention checks show no clip of the
+    test: they are saved with the answers (the analysis applies the exclusion rule to them)."""
+    data, port = server
+    body = answers(paradigm="lipreading") + (b'lipreading,3,,,"{""consent"": ""yes""}",consent,\n'
+                                             b"lipreading,3,,,1,media_check,1\nlipreading,3,5,,k,attention,k\n")
+    line = exchange(port, "POST", "/save?paradigm=lipreading&subject=3", body)[1]
+    assert line.startswith("200"), line
+    assert (data / "lipreading_3.csv").read_bytes() == body
 
 
 def test_a_post_cut_short_is_refused_and_writes_nothing(server):
@@ -110,7 +122,7 @@ def test_a_long_subject_id_is_refused_and_leaves_nothing(server):
     data, port = server
     subject = "7" * 300
     line = exchange(port, "POST", f"/save?paradigm=single&subject={subject}", answers(subject=subject))[1]
-    assert line.startswith("400 POST /save?paradigm=<single|fast|double>&subject=<n> (n: 1 to 12 digits)")
+    assert line.startswith("400 POST /save?paradigm=<single|fast|double|lipreading>&subject=<n> (n: 1 to 12 digits)")
     assert sorted(p.name for p in data.iterdir()) == ["single_1.csv"]
 
 

@@ -1,30 +1,32 @@
-"""Turing tests: balanced, reproducible trial lists; Table 10.1 statistics; the objective observer."""
+"""Chapter 10's experiments: balanced, reproducible trial lists with attention checks; Table 10.1
+statistics and the exclusion rule; lipreading scores; sample sizes; the objective observer."""
 
 import csv
+import json
 
 import numpy as np
 import pytest
 
-from speechmorph.turing import analysis, trials
+from speechmorph.turing import analysis, lipreading, power, trials
 
 UIDS = [f"u{i:02d}" for i in range(16)]
 
 
 def test_single_trial_lists_are_balanced_and_reproducible_from_the_seed():
-    names = trials.clip_names(UIDS, 5)
-    assert len(set(names.values())) == 32
+    names = trials.clip_names(trials.clip_keys(UIDS), 5)
+    assert len(set(names.values())) == 16 * 5                      # real and synthetic with sound; 3 silent
     a = trials.subject_trials(UIDS, paradigm="single", subject=3, names=names, seed=5)
     assert a == trials.subject_trials(UIDS, paradigm="single", subject=3, names=names, seed=5)
     assert a != trials.subject_trials(UIDS, paradigm="single", subject=4, names=names, seed=5)
     assert sorted(t["utterance"] for t in a) == UIDS                 # every utterance once
     assert sum(t["truth"] == "real" for t in a) == 8                 # half real, half synthetic
-    key = {n: k for (u, k), n in names.items()}
+    key = {n: k for (u, k, _), n in names.items()}
     assert all(key[t["stimuli"][0]] == t["truth"] for t in a)
 
 
 def test_double_trials_pair_the_real_and_synthetic_clip_of_one_utterance():
-    names = trials.clip_names(UIDS, 5)
-    key = {n: (u, k) for (u, k), n in names.items()}
+    names = trials.clip_names(trials.clip_keys(UIDS), 5)
+    key = {n: (u, k) for (u, k, sound), n in names.items() if sound == "sound"}
     d = trials.subject_trials(UIDS, paradigm="double", subject=0, names=names, seed=5)
     for t in d:
         (u1, k1), (u2, k2) = key[t["stimuli"][0]], key[t["stimuli"][1]]
@@ -35,6 +37,104 @@ def test_double_trials_pair_the_real_and_synthetic_clip_of_one_utterance():
     assert 0.4 < np.mean(np.array(firsts) == 1) < 0.6
     with pytest.raises(ValueError, match="unknown paradigm"):
         trials.subject_trials(UIDS, paradigm="triple", subject=0, names=names, seed=5)
+
+
+def test_lipreading_shows_silent_clips_in_a_latin_square_of_the_three_conditions():
+    names = trials.clip_names(trials.clip_keys(UIDS[:15]), 5)
+    key = {n: k for k, n in names.items()}
+    seen = {}
+    for s in range(3):
+        lists = trials.subject_trials(UIDS[:15], paradigm="lipreading", subject=s, names=names, seed=5)
+        assert sorted(t["utterance"] for t in lists) == UIDS[:15]
+        kinds = [key[t["stimuli"][0]] for t in lists]
+        assert all(sound == "silent" and kind == t["truth"] for (_, kind, sound), t in zip(kinds, lists))
+        assert sorted(t["truth"] for t in lists) == sorted(["real", "thesis", "synthetic"] * 5)   # 5 of each
+        for t in lists:
+            seen.setdefault(t["utterance"], set()).add(t["truth"])
+    assert all(v == {"real", "thesis", "synthetic"} for v in seen.values())   # three subjects: each condition once
+
+
+def test_attention_checks_are_placed_by_the_seed_between_trials():
+    names = trials.clip_names(trials.clip_keys(UIDS), 5)
+    plain = trials.subject_trials(UIDS, paradigm="single", subject=2, names=names, seed=5)
+    checked = trials.with_attention_checks(plain, checks=3, paradigm="single", subject=2, seed=5)
+    assert checked == trials.with_attention_checks(plain, checks=3, paradigm="single", subject=2, seed=5)
+    items = [t for t in checked if "attention" in t]
+    assert len(items) == 3 and len({t["attention"] for t in items}) == 3
+    assert all(t["attention"] in trials.ATTENTION_KEYS and t["attention"] not in "rs12" for t in items)
+    assert [t for t in checked if "attention" not in t] == plain and "attention" not in checked[0]
+    assert not any("attention" in a and "attention" in b for a, b in zip(checked, checked[1:]))
+    with pytest.raises(ValueError, match="4 attention checks in 3 trials"):
+        trials.with_attention_checks(plain[:3], checks=4, paradigm="single", subject=2, seed=5)
+
+
+def test_the_exclusion_rule_leaves_out_subjects_who_failed_more_checks_than_allowed():
+    rows = [{"paradigm": "single", "subject": "0", "task": "attention", "response": "k", "expected": "k"},
+            {"paradigm": "single", "subject": "0", "task": "attention", "response": "K", "expected": "k"},
+            {"paradigm": "single", "subject": "1", "task": "attention", "response": "b", "expected": "k"},
+            {"paradigm": "single", "subject": "1", "task": "attention", "response": "k", "expected": "k"},
+            {"paradigm": "single", "subject": "2", "task": "attention", "response": "", "expected": "k"},
+            {"paradigm": "single", "subject": "2", "task": "attention", "response": "x", "expected": "f"},
+            {"paradigm": "single", "subject": "3", "task": "response", "response": "r", "stimuli": "a.mp4"}]
+    assert analysis.attention_failures(rows) == {("single", "0", ""): 0, ("single", "1", ""): 1,
+                                                 ("single", "2", ""): 2, ("single", "3", ""): 0}
+    assert analysis.excluded(rows, 0) == {("single", "1", ""), ("single", "2", "")}
+    assert analysis.excluded(rows, 1) == {("single", "2", "")}
+
+
+def test_lipreading_scores_grid_slots_and_typed_words():
+    assert lipreading.is_grid("bin blue at f two now") and not lipreading.is_grid("bin blue at w two now")
+    assert lipreading.response_format(["bin blue at f two now", "set red by a nine soon"]) == "grid"
+    assert lipreading.response_format(["bin blue at f two now", "judge"]) == "text"
+    with pytest.raises(ValueError, match="'judge' is not a GRID sentence"):
+        lipreading.response_format(["judge"], "grid")
+    slots = lipreading.score(json.dumps({"command": "bin", "colour": "red", "preposition": "at", "letter": "F",
+                                         "digit": "two", "adverb": ""}), "bin blue at f two now", "grid")
+    assert slots == {"command": True, "colour": False, "preposition": True, "letter": True, "digit": True, "adverb": False}
+    # typed words: hits of an edit-distance alignment; an extra word costs nothing, a missed one counts
+    assert lipreading.words_recognised("the cat sat on the mat".split(), "a cat sat on mat".split()) == 4
+    assert lipreading.words_recognised("one two three".split(), "three two one".split()) == 1
+    assert lipreading.score(json.dumps({"words": "Café, sat!"}), "the cafe sat", "text") == (2, 3)
+
+
+def test_the_intelligibility_table_matches_a_hand_computed_example():
+    key = {"r1": {"utterance": "u1", "kind": "real"}, "t1": {"utterance": "u1", "kind": "thesis"},
+           "s1": {"utterance": "u1", "kind": "synthetic"}, "r2": {"utterance": "u2", "kind": "real"},
+           "s2": {"utterance": "u2", "kind": "synthetic"}}
+    transcripts = {"u1": "one two three four", "u2": "five six"}
+    said = {("0", "r1"): "one two three four", ("0", "s2"): "five", ("1", "r2"): "five six",
+            ("1", "s1"): "one", ("2", "r1"): "one two", ("2", "s2"): "", ("2", "t1"): "two"}
+    rows = [{"paradigm": "lipreading", "subject": s, "stimuli": clip, "response": json.dumps({"words": w})}
+            for (s, clip), w in said.items()]
+    result = lipreading.table(rows, key, transcripts, "text")
+    by = {r["condition"]: r for r in result["conditions"]}
+    # per subject: real 100, 100, 50; default 50, 25, 0; thesis (subject 2) 25
+    assert by["real"]["word_accuracy"] == pytest.approx(250 / 3, abs=0.01)
+    assert by["synthetic"]["word_accuracy"] == 25.0 and by["thesis"]["word_accuracy"] == 25.0
+    test = next(t for t in result["paired_tests"] if t["condition"] == "synthetic")
+    diff = np.array([50.0, 75.0, 50.0])
+    assert test["difference"] == pytest.approx(diff.mean(), abs=0.01)
+    assert test["t"] == pytest.approx(diff.mean() / (diff.std(ddof=1) / np.sqrt(3)), abs=1e-3)
+    assert next(t for t in result["paired_tests"] if t["condition"] == "thesis")["subjects"] == 1
+    assert "| Real | 3 | 3 | 83.3% |" in lipreading.markdown(result)
+
+
+def test_power_matches_statsmodels_and_a_simulation():
+    # statsmodels 0.15.0: TTestPower().power(0.5, 34, 0.05) = 0.8077775, solve_power(0.5, power=0.8) = 33.37,
+    # solve_power(0.2, power=0.8) = 198.15, power(1.3, 5, 0.01) = 0.2291319
+    assert power.t_test_power(0.5, 34, 0.05) == pytest.approx(0.8077775, abs=1e-6)
+    assert power.subjects_needed(0.5, 0.8, 0.05) == 34 and power.subjects_needed(0.2, 0.8, 0.05) == 199
+    assert power.t_test_power(1.3, 5, 0.01) == pytest.approx(0.2291319, abs=1e-6)
+    # Monte Carlo: subjects at 60 % over 16 binomial trials, 14 subjects, t-test against 50 %
+    d = power.accuracy_effect(0.6, 16)
+    assert d == pytest.approx(0.1 / np.sqrt(0.24 / 16))
+    n = power.subjects_needed(d)
+    rng = np.random.default_rng(0)
+    from scipy import stats
+    scores = rng.binomial(16, 0.6, (4000, n)) / 16
+    rejected = np.mean(stats.ttest_1samp(scores, 0.5, axis=1).pvalue < 0.05)
+    assert rejected == pytest.approx(power.t_test_power(d, n), abs=0.03)
+    assert power.achieved(shift=10.0, sd=None, n=5, alpha=0.05) is None
 
 
 def test_table_10_1_statistics_match_a_hand_computed_example(tmp_path):

@@ -13,10 +13,12 @@ import sys
 import time
 from pathlib import Path
 
+import av
 import pytest
 import yaml
 
 from speechmorph.corpus.manifest import read_manifest
+from speechmorph.turing import analysis
 from speechmorph.workflow_tools import compare, dvc_yaml
 
 from conftest import GRID_IDS, REPO, SNAKEMAKE, dvc, make_clip, merged, run
@@ -136,8 +138,15 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
     turing = json.loads((out / "metrics" / "turing.json").read_text())
     assert [r["paradigm"] for r in turing["table_10_1"]] == ["single", "fast", "double"]
     exp = out / "turing" / "export"
-    assert len(list((exp / "experiment" / "stimuli").glob("clip_*.mp4"))) == 2
-    assert (exp / "answer_key.csv").is_file() and not (exp / "experiment" / "answer_key.csv").exists()
+    key = analysis.read_key(exp / "answer_key.csv")      # real and default with sound, real, thesis, default silent
+    assert sorted((c["kind"], c["sound"]) for c in key.values()) == sorted(
+        [("real", "sound"), ("synthetic", "sound"), ("real", "silent"), ("thesis", "silent"), ("synthetic", "silent")])
+    for clip, c in key.items():
+        with av.open(str(exp / "experiment" / "stimuli" / clip)) as container:
+            assert bool(container.streams.audio) == (c["sound"] == "sound"), clip
+    assert not (exp / "experiment" / "answer_key.csv").exists() and (exp / "jatos_study.jzip").is_file()
+    assert [r["condition"] for r in turing["intelligibility"]["conditions"]] and turing["power"]["single"]["subjects_needed"]
+    assert "Intelligibility" in (out / "report" / "table_intelligibility.md").read_text()
     assert (exp / "experiment" / "jspsych" / "jspsych.js").stat().st_size > 10_000
     for fig in ("figure_5-1_masks.png", "stabilization.png", "align_boundary_errors.png", "figure_6-1_prototypes.png",
                 "figure_6-3_reconstructions.png", "figure_6-4_parameters.png", "figure_7-1_histograms.png",
@@ -205,7 +214,8 @@ def _answers_survive_a_new_export(repo: Path) -> None:
     spec.loader.exec_module(server)
     assert Path(server.DEFAULT_DATA) == out / "answers"
     clips = json.loads((out / "export" / "experiment" / "trials" / "single_0.json").read_text())
-    rows = ["paradigm,subject,trial,stimuli,response"] + [f"single,0,{i},{t['stimuli'][0]},r" for i, t in enumerate(clips)]
+    rows = ["paradigm,subject,trial,stimuli,response"] + [f"single,0,{i},{t['stimuli'][0]},r" for i, t in enumerate(clips)
+                                                          if "stimuli" in t]   # no task column, as at 8766ae5
     saved = server.save(("\n".join(rows) + "\n").encode(), "single", "0")
     run(repo, "turing", overlay={"turing": {"subjects": 3}})                    # the export is made again
     assert (out / "export" / "experiment" / "trials" / "single_2.json").is_file()

@@ -308,6 +308,45 @@ properties:
       observer_fold_seeds: {type: integer, minimum: 1, default: 8, description: "The objective observer's accuracy is also given as the mean, min and max over this many assignments of the utterances to its folds (seeds from the params' seed on): one assignment's accuracy on 32 clips moves by a few clips."}
       responses: {type: [string, "null"], default: null, description: "A folder of jsPsych CSV files from a real experiment (server.py saves them in results/<corpus>/turing/answers/); null analyses the simulated run."}
       node_modules: {type: string, default: node_modules, description: "Where `make node_modules` installed jsPsych (relative to the repository)."}
+      lipreading:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          response: {enum: [auto, grid, text], default: auto, description: "The lipreading answer: grid (one word per slot of GRID's grammar), text (typed words, scored by words recognised), auto (grid when every test transcript is a GRID sentence)."}
+      experiment:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: What the participants of the exported experiment see (its config.json).
+        properties:
+          title: {type: string, default: A video study, description: Title of the information page.}
+          information: {type: string, default: "<p>You will watch short videos of a talker and answer a question about each.</p>", description: "Information for participants (HTML) on the first page, above the consent box."}
+          consent: {type: string, default: I have read the information above and agree to take part., description: "The consent statement the participant ticks to go on."}
+          instructions:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              single: {type: string, default: "After each video press R if you think it is real, S if you think it is synthetic."}
+              fast: {type: string, default: "While each video plays press R (real) or S (synthetic) as fast as you can."}
+              double: {type: string, default: "After the second video press 1 if the first was real, 2 if the second was real."}
+              lipreading: {type: string, default: "After each silent video, report the words you think the talker said."}
+          practice: {type: integer, minimum: 0, default: 2, description: "Practice utterances: held-out utterances rendered (render.heldout_utterances) beyond the M of the test; fewer if fewer are left."}
+          attention_checks: {type: integer, minimum: 0, default: 2, description: "Instructed key presses inserted at seeded places of every trial list."}
+          max_attention_failures: {type: integer, minimum: 0, default: 0, description: "The exclusion rule: subjects who fail more attention checks than this are left out of every table."}
+          completion_code: {type: [string, "null"], default: null, description: "Shown on the last page (e.g. a Prolific completion code)."}
+          completion_url: {type: [string, "null"], default: null, description: "Where the last page leads after saving (e.g. Prolific's https://app.prolific.com/submissions/complete?cc=CODE)."}
+      power:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: "Sample size: the subjects each paradigm needs (two-sided t-tests over subjects), and a real run's achieved power."
+        properties:
+          accuracy: {type: number, exclusiveMinimum: 0.5, exclusiveMaximum: 1, default: 0.6, description: "Turing tests: a true % correct (as a share) to detect against 50 %."}
+          difference: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.15, description: "Lipreading: a word-accuracy difference (a share), real minus synthetic, to detect."}
+          power: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.8}
+          alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05}
 
   report:
     type: object

@@ -117,6 +117,13 @@ def turing_ids(wildcards=None) -> list[str]:
     return heldout_ids()[: config["turing"]["utterances"]]
 
 
+def practice_ids(wildcards=None) -> list[str]:
+    """The practice utterances of the exported experiment: the rendered held-out ones after the
+    Turing test's (turing.experiment.practice of them, fewer if fewer are left)."""
+    m = config["turing"]["utterances"]
+    return rendered_ids()[m : m + config["turing"]["experiment"]["practice"]]
+
+
 def code_digest(script):
     """Digest of the package code a rule script runs (its speechmorph imports, transitively).
 

@@ -1,7 +1,9 @@
 # Turing stage (thesis chapter 10): real and synthetic clips of M held-out utterances,
-# per-subject trial lists for the three paradigms, a jsPsych experiment folder with its
-# answer key kept apart, Table 10.1 (from a simulated run, or a real experiment's CSVs),
-# and an objective observer of the encoded clips of every held-out utterance rendered.
+# per-subject trial lists for the three Turing paradigms and the lipreading test, a jsPsych
+# experiment folder (consent, media check, practice, attention checks, completion code) and its
+# JATOS archive with the answer key kept apart, Table 10.1 and the intelligibility table (from a
+# simulated run, or a real experiment's CSVs), and an objective observer of the encoded clips of
+# every held-out utterance rendered.
 
 TURING = config["turing"]
 TURING_DIR = f"{RESULTS}/turing"
@@ -31,13 +33,22 @@ rule export_turing:
     input:
         real=lambda wc: expand(rules.encode_real_clip.output.video, uid=turing_ids()),
         synthetic=lambda wc: expand(rules.render_heldout.output.video, method=[METHOD], uid=turing_ids()),
+        thesis=lambda wc: expand(rules.render_heldout.output.video, method=["thesis"], uid=turing_ids()),
+        practice_real=lambda wc: expand(rules.encode_real_clip.output.video, uid=practice_ids()),
+        practice_synthetic=lambda wc: expand(rules.render_heldout.output.video, method=[METHOD], uid=practice_ids()),
+        media_check=lambda wc: expand(rules.encode_real_clip.output.video, uid=background_uid()),
+        utterances=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=[*turing_ids(), *practice_ids(), background_uid()]),
         region=rules.extract_region.output.region,               # the checkpoint the utterances come from
         node_modules=f"{TURING['node_modules']}/.installed",
     output:
         export=directory(f"{TURING_DIR}/export"),
     params:
         uids=turing_ids,
+        practice_uids=practice_ids,
+        media_check_uid=lambda wc: background_uid(),
         subjects=TURING["subjects"],
+        experiment=TURING["experiment"],
+        lipreading=TURING["lipreading"],
         seed=config["seed"],
         code=code_digest("export_turing.py"),
     log:
@@ -64,6 +75,8 @@ rule analyze_turing:
     output:
         metrics=f"{RESULTS}/metrics/turing.json",
         table=report(f"{RESULTS}/report/table_10-1.md", caption="../report/table_10-1.rst", category="Turing tests"),
+        intelligibility=report(f"{RESULTS}/report/table_intelligibility.md", caption="../report/table_intelligibility.rst",
+                               category="Turing tests"),
         simulated=directory(f"{TURING_DIR}/simulated"),
     params:
         uids=turing_ids,

@@ -1,15 +1,9 @@
-"""Rule export_turing: stimuli, trial lists, the jsPsych experiment folder, the answer key."""
+"""Rule export_turing: stimuli, trial lists, the jsPsych experiment folder and its JATOS archive,
+the answer key and the transcripts."""
 
-from pathlib import Path
-
-from speechmorph.turing.export import export
 from speechmorph.logs import start_job
+from speechmorph.turing import stage
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
-clips = {}
-for uid, real, synthetic in zip(sm.params.uids, sm.input.real, sm.input.synthetic):
-    clips[(uid, "real")], clips[(uid, "synthetic")] = Path(real), Path(synthetic)
-info = export(clips, Path(sm.input.node_modules).parent, subjects=sm.params.subjects, seed=sm.params.seed,
-              out_dir=Path(sm.output.export))
-log.info("Turing export: %s", info)
+log.info("Turing export: %s", stage.export_job(sm.input, sm.params, sm.output.export))

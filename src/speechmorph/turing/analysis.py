@@ -20,9 +20,10 @@ KEYS = {"single": {"r": "real", "s": "synthetic"}, "fast": {"r": "real", "s": "s
 
 
 def read_key(path: Path) -> dict[str, dict]:
-    """The answer key: clip name -> {utterance, kind}."""
+    """The answer key: clip name -> {utterance, kind, sound}."""
     with open(path, newline="") as fh:
-        return {r["clip"]: {"utterance": r["utterance"], "kind": r["kind"]} for r in csv.DictReader(fh)}
+        return {r["clip"]: {"utterance": r["utterance"], "kind": r["kind"], "sound": r.get("sound", "sound")}
+                for r in csv.DictReader(fh)}
 
 
 def score_trial(paradigm: str, *, stimuli: list[str], response: str, key: dict) -> bool:
@@ -34,23 +35,55 @@ def score_trial(paradigm: str, *, stimuli: list[str], response: str, key: dict) 
     return answer == key[stimuli[0]]["kind"]
 
 
-def read_responses(paths: list[Path]) -> list[dict]:
-    """Response rows of jsPsych CSVs (rows without a ``response`` to a stimulus are skipped)."""
+def read_rows(paths: list[Path]) -> list[dict]:
+    """Every row of the jsPsych CSVs the experiment saved (a file of an older export without a
+    ``task`` column has answer rows only)."""
     rows = []
     for p in paths:
         with open(p, newline="") as fh:
-            for r in csv.DictReader(fh):
-                if r.get("stimuli") and r.get("response") not in (None, "", "null"):
-                    rows.append(r)
+            rows += [{"task": "response", **r} if "task" not in r else r for r in csv.DictReader(fh)]
     return rows
 
 
+def read_responses(paths: list[Path]) -> list[dict]:
+    """The answer rows (``task`` response, a stimulus and a response) of jsPsych CSVs."""
+    return answers(read_rows(paths))
+
+
+def answers(rows: list[dict]) -> list[dict]:
+    """The test trials' answers among ``rows`` (not practice, checks or consent)."""
+    return [r for r in rows if r.get("task") == "response" and r.get("stimuli")
+            and r.get("response") not in (None, "", "null")]
+
+
+def subject_of(row: dict) -> tuple[str, str, str]:
+    """Who answered a row: (paradigm, trial list number, recruitment id or "")."""
+    return row["paradigm"], row["subject"], row.get("participant") or ""
+
+
+def attention_failures(rows: list[dict]) -> dict[tuple[str, str, str], int]:
+    """Failed attention checks per subject (:func:`subject_of`): a check row's ``response`` is not
+    its ``expected`` key (no key pressed counts as failed). Subjects without checks are 0."""
+    failed = {subject_of(r): 0 for r in rows}
+    for r in rows:
+        if r.get("task") == "attention":
+            failed[subject_of(r)] += str(r.get("response", "")).strip().lower() != str(r.get("expected", "")).lower()
+    return failed
+
+
+def excluded(rows: list[dict], max_failures: int) -> set[tuple[str, str, str]]:
+    """The exclusion rule: subjects who failed more than ``max_failures`` attention checks."""
+    return {s for s, n in attention_failures(rows).items() if n > max_failures}
+
+
 def table(rows: list[dict], key: dict) -> list[dict]:
-    """Table 10.1 rows (paradigm, subjects, percent_correct, t, p) from scored responses."""
+    """Table 10.1 rows (paradigm, subjects, percent_correct, t, p) from scored answers."""
     per = {}
     for r in rows:
+        if r["paradigm"] not in KEYS:
+            continue
         ok = score_trial(r["paradigm"], stimuli=r["stimuli"].split("|"), response=r["response"], key=key)
-        per.setdefault(r["paradigm"], {}).setdefault(r["subject"], []).append(ok)
+        per.setdefault(r["paradigm"], {}).setdefault(subject_of(r), []).append(ok)
     out = []
     for paradigm in ("single", "fast", "double"):
         if paradigm not in per:
@@ -58,6 +91,8 @@ def table(rows: list[dict], key: dict) -> list[dict]:
         scores = np.array([100 * np.mean(v) for v in per[paradigm].values()])
         t, p = stats.ttest_1samp(scores, 50.0) if len(scores) > 1 and scores.std() > 0 else (float("nan"),) * 2
         out.append({"paradigm": paradigm, "subjects": len(scores), "percent_correct": round(float(scores.mean()), 2),
+                    "sd": round(float(scores.std(ddof=1)), 2) if len(scores) > 1 else None,
+                    "trials": round(float(np.mean([len(v) for v in per[paradigm].values()])), 2),
                     "t": round(float(t), 3), "p": round(float(p), 4)})
     return out
 

@@ -4,12 +4,12 @@
     # then open http://127.0.0.1:<port>/index.html?paradigm=single&subject=0
 
 Only what the experiment needs is served: ``index.html``, ``experiment.js``, ``jspsych/*``,
-``stimuli/*.mp4`` and ``trials/*.json`` (GET and HEAD), and only files that really lie in this
+``config.json``, ``stimuli/*.mp4`` and ``trials/*.json`` (GET and HEAD), and only files that really lie in this
 folder (a symbolic link out of it is 404); everything else is 404, and there are no directory
-listings. ``POST /save?paradigm=<single|fast|double>&subject=<n>`` (n: 1 to 12 digits) takes
-the jsPsych CSV of the answers (at most 1 MB, a Content-Length required and every byte of it
-received; the columns ``paradigm, subject, trial, stimuli, response`` filled on every row, with
-that paradigm and subject) and writes ``<paradigm>_<n>.csv`` in the answers folder atomically
+listings. ``POST /save?paradigm=<single|fast|double|lipreading>&subject=<n>`` (n: 1 to 12 digits)
+takes the jsPsych CSV of the answers (at most 1 MB, a Content-Length required and every byte of it
+received; the columns ``paradigm, subject, task, response`` filled on every row, with that
+paradigm and subject, and ``trial, stimuli`` on every practice and test answer) and writes ``<paradigm>_<n>.csv`` in the answers folder atomically
 (an existing file is kept and the new one numbered); anything else is 400 and writes nothing.
 
 The answers folder (``--data``) is by default ``answers/`` beside the export folder this
@@ -33,13 +33,15 @@ import threading
 import urllib.parse
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-PARADIGMS = {"single", "fast", "double"}
-COLUMNS = ("paradigm", "subject", "trial", "stimuli", "response")
+PARADIGMS = {"single", "fast", "double", "lipreading"}
+COLUMNS = ("paradigm", "subject", "task", "response")
+#: Columns filled on the rows of the tasks that show clips.
+TRIAL_COLUMNS = {"practice": ("trial", "stimuli"), "response": ("trial", "stimuli")}
 MAX_BODY = 1 << 20
 SUBJECT = re.compile(r"[0-9]{1,12}")
 #: Where the answers go unless --data says: answers/ beside the export folder (``experiment/..``).
 DEFAULT_DATA = os.path.normpath(os.path.join(HERE, os.pardir, os.pardir, "answers"))
-SERVED = re.compile(r"/(index\.html|experiment\.js|jspsych/[A-Za-z0-9_.-]+|stimuli/[A-Za-z0-9_.-]+\.mp4|"
+SERVED = re.compile(r"/(index\.html|experiment\.js|config\.json|jspsych/[A-Za-z0-9_.-]+|stimuli/[A-Za-z0-9_.-]+\.mp4|"
                     r"trials/[A-Za-z0-9_.-]+\.json)")
 _SAVING = threading.Lock()
 
@@ -56,7 +58,8 @@ def check_answers(body: bytes, paradigm: str, subject: str) -> str | None:
     if missing:
         return f"the CSV lacks the columns {', '.join(missing)}"
     for i, r in enumerate(rows, 1):
-        if None in r or any(r[c] in (None, "") for c in COLUMNS):
+        needed = COLUMNS + TRIAL_COLUMNS.get(r.get("task"), ())
+        if None in r or any(r.get(c) in (None, "") for c in needed):
             return f"row {i} of the CSV is incomplete"
     if any(r["paradigm"] != paradigm or r["subject"] != subject for r in rows):
         return f"rows of another paradigm or subject than {paradigm} {subject}"
@@ -116,7 +119,7 @@ class Handler(http.server.SimpleHTTPRequestHandler):
         paradigm = query.get("paradigm", [""])[0]
         subject = query.get("subject", [""])[0]
         if url.path != "/save" or paradigm not in PARADIGMS or not SUBJECT.fullmatch(subject):
-            self.send_error(400, "POST /save?paradigm=<single|fast|double>&subject=<n> (n: 1 to 12 digits)")
+            self.send_error(400, "POST /save?paradigm=<single|fast|double|lipreading>&subject=<n> (n: 1 to 12 digits)")
             return
         length = self.headers.get("Content-Length")
         if length is None or not re.fullmatch(r"[0-9]+", length.strip()):
@@ -162,7 +165,7 @@ def serve(host: str = "127.0.0.1", port: int = 8000, data: str = DEFAULT_DATA) -
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description="Serve the visual Turing test and save its answers.")
+    ap = argparse.ArgumentParser(description="Serve the chapter 10 experiments and save their answers.")
     ap.add_argument("port", nargs="?", type=int, default=8000, help="port (0: any free one); default 8000")
     ap.add_argument("--host", default="127.0.0.1",
                     help="address to listen on; default 127.0.0.1 (this computer only), 0.0.0.0 for a lab network")

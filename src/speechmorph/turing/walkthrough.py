@@ -1,0 +1,130 @@
+"""A participant's way through the exported experiment in a browser (Playwright), page by page:
+what the browser test does, and how the screenshots of each page are made.
+
+    python -m speechmorph.turing.walkthrough results/<corpus>/turing/export docs/experiment
+
+serves the export with its ``server.py`` (answers into a temporary folder), takes part once in each
+paradigm in headless chromium, and saves a screenshot of each kind of page (``<paradigm>_<page>.png``).
+Needs Debian's chromium and the Playwright client (``make browser``).
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+#: The key a walker presses in the clip trials of each paradigm.
+KEYS = {"single": "r", "fast": "s", "double": "1"}
+#: What the walker picks in GRID's six slots (the first word of each).
+GRID_ANSWER = {"command": "bin", "colour": "blue", "preposition": "at", "letter": "a", "digit": "zero", "adverb": "again"}
+TYPED_ANSWER = "bin blue"
+#: Presses a key (keydown and keyup on jsPsych's root element, the body) if a clip is on the page.
+PRESS_DURING_CLIP = """key => {
+  if (!document.querySelector("video")) return false;
+  for (const type of ["keydown", "keyup"]) document.body.dispatchEvent(new KeyboardEvent(type, {key, bubbles: true}));
+  return true;
+}"""
+ATTENTION = re.compile(r"Attention check: press the (\w) key now")
+
+
+def take_part(page, url: str, paradigm: str, *, shots: Path | None = None, timeout_s: float = 120) -> list[str]:
+    """Go through the experiment at ``url`` as a participant who consents, answers the media check
+    right, presses :data:`KEYS` (or picks :data:`GRID_ANSWER` / types :data:`TYPED_ANSWER`) and
+    passes every attention check; returns the kinds of page seen, in order (a screenshot of the
+    first of each kind in ``shots``)."""
+    page.goto(url)
+    config = json.loads(page.evaluate("fetch('config.json').then(r => r.text())"))
+    seen: list[str] = []
+    phase = "trial"                                     # clips before the practice's end page are practice
+
+    def saw(kind: str) -> None:
+        if not seen or seen[-1] != kind:
+            seen.append(kind)
+            if shots is not None and not (shots / f"{paradigm}_{kind}.png").exists():
+                page.screenshot(path=str(shots / f"{paradigm}_{kind}.png"))
+
+    deadline = time.monotonic() + timeout_s
+    while True:
+        if time.monotonic() > deadline:
+            raise TimeoutError(f"{paradigm}: the experiment did not finish; pages seen: {seen}")
+        if page.query_selector("#failed"):
+            raise RuntimeError(f"{paradigm}: {page.inner_text('#failed')}")
+        if page.query_selector("#done"):
+            saw("completion")
+            return seen
+        text = page.inner_text("body")
+        check = ATTENTION.search(text)
+        if check:
+            saw("attention")
+            page.keyboard.press(check.group(1).lower())
+        elif page.query_selector("#consent"):
+            saw("consent")
+            page.check("#consent")
+            page.click("#jspsych-survey-html-form-next")
+        elif page.query_selector("form select"):
+            saw("lipreading_answer")
+            for slot, word in GRID_ANSWER.items():
+                page.select_option(f"select[name={slot}]", word)
+            page.click("#jspsych-survey-html-form-next")
+        elif page.query_selector("input[name=words]"):
+            saw("lipreading_answer")
+            page.fill("input[name=words]", TYPED_ANSWER)
+            page.click("#jspsych-survey-html-form-next")
+        elif page.query_selector(".jspsych-btn"):
+            buttons = page.query_selector_all(".jspsych-btn")
+            labels = [b.inner_text().strip() for b in buttons]
+            if config["media_check"]["answer"] in labels or any(label.startswith("Yes, I saw") for label in labels):
+                saw("media_check")
+                want = config["media_check"]["answer"] if paradigm != "lipreading" else labels[0]
+                buttons[labels.index(want)].click()
+            else:
+                if "That was the practice" in page.inner_text("body"):    # this page's text, not the last one's
+                    saw("practice_end")
+                    phase = "trial"
+                else:
+                    saw("instructions")
+                    phase = "practice" if "practice" in " ".join(labels).lower() else "trial"
+                buttons[0].click()
+        elif page.query_selector("video"):
+            saw("media_check" if "A test of your video" in text else phase)
+            if paradigm in KEYS:        # pressed in the page only while a clip shows (a fast clip ends by itself)
+                page.evaluate(PRESS_DURING_CLIP, KEYS[paradigm])
+        page.wait_for_timeout(100)
+
+
+def main(argv=None) -> int:
+    from playwright.sync_api import sync_playwright
+
+    export, out = (Path(a) for a in (argv or sys.argv[1:]))
+    out.mkdir(parents=True, exist_ok=True)
+    chromium = shutil.which("chromium")
+    if chromium is None:
+        raise SystemExit("Debian chromium is not installed (make browser installs it, as root)")
+    with tempfile.TemporaryDirectory() as answers:
+        server = subprocess.Popen([sys.executable, str(export / "experiment" / "server.py"), "0", "--data", answers],
+                                  stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        try:
+            port = int(re.search(r":(\d+)/", server.stdout.readline()).group(1))
+            with sync_playwright() as p:
+                browser = p.chromium.launch(executable_path=chromium, headless=True,
+                                            args=["--no-sandbox", "--autoplay-policy=no-user-gesture-required"])
+                page = browser.new_page(viewport={"width": 900, "height": 640})
+                for paradigm in ("single", "fast", "double", "lipreading"):
+                    pages = take_part(page, f"http://127.0.0.1:{port}/index.html?paradigm={paradigm}&subject=0",
+                                      paradigm, shots=out)
+                    print(f"{paradigm}: {' -> '.join(pages)}")
+                browser.close()
+        finally:
+            server.terminate()
+            server.wait(10)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
