@@ -101,8 +101,8 @@ def test_every_paradigm_runs_in_chromium_and_its_answers_are_analysed(browser, t
         for paradigm in PARADIGMS:
             pages = take_part(page, f"http://127.0.0.1:{port}/index.html?paradigm={paradigm}&subject=1", paradigm,
                               shots=shots)
-            assert pages[:3] == ["consent", "media_check", "instructions"], pages
-            assert pages[3] == "practice" and "practice_end" in pages and pages[-1] == "completion", pages
+            assert pages[:4] == ["consent", "media_check", "media_check_question", "instructions"], pages
+            assert pages[4] == "practice" and "practice_end" in pages and pages[-1] == "completion", pages
             assert "attention" in pages and pages.index("attention") > pages.index("practice_end"), pages
             assert page.inner_text("#code") == "C0DE42"
     finally:

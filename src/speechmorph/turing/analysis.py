@@ -1,10 +1,13 @@
 """Analysis of visual Turing test responses (Table 10.1) and an objective observer.
 
-Responses are jsPsych CSV files (one per subject and paradigm) with the columns the
-experiment writes: ``paradigm``, ``subject``, ``trial``, ``stimuli``, ``response``. With the
-answer key, each trial is scored correct or not; per paradigm the table gives the number of
-subjects, the mean % correct, and a two-sided one-sample t-test of the subjects' % correct
-against 50% (``t``, ``p``), as in Table 10.1.
+Responses are jsPsych CSV files (one per subject and paradigm) with the columns the experiment
+writes: ``paradigm``, ``subject``, ``participant`` (a recruitment id, or empty), ``task``
+(consent, media_check, practice, response, attention), ``trial``, ``stimuli``, ``response`` and,
+on attention checks, ``expected``. Only ``response`` rows are scored, with the answer key, each
+correct or not; subjects failing more attention checks than the exclusion rule allows are left
+out (:func:`excluded`). Per paradigm the table gives the number of subjects, the mean % correct,
+and a two-sided one-sample t-test of the subjects' % correct against 50% (``t``, ``p``), as in
+Table 10.1.
 """
 
 from __future__ import annotations

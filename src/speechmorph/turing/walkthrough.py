@@ -1,10 +1,12 @@
 """A participant's way through the exported experiment in a browser (Playwright), page by page:
 what the browser test does, and how the screenshots of each page are made.
 
-    python -m speechmorph.turing.walkthrough results/<corpus>/turing/export docs/experiment
+    python -m speechmorph.turing.walkthrough results/<corpus>/turing/export docs/experiment [--completion-code CODE]
 
 serves the export with its ``server.py`` (answers into a temporary folder), takes part once in each
-paradigm in headless chromium, and saves a screenshot of each kind of page (``<paradigm>_<page>.png``).
+paradigm in headless chromium, and saves the screenshots of :data:`SHOWN` (``<paradigm>_<page>.png``);
+``--completion-code`` shows the last page as it looks with a code (e.g. Prolific's), whatever the
+export's ``config.json`` says.
 Needs Debian's chromium and the Playwright client (``make browser``).
 """
 
@@ -19,11 +21,17 @@ import tempfile
 import time
 from pathlib import Path
 
+#: The pages worth a screenshot: those every paradigm shares once, and each paradigm's own.
+SHOWN = ("single_consent", "single_media_check", "single_media_check_question", "single_instructions",
+         "single_practice", "single_attention", "single_completion", "double_trial", "lipreading_media_check_question",
+         "lipreading_trial", "lipreading_lipreading_answer")
 #: The key a walker presses in the clip trials of each paradigm.
 KEYS = {"single": "r", "fast": "s", "double": "1"}
 #: What the walker picks in GRID's six slots (the first word of each).
 GRID_ANSWER = {"command": "bin", "colour": "blue", "preposition": "at", "letter": "a", "digit": "zero", "adverb": "again"}
 TYPED_ANSWER = "bin blue"
+#: The buttons of a page of choices (not a form's submit button).
+BUTTONS = "#jspsych-html-button-response-btngroup .jspsych-btn"
 #: Presses a key (keydown and keyup on jsPsych's root element, the body) if a clip is on the page.
 PRESS_DURING_CLIP = """key => {
   if (!document.querySelector("video")) return false;
@@ -76,11 +84,11 @@ def take_part(page, url: str, paradigm: str, *, shots: Path | None = None, timeo
             saw("lipreading_answer")
             page.fill("input[name=words]", TYPED_ANSWER)
             page.click("#jspsych-survey-html-form-next")
-        elif page.query_selector(".jspsych-btn"):
-            buttons = page.query_selector_all(".jspsych-btn")
+        elif page.query_selector(BUTTONS):
+            buttons = page.query_selector_all(BUTTONS)
             labels = [b.inner_text().strip() for b in buttons]
             if config["media_check"]["answer"] in labels or any(label.startswith("Yes, I saw") for label in labels):
-                saw("media_check")
+                saw("media_check_question")
                 want = config["media_check"]["answer"] if paradigm != "lipreading" else labels[0]
                 buttons[labels.index(want)].click()
             else:
@@ -101,12 +109,22 @@ def take_part(page, url: str, paradigm: str, *, shots: Path | None = None, timeo
 def main(argv=None) -> int:
     from playwright.sync_api import sync_playwright
 
-    export, out = (Path(a) for a in (argv or sys.argv[1:]))
+    import argparse
+
+    ap = argparse.ArgumentParser(description="Screenshots of the exported experiment's pages.")
+    ap.add_argument("export", type=Path, help="results/<corpus>/turing/export")
+    ap.add_argument("out", type=Path, help="folder of the screenshots")
+    ap.add_argument("--completion-code", help="the completion code the last page shows")
+    args = ap.parse_args(argv)
+    export, out = args.export, args.out
     out.mkdir(parents=True, exist_ok=True)
+    config = json.loads((export / "experiment" / "config.json").read_text())
+    if args.completion_code:
+        config["completion_code"] = args.completion_code
     chromium = shutil.which("chromium")
     if chromium is None:
         raise SystemExit("Debian chromium is not installed (make browser installs it, as root)")
-    with tempfile.TemporaryDirectory() as answers:
+    with tempfile.TemporaryDirectory() as answers, tempfile.TemporaryDirectory() as shots:
         server = subprocess.Popen([sys.executable, str(export / "experiment" / "server.py"), "0", "--data", answers],
                                   stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
         try:
@@ -115,10 +133,15 @@ def main(argv=None) -> int:
                 browser = p.chromium.launch(executable_path=chromium, headless=True,
                                             args=["--no-sandbox", "--autoplay-policy=no-user-gesture-required"])
                 page = browser.new_page(viewport={"width": 900, "height": 640})
+                page.route("**/config.json", lambda route: route.fulfill(body=json.dumps(config),
+                                                                         content_type="application/json"))
                 for paradigm in ("single", "fast", "double", "lipreading"):
                     pages = take_part(page, f"http://127.0.0.1:{port}/index.html?paradigm={paradigm}&subject=0",
-                                      paradigm, shots=out)
+                                      paradigm, shots=Path(shots), timeout_s=900)
                     print(f"{paradigm}: {' -> '.join(pages)}")
+                for name in SHOWN:             # a corpus without practice utterances has no practice page
+                    if (Path(shots) / f"{name}.png").exists():
+                        shutil.copyfile(Path(shots) / f"{name}.png", out / f"{name}.png")
                 browser.close()
         finally:
             server.terminate()

@@ -58,7 +58,7 @@ function mediaCheck(config, paradigm) {
   const choices = silent ? ["Yes, I saw the talker speak", "No, the video did not play"] : check.choices;
   const expected = silent ? 0 : choices.indexOf(check.answer);
   const question = silent ? "<p>Did the video play? The videos of this study have no sound.</p>"
-                          : "<p>Which word did the talker say last? If you heard nothing, turn the sound on and press the word you hear when it plays again.</p>";
+                          : "<p>Which word did the talker say last? If you heard nothing, turn the sound on and press any word: the clip plays again.</p>";
   return {
     timeline: [
       {type: jsPsychVideoKeyboardResponse, stimulus: ["stimuli/" + (silent ? check.silent_clip : check.clip)],
