@@ -151,6 +151,10 @@ def test_the_jatos_archive_runs_with_jatos_js_and_records_a_prolific_participant
         study = json.loads(z.read(f"{JATOS_DIR}.jas"))
         z.extractall(assets)
     assert study["version"] == "3" and study["data"]["dirName"] == JATOS_DIR
+    # JATOS 3.10.4's StudyProperties.validate: a title, a legal folder name that is none of its own
+    assert study["data"]["title"].strip() and JATOS_DIR not in ("jatos", "publix", "public", "assets",
+                                                                "study_assets_root", "study_assets")
+    assert not re.search(r"[\s*?\"\\/,`<>|:~!§$%&^°]", JATOS_DIR)
     (component,) = study["data"]["componentList"]
     assert (assets / JATOS_DIR / component["htmlFilePath"]).is_file()
     assert not (assets / JATOS_DIR / "server.py").exists()
