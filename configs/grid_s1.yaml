@@ -7,7 +7,7 @@ corpus:
   path: ../shared/corpora/grid_s1
   fps: 25
 articulation:
-  global_variance: 2.0      # GRID's mouths open to the real amplitude at 2 (README "Articulation")
+  global_variance: 1.0      # chosen for the default mouths (render.synthesis: samples) on the validation split (benchmarks/mouth.py): at 2 they open 1.31x the real, at 1 1.15x with the best teeth recall; MMM synthesis wants 2
 render:
   heldout_utterances: 30    # every held-out utterance re-synthesised: the lip-sync, appearance and observer figures on 30
   noise_level: 0.6          # the default's camera noise at 0.6 of its cheek-fitted level and its clips' temporal
