@@ -4,6 +4,7 @@ each also as a multiple of decoding the corpus' videos once (a baseline measured
     .venv/bin/python benchmarks/pipeline.py --configfile configs/grid_s1.yaml     # runs it
     .venv/bin/python benchmarks/pipeline.py --configfile configs/grid_s1.yaml --cores 1
     .venv/bin/python benchmarks/pipeline.py --synthetic 100 --json scaling_100.json  # scaling
+    .venv/bin/python benchmarks/pipeline.py --compare 8766ae5 --configfile configs/grid_s1.yaml
 
 Runs ``snakemake <stage>`` for each pipeline stage in order (the DVC stages, each a
 Snakemake target; a stage whose outputs are current runs nothing), then decodes every
@@ -13,6 +14,14 @@ single process (MB); what the stage added under ``results/<corpus>`` (MB, alloca
 blocks). ``--synthetic N`` runs the synthetic corpus with N utterances
 (``results/synthetic_N``). The stages run one after another, so the summed wall time is
 at least that of one ``snakemake all``, which may overlap stages.
+
+``--compare COMMIT`` instead runs ``snakemake all`` from empty results twice, one after the
+other on this machine: in a git worktree of COMMIT (the baseline), then in one of HEAD (this
+commit; uncommitted changes are not in it), each with its own ``--configfile`` files and its own
+package code (``PYTHONPATH``), this checkout's ``.venv`` and ``node_modules``, and ``../shared``
+beside it. It prints each run's wall time, CPU time, peak RSS of the largest process and the disk
+its results take, and this commit's ratios to the baseline. The worktrees are under
+``../.speechmorph-compare/`` and removed afterwards unless ``--keep``.
 """
 
 from __future__ import annotations
@@ -20,6 +29,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -76,7 +86,12 @@ def main() -> None:
     ap.add_argument("--synthetic", type=int, metavar="N", help="the synthetic corpus with N utterances")
     ap.add_argument("--cores", default="2")
     ap.add_argument("--json", type=Path, help="also write the measurements here (for benchmarks/scaling.py)")
+    ap.add_argument("--compare", metavar="COMMIT", help="run COMMIT and HEAD from empty results, one after the other")
+    ap.add_argument("--keep", action="store_true", help="with --compare: keep the worktrees and their results")
     args = ap.parse_args()
+    if args.compare:
+        print(compare(args.compare, args.configfile, args.cores, keep=args.keep))
+        return
     overlays = list(args.configfile)
     if args.synthetic:
         overlay = REPO / "results" / f"benchmark_logs_synthetic_{args.synthetic}" / "corpus.yaml"
@@ -102,6 +117,69 @@ def main() -> None:
     if args.json:
         args.json.write_text(json.dumps({"corpus": config["corpus"]["name"], "videos": len(videos), "frames": frames,
                                          "cores": args.cores, "stages": rows, "decode": decode}, indent=1) + "\n")
+
+
+def worktree(commit: str, where: Path) -> Path:
+    """A detached git worktree of ``commit`` at ``where`` (made anew), with this checkout's
+    ``.venv`` and ``node_modules`` linked in and ``../shared`` beside it as beside this repository."""
+    if where.exists():
+        subprocess.run(["git", "worktree", "remove", "--force", str(where)], cwd=REPO, check=False,
+                       capture_output=True)
+        shutil.rmtree(where, ignore_errors=True)
+    where.parent.mkdir(parents=True, exist_ok=True)
+    subprocess.run(["git", "worktree", "add", "--detach", "--force", str(where), commit], cwd=REPO, check=True,
+                   capture_output=True)
+    for name in (".venv", "node_modules"):
+        if (REPO / name).exists():
+            (where / name).symlink_to(REPO / name)
+    shared = where.parent / "shared"
+    if (REPO.parent / "shared").exists() and not shared.exists():
+        shared.symlink_to((REPO.parent / "shared").resolve())
+    return where
+
+
+def compare(commit: str, overlays: list[str], cores: str, *, keep: bool = False) -> str:
+    """Run ``snakemake all`` from empty results at ``commit`` and at HEAD, one after the other
+    (see the module text); returns the table of their costs and ratios."""
+    from speechmorph import config as params
+
+    base = REPO.parent / ".speechmorph-compare"
+    names = {}
+    for label, rev in (("baseline", commit), ("this", "HEAD")):
+        names[label] = subprocess.run(["git", "rev-parse", "--short", rev], cwd=REPO, check=True,
+                                      capture_output=True, text=True).stdout.strip()
+    runs = {}
+    try:
+        for label in ("baseline", "this"):
+            tree = worktree(names[label], base / label)
+            corpus = params.load([tree / "params.yaml", *(tree / o for o in overlays)], tree)["corpus"]["name"]
+            env = {**os.environ, "PYTHONPATH": str(tree / "src"), "NUMBA_CACHE_DIR": str(tree / ".numba_cache")}
+            cmd = [sys.executable, "-m", "snakemake", "all", "--cores", cores, *(["--configfile", *overlays] if overlays else [])]
+            print(f"{label} ({names[label]}): {' '.join(cmd[1:])} in {tree}", file=sys.stderr, flush=True)
+            start, log = time.monotonic(), base / f"{label}.log"
+            with open(log, "w") as out:
+                proc = subprocess.Popen(cmd, cwd=tree, env=env, stdout=out, stderr=subprocess.STDOUT)
+                _, status, usage = os.wait4(proc.pid, 0)
+            if os.waitstatus_to_exitcode(status) != 0:
+                raise RuntimeError(f"{label} ({names[label]}): snakemake all failed; see {log}")
+            runs[label] = {"wall_s": time.monotonic() - start, "cpu_s": usage.ru_utime + usage.ru_stime,
+                           "peak_mb": usage.ru_maxrss / 1024, "disk_mb": disk_mb(tree / "results" / corpus)}
+            print(f"{label}: {runs[label]['wall_s']:.0f} s", file=sys.stderr, flush=True)
+    finally:
+        if not keep:
+            for label in ("baseline", "this"):
+                subprocess.run(["git", "worktree", "remove", "--force", str(base / label)], cwd=REPO, check=False,
+                               capture_output=True)
+    lines = [f"`snakemake all --cores {cores}{''.join(' --configfile ' + o for o in overlays)}` from empty results, "
+             "one run after the other on this machine", "",
+             "| run | commit | wall (s) | CPU (s) | peak RSS (MB) | disk (MB) |", "|---|---|---:|---:|---:|---:|"]
+    for label, r in runs.items():
+        lines.append(f"| {label} | {names[label]} | {r['wall_s']:.0f} | {r['cpu_s']:.0f} | {r['peak_mb']:.0f} | "
+                     f"{r['disk_mb']:.0f} |")
+    b, t = runs["baseline"], runs["this"]
+    lines.append(f"| this / baseline | | {t['wall_s'] / b['wall_s']:.2f} | {t['cpu_s'] / b['cpu_s']:.2f} | "
+                 f"{t['peak_mb'] / b['peak_mb']:.2f} | {t['disk_mb'] / b['disk_mb']:.2f} |")
+    return "\n".join(lines)
 
 
 def table(rows: list[dict], decode: dict, frames: int, videos: int, corpus: str, cores: str) -> str:
