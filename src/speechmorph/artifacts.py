@@ -15,6 +15,7 @@ Stage functions, rule scripts and benchmarks open stage outputs only through the
 
 from __future__ import annotations
 
+import csv
 import json
 import os
 import re
@@ -179,8 +180,7 @@ class Region(Artifact):
         return np.load(self.frames_path, mmap_mode="r")
 
     def index(self) -> dict:
-        """``index.tsv`` as arrays (see :func:`speechmorph.mmm.region.read_index`)."""
-        from .mmm.region import read_index
+        """``index.tsv`` as arrays (:func:`read_index`)."""
         return read_index(self.index_path)
 
     def box(self) -> dict:
@@ -218,9 +218,9 @@ class Pca(Artifact):
         return np.load(self.coefficients_path)
 
     def whitened(self) -> np.ndarray:
-        """The coefficients divided by the square roots of the variances (S, D)."""
-        from .mmm.prototypes import whiten
-        return whiten(self.coefficients(), self.model()["variances"])
+        """The coefficients divided by the square roots of the variances (S, D) float64, as
+        :func:`speechmorph.mmm.prototypes.whiten` has it (not imported: nothing here reads a stage package)."""
+        return np.asarray(self.coefficients(), np.float64) / np.sqrt(np.asarray(self.model()["variances"], np.float64))
 
 
 class Prototypes(Artifact):
@@ -318,3 +318,13 @@ class SyntheticTruth(Artifact):
     def of_utterance(self, uid: str) -> dict:
         """One utterance's truth: ``homographies`` (T, 3, 3), ``displacement``, ``articulation``, ..."""
         return dict(np.load(self.path / f"{uid}.npz"))
+
+
+def read_index(path: Path) -> dict:
+    """A region's ``index.tsv`` as arrays: utterance (S,) str, frame (S,) int, holdout and valid (S,) bool."""
+    with open(path, newline="") as fh:
+        rows = list(csv.DictReader(fh, delimiter="\t"))
+    return {"utterance": np.array([r["utterance"] for r in rows]),
+            "frame": np.array([int(r["frame"]) for r in rows]),
+            "holdout": np.array([r["holdout"] == "1" for r in rows]),
+            "valid": np.array([r["valid"] == "1" for r in rows])}

@@ -164,7 +164,7 @@ def evaluate(frames: np.ndarray, index: dict, whitened: np.ndarray, prototype_ro
              est, *, cfg: dict, top_k: int, truth: Truth | None = None, examples: int = 6) -> dict:
     """The evaluation on every ``cfg['evaluate_every']``-th valid frame of the held-out utterances.
 
-    ``frames`` (S, H, W, 3) uint8; ``index`` from :func:`.region.read_index`; ``whitened`` (S, D)
+    ``frames`` (S, H, W, 3) uint8; ``index`` from :func:`speechmorph.artifacts.read_index`; ``whitened`` (S, D)
     PCA coefficients; ``prototype_rows`` (N,), I_1 first; ``correspondences`` (S, 2, H, W) (read
     only with a ``truth``); ``alpha``,
     ``beta`` (S, N) from the analysis; ``est`` the flow estimator for direct flows; ``truth``:

@@ -75,13 +75,3 @@ def extract(stable_dirs: list[Path], box: dict, holdout: set[str], *, out_dir: P
                                          "invalid_frames": [f"{r[1]}:{r[2]}" for r, v in zip(rows, valid) if not v],
                                          "holdout_utterances": sorted(holdout & {d.name for d in ok})})
     return total
-
-
-def read_index(path: Path) -> dict:
-    """``index.tsv`` as arrays: utterance (S,) str, frame (S,) int, holdout and valid (S,) bool."""
-    with open(path, newline="") as fh:
-        rows = list(csv.DictReader(fh, delimiter="\t"))
-    return {"utterance": np.array([r["utterance"] for r in rows]),
-            "frame": np.array([int(r["frame"]) for r in rows]),
-            "holdout": np.array([r["holdout"] == "1" for r in rows]),
-            "valid": np.array([r["valid"] == "1" for r in rows])}

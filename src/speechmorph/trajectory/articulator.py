@@ -169,9 +169,7 @@ def load(path) -> ThesisArticulator | ShapeArticulator:
     models of ``models.npz`` (:mod:`.final`)."""
     z = np.load(path)
     if "method" not in z.files:
-        from .final import load_models
-
-        (alpha, lam, order), (beta, _, _) = load_models(path, "alpha"), load_models(path, "beta")
+        (alpha, lam, order), (beta, _, _) = training.load_models(path, "alpha"), training.load_models(path, "beta")
         return ThesisArticulator(alpha, beta, lam, order)
     labeller = context.ContextLabeller(int(z["states"]), int(z["min_frames"]), {str(k) for k in z["kept"]})
     if "window_weights" in z.files:

@@ -19,16 +19,9 @@ import numpy as np
 
 from ..logs import Progress
 from . import articulator, dominance, training
-from .data import Utterance
+from .data import KINDS, Utterance, pairs
 
 log = logging.getLogger(__name__)
-
-KINDS = ("alpha", "beta")
-
-
-def _pairs(utts: list[Utterance], kind: str) -> list[tuple[list[str], np.ndarray]]:
-    return [(u.phones, u.params(kind)) for u in utts]
-
 
 def sse(models: training.PhoneModels, utts: list[Utterance], *, kind: str, lam: float, order: int) -> float:
     """Σ ||z - y||² over the utterances' frames (unseen phones backed off to the pooled Gaussian)."""
@@ -51,8 +44,8 @@ def evaluate_setting(utts: list[Utterance], test_sets: list[set[str]], *, lam: f
         train_u, test_u = split(utts, test)
         fold = {"fold": k, "test_utterances": len(test_u), "frames": int(sum(len(u.phones) for u in test_u))}
         for kind in KINDS:
-            start = training.fit_sample(_pairs(train_u, kind))
-            trained, history = training.train(start, _pairs(train_u, kind), lam=lam, order=order,
+            start = training.fit_sample(pairs(train_u, kind))
+            trained, history = training.train(start, pairs(train_u, kind), lam=lam, order=order,
                                               learning_rate=learning_rate, iterations=iterations)
             fold[kind] = {"untrained_sse": sse(start, test_u, kind=kind, lam=lam, order=order),
                           "trained_sse": sse(trained, test_u, kind=kind, lam=lam, order=order),
@@ -69,7 +62,7 @@ def evaluate_baselines(utts: list[Utterance], test_sets: list[set[str]]) -> dict
         train_u, test_u = split(utts, test)
         fold = {"fold": k, "frames": int(sum(len(u.phones) for u in test_u))}
         for kind in KINDS:
-            model = dominance.fit(_pairs(train_u, kind))
+            model = dominance.fit(pairs(train_u, kind))
             total = sum(float(((u.params(kind) - model.synthesize(u.phones)) ** 2).sum()) for u in test_u)
             constant = sum(float(((u.params(kind) - model.fallback) ** 2).sum()) for u in test_u)
             fold[kind] = {"sse": total, "constant_sse": constant, "rate": model.rate, "power": model.power}

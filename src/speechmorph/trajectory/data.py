@@ -33,6 +33,15 @@ class Utterance:
         return self.alpha if kind == "alpha" else self.beta
 
 
+#: The two trajectories of the thesis' phone models: shape α and appearance β.
+KINDS = ("alpha", "beta")
+
+
+def pairs(utts: list[Utterance], kind: str) -> list[tuple[list[str], np.ndarray]]:
+    """(phones, trajectory of ``kind``) of each utterance: what the phone models are trained on."""
+    return [(u.phones, u.params(kind)) for u in utts]
+
+
 def read_frame_phones(path: Path) -> list[str]:
     with open(path, newline="") as fh:
         return [row["phone"] for row in csv.DictReader(fh, delimiter="\t")]

@@ -14,7 +14,7 @@ import time
 import numpy as np
 
 from . import articulator, dominance, training
-from .crossval import KINDS, _pairs
+from .data import KINDS, pairs
 from ..atomic import write_npz
 from .data import Utterance
 
@@ -31,13 +31,13 @@ def fit_and_test(train: list[Utterance], test: list[Utterance], *, lam: float, o
     training time, and per test utterance the synthesised trajectories (``synth``)."""
     out = {"models": {}, "heldout_rms": {}, "training_seconds": {}, "synth": {u.id: {} for u in test}}
     for kind in KINDS:
-        pairs = _pairs(train, kind)
-        start = training.fit_sample(pairs)
+        data = pairs(train, kind)
+        start = training.fit_sample(data)
         t0 = time.perf_counter()
-        trained, history = training.train(start, pairs, lam=lam, order=order, learning_rate=learning_rate,
+        trained, history = training.train(start, data, lam=lam, order=order, learning_rate=learning_rate,
                                           iterations=iterations)
         out["training_seconds"][kind] = round(time.perf_counter() - t0, 2)
-        dom = dominance.fit(pairs)
+        dom = dominance.fit(data)
         out["models"][kind] = {"start": start, "trained": trained, "history": history}
         ys = {"untrained": [], "trained": [], "dominance": [], "constant": []}
         for u in test:
@@ -61,16 +61,6 @@ def save_models(path, result: dict, *, lam: float, order: int) -> None:
                    f"{kind}_sample_means": s.means, f"{kind}_sample_variances": s.variances, f"{kind}_floor": t.floor,
                    f"{kind}_pooled_mean": s.pooled[0], f"{kind}_pooled_variance": s.pooled[1]}
     write_npz(path, **arrays)
-
-
-def load_models(path, kind: str, trained: bool = True) -> tuple[training.PhoneModels, float, int]:
-    """The (trained or sample) models of one kind from ``models.npz``, with λ and the order."""
-    z = np.load(path)
-    prefix = f"{kind}_" if trained else f"{kind}_sample_"
-    models = training.PhoneModels([str(p) for p in z[f"{kind}_phones"]], z[f"{prefix}means"],
-                                  z[f"{prefix}variances"], z[f"{kind}_floor"],
-                                  (z[f"{kind}_pooled_mean"], z[f"{kind}_pooled_variance"]))
-    return models, float(z["lambda"]), int(z["order"])
 
 
 def fit_and_test_default(train: list[Utterance], test: list[Utterance], flows, *, cfg: dict, lam: float, order: int,

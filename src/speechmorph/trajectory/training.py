@@ -134,3 +134,13 @@ def train(models: PhoneModels, utterances: list[tuple[list[str], np.ndarray]], *
         history.append(total)
     history.append(sum(error_and_gradients(m, p, z, lam=lam, order=order)[0] for p, z in utterances))
     return m, history
+
+
+def load_models(path, kind: str, trained: bool = True) -> tuple[PhoneModels, float, int]:
+    """The (trained or sample) models of one kind from the thesis' ``models.npz``
+    (:mod:`.final` writes it), with λ and the order."""
+    z = np.load(path)
+    prefix = f"{kind}_" if trained else f"{kind}_sample_"
+    models = PhoneModels([str(p) for p in z[f"{kind}_phones"]], z[f"{prefix}means"], z[f"{prefix}variances"],
+                         z[f"{kind}_floor"], (z[f"{kind}_pooled_mean"], z[f"{kind}_pooled_variance"]))
+    return models, float(z["lambda"]), int(z["order"])
