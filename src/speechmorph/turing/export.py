@@ -23,7 +23,6 @@ Layout (``out_dir``):
 
 from __future__ import annotations
 
-import csv
 import json
 import shutil
 import uuid
@@ -33,12 +32,12 @@ from pathlib import Path
 
 import numpy as np
 
-from ..atomic import atomic_dir
+from ..atomic import atomic_dir, write_csv
 from ..words import normalise
 from .lipreading import GRID_SLOTS
 from .silent import silent_copy
-from .trials import (PARADIGMS, clip_keys, clip_names, practice_keys, practice_trials, subject_trials,
-                     with_attention_checks)
+from .trials import (PARADIGMS, attention_checks_for, clip_keys, clip_names, practice_keys, practice_trials,
+                     subject_trials, with_attention_checks)
 
 #: The answer key of an export folder: clip, utterance, kind, sound.
 ANSWER_KEY = "answer_key.csv"
@@ -54,6 +53,7 @@ JSPSYCH_FILES = (("jspsych/dist/index.browser.min.js", "jspsych.js"), ("jspsych/
                    for p in ("video-keyboard-response", "html-button-response", "html-keyboard-response",
                              "survey-html-form")))
 CORRECT_KEY = {"real": "r", "synthetic": "s", 1: "1", 2: "2"}
+CONDITION_COLUMNS = ("subject", "trial", "type", "stimulus_1", "stimulus_2", "correct_key")
 #: What index.html says where the JATOS copy loads jatos.js.
 JATOS_SLOT = "<!-- jatos.js -->"
 _FIXED_DATE = (2020, 1, 1, 0, 0, 0)
@@ -87,7 +87,7 @@ def export(clips: dict[tuple[str, str], Path], node_modules: Path, *, subjects: 
         raise ValueError(f"Turing export: practice utterances in the test: {sorted(set(practice_uids) & set(uids))}")
     names = clip_names(clip_keys(uids) + practice_keys(practice_uids), seed)
     sources = {**clips, **practice}
-    checks = min(settings["attention_checks"], len(uids))    # at most one after each trial
+    checks = attention_checks_for(settings["attention_checks"], uids)
     with atomic_dir(out_dir) as tmp:
         exp = tmp / "experiment"
         for sub in ("stimuli", "trials", "jspsych"):
@@ -110,14 +110,9 @@ def export(clips: dict[tuple[str, str], Path], node_modules: Path, *, subjects: 
                              media_check_transcript=media_check_transcript,
                              vocabulary=sorted({w for t in transcripts.values() for w in normalise(t)}))
         (exp / "config.json").write_text(json.dumps(config, indent=1) + "\n")
-        with open(tmp / ANSWER_KEY, "w", newline="") as fh:
-            w = csv.writer(fh, lineterminator="\n")
-            w.writerow(["clip", "utterance", "kind", "sound"])
-            w.writerows(sorted((n, u, k, s) for (u, k, s), n in names.items()))
-        with open(tmp / TRANSCRIPTS, "w", newline="") as fh:
-            w = csv.writer(fh, lineterminator="\n")
-            w.writerow(["utterance", "transcript"])
-            w.writerows(sorted(transcripts.items()))
+        write_csv(tmp / ANSWER_KEY, [{"clip": n, "utterance": u, "kind": k, "sound": s}
+                                     for n, u, k, s in sorted((n, u, k, s) for (u, k, s), n in names.items())])
+        write_csv(tmp / TRANSCRIPTS, [{"utterance": u, "transcript": t} for u, t in sorted(transcripts.items())])
         for paradigm in PARADIGMS:
             (exp / "trials" / f"practice_{paradigm}.json").write_text(
                 json.dumps(practice_trials(practice_uids, paradigm=paradigm, names=names)))
@@ -127,11 +122,8 @@ def export(clips: dict[tuple[str, str], Path], node_modules: Path, *, subjects: 
                                                checks=checks, paradigm=paradigm, subject=s, seed=seed)
                 (exp / "trials" / f"{paradigm}_{s}.json").write_text(
                     json.dumps([t if "attention" in t else {"stimuli": t["stimuli"]} for t in trials]))
-                rows += [(s, i, *condition_row(t)) for i, t in enumerate(trials)]
-            with open(tmp / f"conditions_{paradigm}.csv", "w", newline="") as fh:
-                w = csv.writer(fh, lineterminator="\n")
-                w.writerow(["subject", "trial", "type", "stimulus_1", "stimulus_2", "correct_key"])
-                w.writerows(rows)
+                rows += [dict(zip(CONDITION_COLUMNS, (s, i, *condition_row(t)))) for i, t in enumerate(trials)]
+            write_csv(tmp / f"conditions_{paradigm}.csv", rows)
         write_jatos_archive(exp, tmp / JATOS_ARCHIVE, page=page, seed=seed, title=settings["title"])
     return {"utterances": len(uids), "practice_utterances": len(practice_uids), "clips": len(names),
             "subjects_per_paradigm": subjects, "attention_checks": checks, "lipreading_response": response_format}

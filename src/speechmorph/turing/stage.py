@@ -19,7 +19,7 @@ from ..words import normalise
 from . import analysis, lipreading, power
 from .export import ANSWER_KEY, TRANSCRIPTS, export
 from .simulate import simulate
-from .trials import TURING_PARADIGMS
+from .trials import TURING_PARADIGMS, attention_checks_for
 
 
 def export_job(i, p, out: Path) -> dict:
@@ -70,7 +70,7 @@ def analyze(export_dir: Path, responses: list[Path], *, uids: list[str], simulat
     names = {(c["utterance"], c["kind"], c["sound"]): clip for clip, c in key.items()}
     with atomic_dir(Path(simulated_out)) as tmp:                 # the simulated run appears whole or not at all
         simulated = simulate(uids, names, subjects=simulated_subjects, seed=seed, out_dir=tmp, transcripts=transcripts,
-                             response_format=fmt, attention_checks=min(experiment["attention_checks"], len(uids)))
+                             response_format=fmt, attention_checks=attention_checks_for(experiment["attention_checks"], uids))
         paths, source = (responses, f"responses in {Path(responses[0]).parent}") if responses else \
             (simulated, "simulated subjects answering at chance")
         rows = analysis.read_rows(paths)

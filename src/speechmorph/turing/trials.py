@@ -76,6 +76,12 @@ def subject_trials(uids: list[str], *, paradigm: str, subject: int, names: dict,
             for n, i in enumerate(order)]
 
 
+def attention_checks_for(setting: int, uids: list[str]) -> int:
+    """The attention checks of a trial list of the utterances ``uids``: ``setting`` (turing.experiment
+    .attention_checks), at most one after each trial."""
+    return min(setting, len(uids))
+
+
 def with_attention_checks(trials: list[dict], *, checks: int, paradigm: str, subject: int, seed: int) -> list[dict]:
     """``trials`` with ``checks`` attention items ``{"attention": key}`` inserted at seeded
     positions (never first, never two in a row), each asking for a key of :data:`ATTENTION_KEYS`."""
