@@ -5,6 +5,7 @@ stages:
     cmd: .venv/bin/snakemake corpus --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
+    - workflow/Snakefile
     - workflow/rules/common.smk
     - src/speechmorph/params.schema.yaml
     - workflow/rules/corpus.smk
@@ -54,6 +55,7 @@ stages:
     cmd: .venv/bin/snakemake align --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
+    - workflow/Snakefile
     - workflow/rules/common.smk
     - src/speechmorph/params.schema.yaml
     - workflow/rules/align.smk
@@ -62,6 +64,12 @@ stages:
     - workflow/scripts/summarize_alignment.py
     - workflow/scripts/validate_corpus.py
     - src/speechmorph/__init__.py
+    - src/speechmorph/align/__init__.py
+    - src/speechmorph/align/aligner.py
+    - src/speechmorph/align/arpabet.py
+    - src/speechmorph/align/pronunciations.py
+    - src/speechmorph/align/stage.py
+    - src/speechmorph/align/summary.py
     - src/speechmorph/alignment.py
     - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
@@ -72,12 +80,6 @@ stages:
     - src/speechmorph/espeak.py
     - src/speechmorph/logs.py
     - src/speechmorph/media.py
-    - src/speechmorph/phonetic/__init__.py
-    - src/speechmorph/phonetic/aligner.py
-    - src/speechmorph/phonetic/arpabet.py
-    - src/speechmorph/phonetic/pronunciations.py
-    - src/speechmorph/phonetic/stage.py
-    - src/speechmorph/phonetic/summary.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/alignment_errors.py
     - src/speechmorph/timing.py
@@ -108,6 +110,7 @@ stages:
     cmd: .venv/bin/snakemake masks --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
+    - workflow/Snakefile
     - workflow/rules/common.smk
     - src/speechmorph/params.schema.yaml
     - workflow/rules/masks.smk
@@ -157,6 +160,7 @@ stages:
     cmd: .venv/bin/snakemake stabilize --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
+    - workflow/Snakefile
     - workflow/rules/common.smk
     - src/speechmorph/params.schema.yaml
     - workflow/rules/stabilize.smk
@@ -210,6 +214,7 @@ stages:
     cmd: .venv/bin/snakemake mmm --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
+    - workflow/Snakefile
     - workflow/rules/common.smk
     - src/speechmorph/params.schema.yaml
     - workflow/rules/mmm.smk
@@ -295,6 +300,7 @@ stages:
     cmd: .venv/bin/snakemake trajectory --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
+    - workflow/Snakefile
     - workflow/rules/common.smk
     - src/speechmorph/params.schema.yaml
     - workflow/rules/trajectory.smk
@@ -379,6 +385,7 @@ stages:
     cmd: .venv/bin/snakemake render --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
+    - workflow/Snakefile
     - workflow/rules/common.smk
     - src/speechmorph/params.schema.yaml
     - workflow/rules/render.smk
@@ -389,42 +396,32 @@ stages:
     - workflow/scripts/render_from_audio.py
     - workflow/scripts/render_heldout.py
     - src/speechmorph/__init__.py
+    - src/speechmorph/align/__init__.py
+    - src/speechmorph/align/aligner.py
+    - src/speechmorph/align/arpabet.py
+    - src/speechmorph/align/pronunciations.py
+    - src/speechmorph/align/stage.py
     - src/speechmorph/alignment.py
     - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
     - src/speechmorph/espeak.py
-    - src/speechmorph/flow.py
     - src/speechmorph/image_metrics.py
     - src/speechmorph/logs.py
     - src/speechmorph/media.py
     - src/speechmorph/mmm/__init__.py
-    - src/speechmorph/mmm/concatenate.py
-    - src/speechmorph/mmm/empca.py
-    - src/speechmorph/mmm/flows.py
-    - src/speechmorph/mmm/graph.py
     - src/speechmorph/mmm/model.py
-    - src/speechmorph/mmm/prototypes.py
     - src/speechmorph/mmm/qp.py
-    - src/speechmorph/mmm/region.py
-    - src/speechmorph/mmm/stage.py
     - src/speechmorph/mmm/warping.py
-    - src/speechmorph/npy_rows.py
-    - src/speechmorph/parallel.py
-    - src/speechmorph/phonetic/__init__.py
-    - src/speechmorph/phonetic/aligner.py
-    - src/speechmorph/phonetic/arpabet.py
-    - src/speechmorph/phonetic/pronunciations.py
-    - src/speechmorph/phonetic/stage.py
     - src/speechmorph/region_box.py
     - src/speechmorph/render/__init__.py
     - src/speechmorph/render/composite.py
     - src/speechmorph/render/encode.py
     - src/speechmorph/render/evaluation.py
-    - src/speechmorph/render/jobs.py
     - src/speechmorph/render/median.py
     - src/speechmorph/render/noise.py
     - src/speechmorph/render/novel.py
+    - src/speechmorph/render/renderer.py
     - src/speechmorph/render/selection.py
     - src/speechmorph/render/stage.py
     - src/speechmorph/render/texture.py
@@ -501,6 +498,7 @@ stages:
     cmd: .venv/bin/snakemake lipsync --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
+    - workflow/Snakefile
     - workflow/rules/common.smk
     - src/speechmorph/params.schema.yaml
     - workflow/rules/lipsync.smk
@@ -557,6 +555,7 @@ stages:
     cmd: .venv/bin/snakemake turing --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
+    - workflow/Snakefile
     - workflow/rules/common.smk
     - src/speechmorph/params.schema.yaml
     - workflow/rules/turing.smk
@@ -564,12 +563,16 @@ stages:
     - workflow/scripts/encode_real_clip.py
     - workflow/scripts/export_turing.py
     - src/speechmorph/__init__.py
+    - src/speechmorph/align/__init__.py
+    - src/speechmorph/align/aligner.py
+    - src/speechmorph/align/arpabet.py
+    - src/speechmorph/align/pronunciations.py
+    - src/speechmorph/align/stage.py
     - src/speechmorph/alignment.py
     - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py
     - src/speechmorph/errors.py
     - src/speechmorph/espeak.py
-    - src/speechmorph/flow.py
     - src/speechmorph/image_metrics.py
     - src/speechmorph/lipsync/__init__.py
     - src/speechmorph/lipsync/appearance.py
@@ -580,32 +583,18 @@ stages:
     - src/speechmorph/logs.py
     - src/speechmorph/media.py
     - src/speechmorph/mmm/__init__.py
-    - src/speechmorph/mmm/concatenate.py
-    - src/speechmorph/mmm/empca.py
-    - src/speechmorph/mmm/flows.py
-    - src/speechmorph/mmm/graph.py
     - src/speechmorph/mmm/model.py
-    - src/speechmorph/mmm/prototypes.py
     - src/speechmorph/mmm/qp.py
-    - src/speechmorph/mmm/region.py
-    - src/speechmorph/mmm/stage.py
     - src/speechmorph/mmm/warping.py
-    - src/speechmorph/npy_rows.py
-    - src/speechmorph/parallel.py
-    - src/speechmorph/phonetic/__init__.py
-    - src/speechmorph/phonetic/aligner.py
-    - src/speechmorph/phonetic/arpabet.py
-    - src/speechmorph/phonetic/pronunciations.py
-    - src/speechmorph/phonetic/stage.py
     - src/speechmorph/region_box.py
     - src/speechmorph/render/__init__.py
     - src/speechmorph/render/composite.py
     - src/speechmorph/render/encode.py
     - src/speechmorph/render/evaluation.py
-    - src/speechmorph/render/jobs.py
     - src/speechmorph/render/median.py
     - src/speechmorph/render/noise.py
     - src/speechmorph/render/novel.py
+    - src/speechmorph/render/renderer.py
     - src/speechmorph/render/selection.py
     - src/speechmorph/render/stage.py
     - src/speechmorph/render/texture.py
@@ -670,6 +659,7 @@ stages:
     cmd: .venv/bin/snakemake report --cores all --rerun-triggers code input params software-env
     deps:
     - Snakefile
+    - workflow/Snakefile
     - workflow/rules/common.smk
     - src/speechmorph/params.schema.yaml
     - workflow/rules/report.smk

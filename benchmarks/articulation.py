@@ -45,7 +45,6 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMB
     os.environ.setdefault(_var, "1")
 
 import argparse  # noqa: E402
-import json  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import cv2  # noqa: E402
@@ -54,11 +53,11 @@ from speechmorph import config, media  # noqa: E402
 from speechmorph.lipsync import measures  # noqa: E402
 from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
 from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
-from speechmorph.artifacts import (Alignment, Analysis, Flows, IngestedUtterance, Motion, Pca, Region,  # noqa: E402
-                                   SyntheticTruth)
+from speechmorph.artifacts import (Alignment, Analysis, Background, Flows, IngestedUtterance, Motion, NoiseModel, Pca,  # noqa: E402
+                                   Region, SweepOptimum, SyntheticTruth)
 from speechmorph.render.novel import ping_pong  # noqa: E402
 from speechmorph.render import selection  # noqa: E402
-from speechmorph.render.stage import MouthModel, colour_matched, compare, composited, positive_beta  # noqa: E402
+from speechmorph.render.renderer import MouthModel, colour_matched, compare, composited, positive_beta  # noqa: E402
 from speechmorph.trajectory import articulation, articulator, data  # noqa: E402
 from speechmorph.trajectory.stage import read_sweep_rows  # noqa: E402
 
@@ -149,7 +148,7 @@ def measure(r: Path, art, test, how: dict, mouth: MouthModel, real_lm: dict, det
 def footage_table(r: Path, art, test, mouth: MouthModel, real_lm: dict, detector, top_k: int) -> None:
     """The default render of each held-out utterance (from its alignment) composited onto other
     footage: what the footage around the mouth does to the landmark figures."""
-    background = json.loads((r / "render" / "background.json").read_text())["id"]
+    background = Background.of(r).utterance()
     bg_frames, bg_homs = own_footage(r, background)
     print(f"\nfootage around the synthetic mouth (default; background {background})")
     print(f"{'footage':48s} {'open r':>7s} {'LMD':>5s} {'ampl.':>6s}")
@@ -198,8 +197,8 @@ def main() -> None:
     train, heldout, _ = data.split_usable(utts)
     test = sorted(heldout, key=lambda u: u.id)[: args.utterances]
     flows = Flows.of(r).arrays()["flows"]
-    best = json.loads((r / "trajectory" / "optimum.json").read_text())["default"]
-    mouth = MouthModel.load(Region.of(r).path, Flows.of(r).path, r / "render" / "noise.npz", method="default")
+    best = SweepOptimum.of(r).read()["default"]
+    mouth = MouthModel.load(Region.of(r).path, Flows.of(r).path, NoiseModel.of(r).path, method="default")
     real_lm = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz")
     detector = LandmarkDetector()
     traj = params["trajectory"]

@@ -34,7 +34,7 @@ import numpy as np  # noqa: E402
 from speechmorph.artifacts import Analysis, Flows, Prototypes, Region  # noqa: E402
 from speechmorph.flow import FlowEstimator  # noqa: E402
 from speechmorph.mmm.flows import direct  # noqa: E402
-from speechmorph.mmm.stage import load_model  # noqa: E402
+from speechmorph.mmm.model import load_model  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -14,7 +14,7 @@ own alignment onto its own frames as the render stage does (colour matched, comp
 encoded) and measured against its real clip: by dlib landmarks the opening correlation and LMD
 (:mod:`speechmorph.lipsync.measures`), by :mod:`speechmorph.lipsync.appearance` teeth recall and
 precision, the teeth share, sharpness and frame-to-frame change as ratios to the real clip's,
-lip ΔE; and mouth-region PSNR / SSIM against the real (stabilised) region.
+lip ΔE; and mouth-region PSNR / SSIM against the real (stabilized) region.
 """
 
 from __future__ import annotations
@@ -25,7 +25,6 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMB
     os.environ.setdefault(_var, "1")
 
 import argparse  # noqa: E402
-import json  # noqa: E402
 import time  # noqa: E402
 from dataclasses import replace  # noqa: E402
 from pathlib import Path  # noqa: E402
@@ -34,13 +33,14 @@ import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
 from speechmorph import config, media  # noqa: E402
-from speechmorph.artifacts import Alignment, Analysis, CorpusMasks, Flows, IngestedUtterance, Motion, Pca, Region  # noqa: E402
+from speechmorph.artifacts import (Alignment, Analysis, CorpusMasks, Flows, IngestedUtterance, Motion, NoiseModel, Pca,  # noqa: E402
+                                   Region, SweepOptimum)
 from speechmorph.lipsync import appearance, measures  # noqa: E402
 from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
 from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
 from speechmorph.render import texture  # noqa: E402
 from speechmorph.render.selection import SampleBank  # noqa: E402
-from speechmorph.render.stage import MouthModel, colour_matched, compare, composited, positive_beta  # noqa: E402
+from speechmorph.render.renderer import MouthModel, colour_matched, compare, composited, positive_beta  # noqa: E402
 from speechmorph.trajectory import articulator, data  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
@@ -99,7 +99,7 @@ def main() -> None:
         index["holdout"] = index["holdout"] | np.isin(index["utterance"], [u.id for u in test])
     else:
         test, fit = sorted(heldout, key=lambda u: u.id)[: args.utterances], train
-    best = json.loads((r / "trajectory" / "optimum.json").read_text())["default"]
+    best = SweepOptimum.of(r).read()["default"]
     traj = params["trajectory"]
     flows = Flows.of(r).arrays()["flows"]
     arts = {}
@@ -114,7 +114,7 @@ def main() -> None:
         return arts[key]
 
     art = art_of(None)
-    mouth = MouthModel.load(region.path, Flows.of(r).path, r / "render" / "noise.npz", method="default")
+    mouth = MouthModel.load(region.path, Flows.of(r).path, NoiseModel.of(r).path, method="default")
     bank = SampleBank.of(art, index, Analysis.of(r).alpha())
     t0 = time.perf_counter()
     banks = {"region": region.frames(), "lanczos": lanczos_bank(r, index, {u.id for u in fit}, CorpusMasks.of(r).arrays(),

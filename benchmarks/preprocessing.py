@@ -3,7 +3,7 @@
     .venv/bin/python benchmarks/preprocessing.py [--clips 10] [--grid ../shared/corpora/grid_s1]
 
 - alignment: pocketsphinx forced alignment, real-time factor (aligner time / audio time);
-- stabilisation, one core (OpenCV limited to one thread): frames per second of the
+- stabilization, one core (OpenCV limited to one thread): frames per second of the
   head tracking (grid correspondences + robust homography fit) + warp, with the dense DIS flow,
   the sparse Lucas-Kanade points (``stabilize.correspondences``) and the dense ILK flow (one
   clip), and plain decoding of the same frames as the baseline measured in the same run.
@@ -22,7 +22,7 @@ from speechmorph import media
 from speechmorph.alignment import read_grid_align, words_of
 from speechmorph.artifacts import CorpusMasks
 from speechmorph.masks import auto
-from speechmorph.phonetic.aligner import ForcedAligner
+from speechmorph.align.aligner import ForcedAligner
 from speechmorph.stabilize import warp
 from speechmorph.flow import FlowEstimator, to_grey
 from speechmorph.stabilize.stage import head_box
@@ -77,7 +77,7 @@ def main() -> None:
                 warp.to_reference(frame, tracker(to_grey(frame)).h)
         fps = count / (time.perf_counter() - t0)
         what = "sparse Lucas-Kanade" if kind == "sparse" else f"dense {backend}"
-        print(f"stabilisation (tracking + warp), {what}: {count} frames at {fps:.1f} frames/s on one core "
+        print(f"stabilization (tracking + warp), {what}: {count} frames at {fps:.1f} frames/s on one core "
               f"({decode_fps / fps:.0f}x the decoding time)")
 
 

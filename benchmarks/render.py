@@ -2,7 +2,7 @@
 
     .venv/bin/python benchmarks/render.py [--results results/grid_s1] [--utterances 3]
 
-Renders held-out utterances as the render stage does (:class:`speechmorph.render.jobs.Renderer`),
+Renders held-out utterances as the render stage does (:class:`speechmorph.render.stage.Renderer`),
 by both articulation methods (thesis-exact: trajectory 7.6 on α and β, MMM synthesis with the
 top-K β, camera noise; default: the window regression in the session-normalised space, variance
 compensation, its mouths by MMM synthesis, by sample selection (``render.synthesis: selection``)
@@ -30,10 +30,11 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 from speechmorph import media  # noqa: E402
-from speechmorph.artifacts import Alignment, Analysis, Flows, IngestedUtterance, Motion, Region, TextureBank  # noqa: E402
+from speechmorph.artifacts import (Alignment, Analysis, Articulator, Flows, IngestedUtterance, Motion, NoiseModel, Region,  # noqa: E402
+                                   TextureBank)
 from speechmorph.render.encode import write_mp4  # noqa: E402
-from speechmorph.render.jobs import Renderer  # noqa: E402
-from speechmorph.render.stage import audio_of  # noqa: E402
+from speechmorph.render.stage import Renderer  # noqa: E402
+from speechmorph.render.renderer import audio_of  # noqa: E402
 from speechmorph.trajectory.data import read_frame_phones  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
@@ -70,8 +71,8 @@ def main() -> None:
         base = frames / (time.perf_counter() - t0)
         for name, (method, synthesis, kernel) in methods.items():
             t0 = time.perf_counter()
-            path = r / "trajectory" / ("models.npz" if method == "thesis" else "articulator.npz")
-            renderer = Renderer(Region.of(r).path, Flows.of(r).path, r / "render" / "noise.npz", path, method,
+            path = Articulator.for_method(r, method).path
+            renderer = Renderer(Region.of(r).path, Flows.of(r).path, NoiseModel.of(r).path, path, method,
                                 synthesis=synthesis, compositing=kernel, **common)
             setup = time.perf_counter() - t0
             _render(work[0], renderer, Path(tmp) / "warm.mp4")                # compile

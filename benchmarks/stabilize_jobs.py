@@ -8,7 +8,7 @@ first ``--clips`` utterances, the two jobs of an utterance (``estimate_motion``,
 (``metric_phases`` 1) and on the params' share of them, alternately ``--rounds`` times (the
 machine's speed varies; the best time of each is printed), and the region's pixels made both
 ways: the whole frame warped, eyes pasted, cropped and cut, against the box alone
-(:func:`speechmorph.stabilize.stage.stabilised_region`), checked equal.
+(:func:`speechmorph.stabilize.stage.stabilized_region`), checked equal.
 """
 
 from __future__ import annotations
@@ -58,9 +58,9 @@ def time_region(clips: Clips, r: Path) -> tuple[float, float]:
         homs = np.load(Motion.of(r, uid=ingest.name).homographies)
         for i, frame in enumerate(media.iter_frames(IngestedUtterance(ingest).frames)):
             t0 = time.perf_counter()
-            a = cut(stage.stabilised(warp.to_reference(frame, homs[i]), clips.masks, clips.box["margin_px"]), clips.box)
+            a = cut(stage.stabilized(warp.to_reference(frame, homs[i]), clips.masks, clips.box["margin_px"]), clips.box)
             t1 = time.perf_counter()
-            b = stage.stabilised_region(frame, homs[i], clips.masks, clips.box)
+            b = stage.stabilized_region(frame, homs[i], clips.masks, clips.box)
             whole, box_only = whole + t1 - t0, box_only + time.perf_counter() - t1
             if not np.array_equal(a, b):
                 raise SystemExit(f"{ingest.name} frame {i}: the box-only region differs from the whole frame's")
@@ -91,7 +91,7 @@ def main() -> None:
         best["share"] = min(best["share"], time_jobs(clips, cfg))
     for name, label in (("every", "metric_phases 1"), ("share", f"metric_phases {cfg['metric_phases']}")):
         per_frame = 1000 * best[name] / clips.frames
-        print(f"motion + stabilise jobs, {label}: {best[name]:.2f} s, {per_frame:.1f} ms per frame")
+        print(f"motion + stabilize jobs, {label}: {best[name]:.2f} s, {per_frame:.1f} ms per frame")
     print(f"ratio: {best['share'] / best['every']:.2f}")
     whole, box_only = time_region(clips, r)
     print(f"region pixels: whole frame warped then cut {1000 * whole / clips.frames:.2f} ms per frame, "

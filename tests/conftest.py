@@ -71,7 +71,7 @@ def synthetic_corpus(tmp_path_factory):
     import fcntl
 
     from speechmorph.alignment import read_textgrid
-    from speechmorph.phonetic.aligner import frame_phones
+    from speechmorph.align.aligner import frame_phones
     from speechmorph.synthetic import generate
 
     root = _shared_dir(tmp_path_factory, "synthetic")

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from speechmorph.artifacts import IngestedUtterance, Motion, Recorded, Region, StabilisedUtterance
+from speechmorph.artifacts import IngestedUtterance, Motion, Recorded, Region, StabilizedUtterance
 from speechmorph.report.timing import rule_costs
 from speechmorph.workflow_tools.code_digest import package_files
 
@@ -44,7 +44,7 @@ def test_artifacts_know_their_paths_and_records(tmp_path):
     assert found[0].ok and found[0].skip_reason is None
     assert not found[1].ok and found[1].skip_reason == "no audio stream"
     with pytest.raises(FileNotFoundError, match="not a complete stage output"):
-        StabilisedUtterance(tmp_path / "nowhere").record
+        StabilizedUtterance(tmp_path / "nowhere").record
 
 
 def test_rule_costs_sum_each_rules_jobs(tmp_path):
@@ -74,7 +74,7 @@ def test_dvc_code_deps_are_the_import_closure():
 
 
 def test_no_module_imports_a_later_stage():
-    order = ["corpus", "phonetic", "masks", "stabilize", "mmm", "trajectory", "render", "say", "lipsync", "turing"]
+    order = ["corpus", "align", "masks", "stabilize", "mmm", "trajectory", "render", "say", "lipsync", "turing"]
     for p in (REPO / "src" / "speechmorph").rglob("*.py"):
         rel = p.relative_to(REPO / "src" / "speechmorph").parts
         if rel[0] not in order:

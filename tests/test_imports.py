@@ -7,12 +7,12 @@ import ast
 from conftest import REPO
 
 SRC = REPO / "src"
-#: The stages' packages in pipeline order (align's is ``phonetic``).
-STAGES = ("corpus", "phonetic", "masks", "stabilize", "mmm", "trajectory", "render", "lipsync", "turing", "report")
+#: The stages' packages in pipeline order.
+STAGES = ("corpus", "align", "masks", "stabilize", "mmm", "trajectory", "render", "lipsync", "turing", "report")
 #: Packages that drive the stages from outside (the command line, ``say``, the workflow's helpers).
 DRIVERS = ("cli", "say", "workflow_tools")
 #: The imports against the order that remain: the masks stage registers frames with the
-#: stabilisation stage's homography and warp before that stage runs (a move for another change).
+#: stabilization stage's homography and warp before that stage runs (a move for another change).
 KNOWN = {("speechmorph.masks.auto", "speechmorph.stabilize.homography"),
          ("speechmorph.masks.auto", "speechmorph.stabilize.warp")}
 
@@ -103,4 +103,4 @@ def test_nothing_is_imported_against_the_stage_order():
 def test_the_graph_sees_function_level_imports():
     """A function-level import is an edge (render's lip opening, imported inside a function of
     the Turing analysis), so the two tests above would see one against the order."""
-    assert "speechmorph.render.stage" in graph()["speechmorph.turing.analysis"]
+    assert "speechmorph.render.renderer" in graph()["speechmorph.turing.analysis"]

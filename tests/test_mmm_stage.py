@@ -55,16 +55,16 @@ def test_true_correspondence_composes_the_fields_and_the_pose():
 
 
 def test_an_utterance_skipped_at_alignment_is_in_no_set_of_the_region(tmp_path):
-    """At 8766ae5 an utterance skipped at alignment (but stabilised) was still held out by the region,
+    """At 8766ae5 an utterance skipped at alignment (but stabilized) was still held out by the region,
     and the trajectory sweep failed on its missing frame_phones.tsv."""
     from speechmorph import media
-    from speechmorph.artifacts import Alignment, Region, StabilisedUtterance
+    from speechmorph.artifacts import Alignment, Region, StabilizedUtterance
 
     box = {"x": 0, "y": 0, "width": 8, "height": 6, "margin_px": 0}
     masks = {name: np.ones((6, 8), bool) for name in ("mouth", "head", "eyes", "background")}
     stable, aligned = [], []
     for k, uid in enumerate(("u0", "u1", "u2", "u3")):
-        s, a = StabilisedUtterance(tmp_path / "stable" / uid), Alignment(tmp_path / "aligned" / uid)
+        s, a = StabilizedUtterance(tmp_path / "stable" / uid), Alignment(tmp_path / "aligned" / uid)
         s.path.mkdir(parents=True)
         a.path.mkdir(parents=True)
         frames = np.random.default_rng(k).integers(0, 256, (3, 6, 8, 3), dtype=np.uint8)

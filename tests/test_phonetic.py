@@ -10,8 +10,8 @@ from speechmorph.alignment import Segment, read_grid_align
 from speechmorph.errors import InputError
 from speechmorph.espeak import SpeechError
 from speechmorph import words
-from speechmorph.phonetic import pronunciations, stage
-from speechmorph.phonetic.aligner import ForcedAligner, boundary_errors, frame_phones
+from speechmorph.align import pronunciations, stage
+from speechmorph.align.aligner import ForcedAligner, boundary_errors, frame_phones
 
 
 @pytest.fixture(scope="module")

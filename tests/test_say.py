@@ -6,9 +6,9 @@ import wave
 import pytest
 
 from speechmorph import cli
-from speechmorph.phonetic.aligner import ForcedAligner
+from speechmorph.align.aligner import ForcedAligner
 from speechmorph import espeak
-from speechmorph.phonetic import arpabet
+from speechmorph.align import arpabet
 from speechmorph.say import pronounce
 
 from conftest import REPO

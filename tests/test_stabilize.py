@@ -1,4 +1,4 @@
-"""Head stabilisation: robust homography fits, recovered synthetic head motion, warping and cropping."""
+"""Head stabilization: robust homography fits, recovered synthetic head motion, warping and cropping."""
 
 import json
 
@@ -6,7 +6,7 @@ import cv2
 import numpy as np
 import pytest
 
-from speechmorph.artifacts import StabilisedUtterance, path_from
+from speechmorph.artifacts import StabilizedUtterance, path_from
 from speechmorph.media import iter_frames, read_frames
 from speechmorph.stabilize import homography, stage, warp
 from speechmorph.flow import FlowEstimator
@@ -96,10 +96,10 @@ def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path, kind):
     box = {"x": 10, "y": 30, "width": 40, "height": 24, "margin_px": 4}
     out = stage.stabilize_utterance(ingest, tmp_path / "motion", masks, cfg=cfg, out_dir=tmp_path / "stable",
                                     box=box)
-    stable = read_frames(StabilisedUtterance(tmp_path / "stable").region)
+    stable = read_frames(StabilizedUtterance(tmp_path / "stable").region)
     assert stable.shape[1:3] == (24, 40) and len(stable) == record["frames"] and out["box"] == box
     homs = np.load(tmp_path / "motion" / "homographies.npy")
-    whole = stage.stabilised(warp.to_reference(read_frames(c["frames"][3])[7], homs[7]), masks, 4)
+    whole = stage.stabilized(warp.to_reference(read_frames(c["frames"][3])[7], homs[7]), masks, 4)
     assert whole.shape[:2] == (h - 8, w - 8) and np.array_equal(stable[7], whole[30:54, 10:50])
     assert np.median(out["residual_after_px"]) < 0.25 * np.median(record["residual_before_px"])
 

@@ -8,7 +8,7 @@ import pytest
 
 from speechmorph import timing
 from speechmorph.lipsync.stage import clip_paths
-from speechmorph.render.jobs import evaluate_heldout
+from speechmorph.render.stage import evaluate_heldout
 from speechmorph.report.timing import speeds
 from speechmorph.trajectory.joint import background_choice
 from speechmorph.trajectory.stage import chosen_settings

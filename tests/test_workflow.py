@@ -452,6 +452,13 @@ def test_lint_is_clean():
     assert proc.returncode == 0, proc.stdout + proc.stderr
 
 
+def test_snakefmt_is_clean():
+    """The rules files as snakefmt writes them (line length in pyproject.toml), with no warning."""
+    proc = subprocess.run([sys.executable, "-m", "snakefmt", "--check", "Snakefile", "workflow"], cwd=REPO,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0 and "WARNING" not in proc.stderr, proc.stdout + proc.stderr
+
+
 def test_committed_dvc_yaml_is_current():
     assert (REPO / "dvc.yaml").read_text() == dvc_yaml.render_workflow(), \
         "dvc.yaml is stale: run `make dvc-yaml` and commit it"

@@ -9,7 +9,7 @@ Conventions used across the package
 - Flow fields are float32 arrays shaped (2, H, W) holding (dx, dy): the pixel of
   the reference image at p = (x, y) corresponds to p + (dx, dy) in the other
   image (thesis eq. 6.1).
-- Homographies are 3x3 float64 matrices mapping reference (stabilised)
+- Homographies are 3x3 float64 matrices mapping reference (stabilized)
   coordinates to frame coordinates, in pixels, x to the right, y down.
 - Phones are ARPAbet without stress digits, lower case, plus ``sil``.
 """

@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-#: The stabilised frames of an utterance cut to the MMM region, lossless (FFV1 in Matroska).
+#: The stabilized frames of an utterance cut to the MMM region, lossless (FFV1 in Matroska).
 REGION_VIDEO = "region.mkv"
 #: The record of a per-utterance stage folder (``status``: ``ok`` or ``skipped`` with a ``reason``).
 RECORD = "record.json"
@@ -148,11 +148,11 @@ class Motion(Recorded):
     own_reference = _file("own_reference.npy", "the first non-blank frame warped onto the reference, grey uint8")
 
 
-class StabilisedUtterance(Recorded):
-    """Stabilised frames of one utterance cut to the MMM region (stabilize stage)."""
+class StabilizedUtterance(Recorded):
+    """Stabilized frames of one utterance cut to the MMM region (stabilize stage)."""
 
     PATTERN = "stabilize/utterances/{uid}"
-    region = _file(REGION_VIDEO, "stabilised frames (reference eyes pasted, cropped) cut to the record's box")
+    region = _file(REGION_VIDEO, "stabilized frames (reference eyes pasted, cropped) cut to the record's box")
     homographies = _file(HOMOGRAPHIES, "(T, 3, 3) float64 the frames were warped by")
 
 
@@ -278,6 +278,52 @@ class Analysis(Artifact):
 
 def _sibling(suffix: str, doc: str) -> property:
     return property(lambda self: self.path.parent / (self.path.name + suffix), doc=f"``<name>{suffix}``: {doc}")
+
+
+class SweepOptimum(Artifact):
+    """The λ × smoothness order chosen by the cross-validated sweep (trajectory stage):
+    ``trajectory/optimum.json`` (``lambda``, ``order``; ``default``: the default method's)."""
+
+    PATTERN = "trajectory/optimum.json"
+
+    def read(self) -> dict:
+        return json.loads(self.path.read_text())
+
+
+class PhoneModels(Artifact):
+    """The thesis' trained phone models (trajectory stage; :mod:`speechmorph.trajectory.final`):
+    ``trajectory/models.npz``."""
+
+    PATTERN = "trajectory/models.npz"
+
+
+class Articulator(Artifact):
+    """The default method's trained articulator (trajectory stage;
+    :mod:`speechmorph.trajectory.articulator`): ``trajectory/articulator.npz``."""
+
+    PATTERN = "trajectory/articulator.npz"
+
+    @classmethod
+    def for_method(cls, results, method: str) -> Artifact:
+        """What the articulator of ``method`` (``thesis`` or ``default``) loads: the phone models
+        or the default's articulator."""
+        return (PhoneModels if method == "thesis" else cls).of(results)
+
+
+class NoiseModel(Artifact):
+    """The camera-noise model (render stage; :mod:`speechmorph.render.noise`): ``render/noise.npz``."""
+
+    PATTERN = "render/noise.npz"
+
+
+class Background(Artifact):
+    """The background utterance of new renders (render stage): ``render/background.json``
+    (``id``, ``rule``)."""
+
+    PATTERN = "render/background.json"
+
+    def utterance(self) -> str:
+        return json.loads(self.path.read_text())["id"]
 
 
 class SaidSentence(Artifact):

@@ -24,13 +24,13 @@ from pathlib import Path
 import yaml
 
 from . import config
-from .artifacts import Analysis, Flows, SaidSentence
+from .artifacts import Analysis, Articulator, Flows, NoiseModel, PhoneModels, SaidSentence
 from .errors import ParamsError
 from .words import dropped_symbols, normalise
 from . import espeak
 
 #: The outputs of the training run that rendering needs (relative to results/<corpus>).
-TRAINED = ["trajectory/models.npz", "trajectory/articulator.npz", "render/noise.npz", Flows.PATTERN, Analysis.PATTERN]
+TRAINED = [PhoneModels.PATTERN, Articulator.PATTERN, NoiseModel.PATTERN, Flows.PATTERN, Analysis.PATTERN]
 #: The jobs `say` may run.
 SAY_RULES = ["say_speech", "render_say", "choose_background", "extract_texture_bank"]
 

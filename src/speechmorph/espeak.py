@@ -3,7 +3,7 @@ espeak`` installs it).
 
 :func:`speak` writes a sentence as 16 kHz mono 16-bit PCM (eSpeak writes 22,050 Hz, which the
 aligner cannot use; FFmpeg's resampler converts it); :func:`phonemes` gives a word's phonemes
-in eSpeak's ASCII mnemonics (``espeak-ng -x``), which :mod:`speechmorph.phonetic.arpabet` maps to the dictionary's
+in eSpeak's ASCII mnemonics (``espeak-ng -x``), which :mod:`speechmorph.align.arpabet` maps to the dictionary's
 phone set.
 """
 

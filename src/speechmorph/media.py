@@ -18,7 +18,7 @@ import numpy as np
 from .atomic import atomic_file
 from .errors import InputError
 
-#: Lossless codec of the stabilised regions: FFV1 on 8-bit RGB in Matroska (~75 MB per
+#: Lossless codec of the stabilized regions: FFV1 on 8-bit RGB in Matroska (~75 MB per
 #: minute of whole 360x288 GRID frames, measured; raw arrays would take 466 MB).
 CACHE_CODEC = "ffv1"
 CACHE_PIX_FMT = "bgr0"

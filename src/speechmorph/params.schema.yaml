@@ -56,7 +56,7 @@ properties:
         default: 12
         description: >
           Utterances per job of the per-utterance steps (ingest, alignment, head motion,
-          stabilisation, synthetic generation); a changed utterance redoes its shard.
+          stabilization, synthetic generation); a changed utterance redoes its shard.
       on_error:
         enum: [fail, skip]
         default: fail

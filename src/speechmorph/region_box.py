@@ -1,8 +1,8 @@
-"""The box of the image the MMM models, in stabilised (cropped) frame coordinates.
+"""The box of the image the MMM models, in stabilized (cropped) frame coordinates.
 
-Shared by the stabilize stage, which keeps only the stabilised pixels inside it, and the mmm
+Shared by the stabilize stage, which keeps only the stabilized pixels inside it, and the mmm
 stage (:mod:`speechmorph.mmm.region`), which models them. A box is a dict ``x``, ``y``,
-``width``, ``height`` (px, stabilised coordinates) and ``margin_px`` (the crop margin: add it for
+``width``, ``height`` (px, stabilized coordinates) and ``margin_px`` (the crop margin: add it for
 reference-frame coordinates).
 """
 
@@ -35,7 +35,7 @@ def box_for(masks: dict, cfg: dict, margin: int) -> dict:
 
 
 def cut(image: np.ndarray, box: dict) -> np.ndarray:
-    """``image`` (H, W, ...) in stabilised coordinates cut to ``box``."""
+    """``image`` (H, W, ...) in stabilized coordinates cut to ``box``."""
     return image[box["y"]: box["y"] + box["height"], box["x"]: box["x"] + box["width"]]
 
 

@@ -10,14 +10,14 @@ rule check_vocabulary:
         extra=([EXTRA_PRONUNCIATIONS] if EXTRA_PRONUNCIATIONS else []),
     output:
         vocabulary=f"{RESULTS}/align/vocabulary.json",
-    params:
-        extra=EXTRA_PRONUNCIATIONS,
-        on_error=CORPUS["on_error"],
-        code=code_digest("check_vocabulary.py"),
     log:
         f"{RESULTS}/logs/align/check_vocabulary.log",
     conda:
         ENV
+    params:
+        extra=EXTRA_PRONUNCIATIONS,
+        on_error=CORPUS["on_error"],
+        code=code_digest("check_vocabulary.py"),
     script:
         "../scripts/check_vocabulary.py"
 
@@ -35,17 +35,17 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("align_utterance", [A
         output:
             aligned=[directory(d) for d in per_utterance(Alignment.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
             timing=timing_of("align_utterance", "shard").format(shard=shard),
-        params:
-            ids=UTTERANCE_SHARDS[shard],
-            extra=EXTRA_PRONUNCIATIONS,
-            on_error=CORPUS["on_error"],
-            code=code_digest("align_utterance.py"),
         log:
             f"{RESULTS}/logs/align/utterances/{shard}.log",
         benchmark:
             shard_benchmark("align_utterance", shard)
         conda:
             ENV
+        params:
+            ids=UTTERANCE_SHARDS[shard],
+            extra=EXTRA_PRONUNCIATIONS,
+            on_error=CORPUS["on_error"],
+            code=code_digest("align_utterance.py"),
         script:
             "../scripts/align_utterance.py"
 
@@ -62,14 +62,14 @@ rule summarize_alignment:
             caption="../report/align_boundary_errors.rst",
             category="Alignment",
         ),
-    params:
-        fps=CORPUS["fps"],
-        corpus_name=CORPUS["name"],
-        code=code_digest("summarize_alignment.py"),
     log:
         f"{RESULTS}/logs/align/summarize_alignment.log",
     conda:
         ENV
+    params:
+        fps=CORPUS["fps"],
+        corpus_name=CORPUS["name"],
+        code=code_digest("summarize_alignment.py"),
     script:
         "../scripts/summarize_alignment.py"
 
@@ -88,14 +88,14 @@ rule validate_corpus:
             caption="../report/corpus_validation.rst",
             category="Corpus",
         ),
-    params:
-        corpus_name=CORPUS["name"],
-        on_error=CORPUS["on_error"],
-        code=code_digest("validate_corpus.py"),
     log:
         f"{RESULTS}/logs/align/validate_corpus.log",
     conda:
         ENV
+    params:
+        corpus_name=CORPUS["name"],
+        on_error=CORPUS["on_error"],
+        code=code_digest("validate_corpus.py"),
     script:
         "../scripts/validate_corpus.py"
 

@@ -6,8 +6,27 @@ from snakemake.exceptions import WorkflowError
 
 import speechmorph
 from speechmorph import config as params_schema
-from speechmorph.artifacts import (Alignment, Analysis, CorpusMasks, Correspondences, Flows, IngestedUtterance, Motion, Pca, Prototypes, Region,
-                                   SaidSentence, StabilisedUtterance, SyntheticTruth, TextureBank)
+from speechmorph.artifacts import (
+    Alignment,
+    Analysis,
+    Articulator,
+    Background,
+    CorpusMasks,
+    Correspondences,
+    Flows,
+    IngestedUtterance,
+    Motion,
+    NoiseModel,
+    Pca,
+    PhoneModels,
+    Prototypes,
+    Region,
+    SaidSentence,
+    StabilizedUtterance,
+    SweepOptimum,
+    SyntheticTruth,
+    TextureBank,
+)
 from speechmorph.errors import InputError, ParamsError
 from speechmorph.split import holdout_ids
 from speechmorph.trajectory import METHODS as ARTICULATION_METHODS
@@ -25,7 +44,8 @@ import os
 for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
-REPO = Path(workflow.basedir)
+#: The repository (this file is workflow/rules/common.smk, whichever Snakefile includes it).
+REPO = Path(workflow.current_basedir).parents[1]
 #: Where the imported speechmorph package's source lives (its code is what the rules run).
 PACKAGE_SRC = Path(speechmorph.__file__).resolve().parents[1]
 #: The one software environment of every rule (with --software-deployment-method conda).
@@ -43,7 +63,6 @@ try:
     UTTERANCES = corpus_ids.ids_for(CORPUS, REPO)
 except InputError as err:
     raise WorkflowError(f"corpus: {err}")
-
 
 
 def corpus_limits(wildcards=None):
@@ -139,6 +158,7 @@ def corpus_wide(checkpoint, key):
     (a change to any utterance reruns it) does not by itself rerun every shard. The param is the
     digest of the output's content: it reruns them when that content changed (through the
     params rerun trigger, on by default). Snakemake evaluates both once the checkpoint has run."""
+
     def output(wildcards):
         return getattr(getattr(checkpoints, checkpoint).get().output, key)
 
@@ -150,8 +170,10 @@ def is_synthetic():
 
 
 #: The synthetic generator's source files of an utterance (what ingest reads), by kind.
-SYNTHETIC_SOURCES = {kind: f"{RESULTS}/corpus/source/{{uid}}.{ext}"
-                     for kind, ext in (("video", "mkv"), ("transcript", "txt"), ("textgrid", "TextGrid"))}
+SYNTHETIC_SOURCES = {
+    kind: f"{RESULTS}/corpus/source/{{uid}}.{ext}"
+    for kind, ext in (("video", "mkv"), ("transcript", "txt"), ("textgrid", "TextGrid"))
+}
 
 
 def ingest_sources(uid):

@@ -2,25 +2,28 @@
 # into the frame cache, write the manifest and the validation report.
 
 
-
 if is_synthetic():
 
     rule generate_synthetic_face:
         output:
             face=TRUTH_FACE,
-        params:
-            synthetic=CORPUS["synthetic"],
-            seed=config["seed"],
-            code=code_digest("generate_synthetic_face.py"),
         log:
             f"{RESULTS}/logs/corpus/generate_synthetic_face.log",
         conda:
             ENV
+        params:
+            synthetic=CORPUS["synthetic"],
+            seed=config["seed"],
+            code=code_digest("generate_synthetic_face.py"),
         script:
             "../scripts/generate_synthetic_face.py"
 
-    for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step(
-            "generate_synthetic_utterance", [*SYNTHETIC_SOURCES.values(), SyntheticTruth.utterance_pattern(RESULTS)])):
+    for shard, rule_name in zip(
+        UTTERANCE_SHARDS,
+        sharded_step(
+            "generate_synthetic_utterance", [*SYNTHETIC_SOURCES.values(), SyntheticTruth.utterance_pattern(RESULTS)]
+        ),
+    ):
 
         rule:
             name:
@@ -28,18 +31,18 @@ if is_synthetic():
             output:
                 **{kind: per_utterance(p, UTTERANCE_SHARDS[shard]) for kind, p in SYNTHETIC_SOURCES.items()},
                 truth=per_utterance(SyntheticTruth.utterance_pattern(RESULTS), UTTERANCE_SHARDS[shard]),
-            params:
-                ids=UTTERANCE_SHARDS[shard],
-                synthetic=CORPUS["synthetic"],
-                fps=CORPUS["fps"],
-                seed=config["seed"],
-                code=code_digest("generate_synthetic_utterance.py"),
             log:
                 f"{RESULTS}/logs/corpus/generate/{shard}.log",
             benchmark:
                 shard_benchmark("generate_synthetic_utterance", shard)
             conda:
                 ENV
+            params:
+                ids=UTTERANCE_SHARDS[shard],
+                synthetic=CORPUS["synthetic"],
+                fps=CORPUS["fps"],
+                seed=config["seed"],
+                code=code_digest("generate_synthetic_utterance.py"),
             script:
                 "../scripts/generate_synthetic_utterance.py"
 
@@ -49,14 +52,14 @@ if CORPUS["fetch"]["enabled"]:
     rule fetch_corpus:
         output:
             listing=f"{CORPUS['path']}/SHA256SUMS",
-        params:
-            fetch=CORPUS["fetch"],
-            dest=CORPUS["path"],
-            code=code_digest("fetch_corpus.py"),
         log:
             f"{RESULTS}/logs/corpus/fetch_corpus.log",
         conda:
             ENV
+        params:
+            fetch=CORPUS["fetch"],
+            dest=CORPUS["path"],
+            code=code_digest("fetch_corpus.py"),
         script:
             "../scripts/fetch_corpus.py"
 
@@ -69,18 +72,20 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("ingest_utterance", [
         input:
             sources=list(dict.fromkeys(f for uid in UTTERANCE_SHARDS[shard] for f in ingest_sources(uid))),
         output:
-            utterances=[directory(d) for d in per_utterance(IngestedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
-        params:
-            ids=UTTERANCE_SHARDS[shard],
-            corpus=CORPUS,
-            source_root=source_root,
-            code=code_digest("ingest_utterance.py"),
+            utterances=[
+                directory(d) for d in per_utterance(IngestedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard])
+            ],
         log:
             f"{RESULTS}/logs/corpus/ingest/{shard}.log",
         benchmark:
             shard_benchmark("ingest_utterance", shard)
         conda:
             ENV
+        params:
+            ids=UTTERANCE_SHARDS[shard],
+            corpus=CORPUS,
+            source_root=source_root,
+            code=code_digest("ingest_utterance.py"),
         script:
             "../scripts/ingest_utterance.py"
 
@@ -91,27 +96,32 @@ rule write_manifest:
     output:
         manifest=f"{RESULTS}/corpus/manifest.tsv",
         metrics=f"{RESULTS}/metrics/corpus.json",
-    params:
-        corpus=CORPUS,
-        code=code_digest("write_manifest.py"),
     log:
         f"{RESULTS}/logs/corpus/write_manifest.log",
     conda:
         ENV
+    params:
+        corpus=CORPUS,
+        code=code_digest("write_manifest.py"),
     script:
         "../scripts/write_manifest.py"
 
 
 rule corpus:
+    default_target: False
     input:
         rules.write_manifest.output,
         truth_files(),
-    default_target: False
 
 
 dvc_stage(
     "corpus",
-    rules=["generate_synthetic_face", *SHARDED_STEPS.get("generate_synthetic_utterance", {"rules": []})["rules"],
-           "fetch_corpus", *SHARDED_STEPS["ingest_utterance"]["rules"], "write_manifest"],
+    rules=[
+        "generate_synthetic_face",
+        *SHARDED_STEPS.get("generate_synthetic_utterance", {"rules": []})["rules"],
+        "fetch_corpus",
+        *SHARDED_STEPS["ingest_utterance"]["rules"],
+        "write_manifest",
+    ],
     params=["seed", "corpus"],
 )

@@ -5,10 +5,13 @@
 
 LIPSYNC_DIR = f"{RESULTS}/lipsync"
 #: Clip set name -> a function of no argument giving its videos.
-LIPSYNC_SETS = {**{f"heldout_{m}": (lambda m=m: expand(rules.render_heldout.output.video, method=[m], uid=rendered_ids()))
-                   for m in METHODS},
-                **{f"from_audio_{m}": (lambda m=m: expand(rules.render_from_audio.output.renders, method=[m]))
-                   for m in METHODS}}
+LIPSYNC_SETS = {
+    **{
+        f"heldout_{m}": (lambda m=m: expand(rules.render_heldout.output.video, method=[m], uid=rendered_ids()))
+        for m in METHODS
+    },
+    **{f"from_audio_{m}": (lambda m=m: expand(rules.render_from_audio.output.renders, method=[m])) for m in METHODS},
+}
 
 
 rule lipsync_real_landmarks:
@@ -19,18 +22,18 @@ rule lipsync_real_landmarks:
         reencoded=f"{LIPSYNC_DIR}/landmarks/reencoded.npz",
         appearance=f"{LIPSYNC_DIR}/appearance/real.npz",
         reencoded_appearance=f"{LIPSYNC_DIR}/appearance/reencoded.npz",
-    params:
-        fps=CORPUS["fps"],
-        code=code_digest("lipsync_real_landmarks.py"),
-    threads: 1
-    resources:
-        mem_mb=1000,
     log:
         f"{RESULTS}/logs/lipsync/landmarks_real.log",
     benchmark:
         benchmark_of("lipsync_real_landmarks")
     conda:
         ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+    params:
+        fps=CORPUS["fps"],
+        code=code_digest("lipsync_real_landmarks.py"),
     script:
         "../scripts/lipsync_real_landmarks.py"
 
@@ -41,46 +44,46 @@ rule lipsync_landmarks:
     output:
         landmarks=f"{LIPSYNC_DIR}/landmarks/{{clips}}.npz",
         appearance=f"{LIPSYNC_DIR}/appearance/{{clips}}.npz",
-    params:
-        fps=CORPUS["fps"],
-        code=code_digest("lipsync_landmarks.py"),
-    wildcard_constraints:
-        clips="|".join(LIPSYNC_SETS),
-    threads: 1
-    resources:
-        mem_mb=1000,
     log:
         f"{RESULTS}/logs/lipsync/landmarks_{{clips}}.log",
     benchmark:
         benchmark_of("lipsync_landmarks", "clips")
+    wildcard_constraints:
+        clips="|".join(LIPSYNC_SETS),
     conda:
         ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+    params:
+        fps=CORPUS["fps"],
+        code=code_digest("lipsync_landmarks.py"),
     script:
         "../scripts/lipsync_landmarks.py"
 
 
 rule evaluate_lipsync:
     input:
+        **{name: f"{LIPSYNC_DIR}/landmarks/{name}.npz" for name in LIPSYNC_SETS},
+        **{f"{name}_appearance": f"{LIPSYNC_DIR}/appearance/{name}.npz" for name in LIPSYNC_SETS},
         real=rules.lipsync_real_landmarks.output.landmarks,
         reencoded=rules.lipsync_real_landmarks.output.reencoded,
         real_appearance=rules.lipsync_real_landmarks.output.appearance,
         reencoded_appearance=rules.lipsync_real_landmarks.output.reencoded_appearance,
-        **{name: f"{LIPSYNC_DIR}/landmarks/{name}.npz" for name in LIPSYNC_SETS},
-        **{f"{name}_appearance": f"{LIPSYNC_DIR}/appearance/{name}.npz" for name in LIPSYNC_SETS},
         background=rules.choose_background.output.background,
     output:
         table=f"{RENDER_DIR}/lipsync_table.md",
         metrics=f"{RESULTS}/metrics/lipsync.json",
         figure=report(f"{RESULTS}/report/lipsync_openings.png", caption="../report/lipsync.rst", category="Rendering"),
+    log:
+        f"{RESULTS}/logs/lipsync/evaluate_lipsync.log",
+    conda:
+        ENV
     params:
         max_lag=5,
         sets=["real", "reencoded", *LIPSYNC_SETS],
         corpus_name=CORPUS["name"],
         code=code_digest("evaluate_lipsync.py"),
-    log:
-        f"{RESULTS}/logs/lipsync/evaluate_lipsync.log",
-    conda:
-        ENV
     script:
         "../scripts/evaluate_lipsync.py"
 
@@ -94,13 +97,13 @@ rule plot_mouth_detail:
         default=lambda wc: expand(rules.render_heldout.output.video, method=["default"], uid=rendered_ids()),
     output:
         figure=report(f"{RESULTS}/report/mouth_detail.png", caption="../report/mouth_detail.rst", category="Rendering"),
-    params:
-        corpus_name=CORPUS["name"],
-        code=code_digest("plot_mouth_detail.py"),
     log:
         f"{RESULTS}/logs/lipsync/plot_mouth_detail.log",
     conda:
         ENV
+    params:
+        corpus_name=CORPUS["name"],
+        code=code_digest("plot_mouth_detail.py"),
     script:
         "../scripts/plot_mouth_detail.py"
 

@@ -8,15 +8,15 @@ rule choose_reference:
     input:
         utterances=utterance_dirs,
         aligned=expand(Alignment.pattern(RESULTS), uid=UTTERANCES),
-        vocabulary=rules.check_vocabulary.output.vocabulary,   # the corpus-wide checks come first
+        vocabulary=rules.check_vocabulary.output.vocabulary,  # the corpus-wide checks come first
     output:
         reference=f"{RESULTS}/masks/reference.json",
-    params:
-        code=code_digest("choose_reference.py"),
     log:
         f"{RESULTS}/logs/masks/choose_reference.log",
     conda:
         ENV
+    params:
+        code=code_digest("choose_reference.py"),
     script:
         "../scripts/choose_reference.py"
 
@@ -37,19 +37,19 @@ checkpoint derive_masks:
             caption="../report/masks.rst",
             category="Preprocessing",
         ),
-    params:
-        masks=config["masks"],
-        corpus_name=CORPUS["name"],
-        code=code_digest("derive_masks.py"),
-    threads: 1
-    resources:
-        mem_mb=800,
     log:
         f"{RESULTS}/logs/masks/derive_masks.log",
     benchmark:
         benchmark_of("derive_masks")
     conda:
         ENV
+    threads: 1
+    resources:
+        mem_mb=800,
+    params:
+        masks=config["masks"],
+        corpus_name=CORPUS["name"],
+        code=code_digest("derive_masks.py"),
     script:
         "../scripts/derive_masks.py"
 

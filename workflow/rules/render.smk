@@ -12,8 +12,10 @@ RENDER = config["render"]
 RENDER_DIR = f"{RESULTS}/render"
 METHODS = list(ARTICULATION_METHODS)
 METHOD = config["articulation"]["method"]
-ARTICULATORS = {"thesis": rules.train_trajectory_models.output.models,
-                "default": rules.train_trajectory_models.output.articulator}
+ARTICULATORS = {
+    "thesis": rules.train_trajectory_models.output.models,
+    "default": rules.train_trajectory_models.output.articulator,
+}
 
 if RENDER["background"] is not None and RENDER["background"] not in UTTERANCES:
     raise WorkflowError(f"params: render.background: {RENDER['background']} is not an utterance of the corpus")
@@ -32,9 +34,17 @@ rule fit_noise:
         flows=rules.compute_flows.output.flows,
         analysis=rules.merge_analysis.output.analysis,
     output:
-        noise=f"{RENDER_DIR}/noise.npz",
-        figure=report(f"{RESULTS}/report/figure_8-1_noise.png", caption="../report/figure_8-1.rst",
-                      category="Rendering"),
+        noise=NoiseModel.pattern(RESULTS),
+        figure=report(
+            f"{RESULTS}/report/figure_8-1_noise.png", caption="../report/figure_8-1.rst", category="Rendering"
+        ),
+    log:
+        f"{RESULTS}/logs/render/fit_noise.log",
+    conda:
+        ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
     params:
         noise_images=RENDER["noise_images"],
         noise_clips=RENDER["noise_clips"],
@@ -44,13 +54,6 @@ rule fit_noise:
         seed=config["seed"],
         corpus_name=CORPUS["name"],
         code=code_digest("fit_noise.py"),
-    threads: 1
-    resources:
-        mem_mb=1000,
-    log:
-        f"{RESULTS}/logs/render/fit_noise.log",
-    conda:
-        ENV
     script:
         "../scripts/fit_noise.py"
 
@@ -65,17 +68,17 @@ rule extract_texture_bank:
         masks=rules.derive_masks.output.masks,
     output:
         bank=TextureBank.pattern(RESULTS),
-    params:
-        code=code_digest("extract_texture_bank.py"),
-    threads: 1
-    resources:
-        mem_mb=800,
     log:
         f"{RESULTS}/logs/render/extract_texture_bank.log",
     benchmark:
         benchmark_of("extract_texture_bank")
     conda:
         ENV
+    threads: 1
+    resources:
+        mem_mb=800,
+    params:
+        code=code_digest("extract_texture_bank.py"),
     script:
         "../scripts/extract_texture_bank.py"
 
@@ -95,22 +98,22 @@ rule render_heldout:
         video=f"{RENDER_DIR}/heldout/{{method}}/{{uid}}.mp4",
         comparison=f"{RENDER_DIR}/heldout/{{method}}/{{uid}}.npz",
         timing=timing_of("render_heldout", "method", "uid"),
-    params:
-        top_k=config["synthesis"]["top_k_beta"],
-        seed=config["seed"],
-        **synthesis_of(None),
-        code=code_digest("render_heldout.py"),
-    wildcard_constraints:
-        method="|".join(METHODS),
-    threads: 1
-    resources:
-        mem_mb=800,
     log:
         f"{RESULTS}/logs/render/heldout/{{method}}/{{uid}}.log",
     benchmark:
         benchmark_of("render_heldout", "method", "uid")
+    wildcard_constraints:
+        method="|".join(METHODS),
     conda:
         ENV
+    threads: 1
+    resources:
+        mem_mb=800,
+    params:
+        **synthesis_of(None),
+        top_k=config["synthesis"]["top_k_beta"],
+        seed=config["seed"],
+        code=code_digest("render_heldout.py"),
     script:
         "../scripts/render_heldout.py"
 
@@ -123,19 +126,21 @@ rule evaluate_renders:
     output:
         metrics=f"{RESULTS}/metrics/render.json",
         table=f"{RENDER_DIR}/heldout_table.md",
-        frames=report(f"{RESULTS}/report/render_heldout_frames.png", caption="../report/render_heldout.rst",
-                      category="Rendering"),
-        compositing=report(f"{RESULTS}/report/figure_8-2_compositing.png", caption="../report/figure_8-2.rst",
-                           category="Rendering"),
+        frames=report(
+            f"{RESULTS}/report/render_heldout_frames.png", caption="../report/render_heldout.rst", category="Rendering"
+        ),
+        compositing=report(
+            f"{RESULTS}/report/figure_8-2_compositing.png", caption="../report/figure_8-2.rst", category="Rendering"
+        ),
         timing=timing_of("evaluate_renders"),
-    params:
-        corpus_name=CORPUS["name"],
-        method=METHOD,
-        code=code_digest("evaluate_renders.py"),
     log:
         f"{RESULTS}/logs/render/evaluate_renders.log",
     conda:
         ENV
+    params:
+        corpus_name=CORPUS["name"],
+        method=METHOD,
+        code=code_digest("evaluate_renders.py"),
     script:
         "../scripts/evaluate_renders.py"
 
@@ -144,14 +149,14 @@ checkpoint choose_background:
     input:
         articulator=rules.train_trajectory_models.output.articulator,
     output:
-        background=f"{RENDER_DIR}/background.json",
-    params:
-        background=RENDER["background"],
-        code=code_digest("choose_background.py"),
+        background=Background.pattern(RESULTS),
     log:
         f"{RESULTS}/logs/render/choose_background.log",
     conda:
         ENV
+    params:
+        background=RENDER["background"],
+        code=code_digest("choose_background.py"),
     script:
         "../scripts/choose_background.py"
 
@@ -176,17 +181,17 @@ rule render_utterance:
         aligned=Alignment.pattern(RESULTS),
     output:
         video=f"{RENDER_DIR}/utterances/{{uid}}.mp4",
-    params:
-        method=METHOD,
-        top_k=config["synthesis"]["top_k_beta"],
-        seed=config["seed"],
-        fps=CORPUS["fps"],
-        **synthesis_of(METHOD),
-        code=code_digest("render_utterance.py"),
     log:
         f"{RESULTS}/logs/render/utterances/{{uid}}.log",
     conda:
         ENV
+    params:
+        **synthesis_of(METHOD),
+        method=METHOD,
+        top_k=config["synthesis"]["top_k_beta"],
+        seed=config["seed"],
+        fps=CORPUS["fps"],
+        code=code_digest("render_utterance.py"),
     script:
         "../scripts/render_utterance.py"
 
@@ -198,18 +203,18 @@ rule render_novel:
         sources=lambda wc: sorted(str(p) for p in Path(RENDER["inputs"]).glob(f"{wc.name}.*")),
     output:
         video=f"{RENDER_DIR}/novel/{{name}}.mp4",
+    log:
+        f"{RESULTS}/logs/render/novel/{{name}}.log",
+    conda:
+        ENV
     params:
+        **synthesis_of(METHOD),
         method=METHOD,
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
         fps=CORPUS["fps"],
         dictionary_extra=config["align"]["dictionary_extra"],
-        **synthesis_of(METHOD),
         code=code_digest("render_novel.py"),
-    log:
-        f"{RESULTS}/logs/render/novel/{{name}}.log",
-    conda:
-        ENV
     script:
         "../scripts/render_novel.py"
 
@@ -221,17 +226,17 @@ rule say_speech:
         wav=SaidSentence.file_pattern(RESULTS, ".wav"),
         text=SaidSentence.file_pattern(RESULTS, ".txt"),
         dictionary=SaidSentence.file_pattern(RESULTS, ".dict"),
+    log:
+        f"{RESULTS}/logs/render/say/{{name}}_speech.log",
+    wildcard_constraints:
+        name=SAY_NAMES,
+    conda:
+        ENV
     params:
         entry=lambda wc: SAY[wc.name],
         voice=RENDER["voice"],
         rate=RENDER["speech_rate"],
         code=code_digest("say_speech.py"),
-    wildcard_constraints:
-        name=SAY_NAMES,
-    log:
-        f"{RESULTS}/logs/render/say/{{name}}_speech.log",
-    conda:
-        ENV
     script:
         "../scripts/say_speech.py"
 
@@ -245,19 +250,19 @@ rule render_say:
         dictionary=rules.say_speech.output.dictionary,
     output:
         video=SaidSentence.file_pattern(RESULTS, ".mp4"),
+    log:
+        f"{RESULTS}/logs/render/say/{{name}}.log",
+    wildcard_constraints:
+        name=SAY_NAMES,
+    conda:
+        ENV
     params:
+        **synthesis_of(METHOD),
         method=METHOD,
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
         fps=CORPUS["fps"],
-        **synthesis_of(METHOD),
         code=code_digest("render_say.py"),
-    wildcard_constraints:
-        name=SAY_NAMES,
-    log:
-        f"{RESULTS}/logs/render/say/{{name}}.log",
-    conda:
-        ENV
     script:
         "../scripts/render_say.py"
 
@@ -275,24 +280,24 @@ rule render_from_audio:
         utterances=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=heldout_ids()),
     output:
         renders=directory(f"{RENDER_DIR}/from_audio/{{method}}"),
-    params:
-        top_k=config["synthesis"]["top_k_beta"],
-        seed=config["seed"],
-        fps=CORPUS["fps"],
-        dictionary_extra=config["align"]["dictionary_extra"],
-        **synthesis_of(None),
-        code=code_digest("render_from_audio.py"),
-    wildcard_constraints:
-        method="|".join(METHODS),
-    threads: 1
-    resources:
-        mem_mb=1000,
     log:
         f"{RESULTS}/logs/render/from_audio_{{method}}.log",
     benchmark:
         benchmark_of("render_from_audio", "method")
+    wildcard_constraints:
+        method="|".join(METHODS),
     conda:
         ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+    params:
+        **synthesis_of(None),
+        top_k=config["synthesis"]["top_k_beta"],
+        seed=config["seed"],
+        fps=CORPUS["fps"],
+        dictionary_extra=config["align"]["dictionary_extra"],
+        code=code_digest("render_from_audio.py"),
     script:
         "../scripts/render_from_audio.py"
 
@@ -304,13 +309,13 @@ rule side_by_side:
         default=f"{RENDER_DIR}/heldout/default/{{uid}}.mp4",
     output:
         video=f"{RESULTS}/report/side_by_side_{{uid}}.mp4",
-    params:
-        fps=CORPUS["fps"],
-        code=code_digest("side_by_side.py"),
     log:
         f"{RESULTS}/logs/report/side_by_side_{{uid}}.log",
     conda:
         ENV
+    params:
+        fps=CORPUS["fps"],
+        code=code_digest("side_by_side.py"),
     script:
         "../scripts/side_by_side.py"
 
@@ -327,8 +332,14 @@ dvc_stage(
     "render",
     # render_utterance, render_novel and the say rules are on-request targets: their videos are not stage outputs;
     # the side-by-side videos are made by the stage's command but live in report/, another stage's folder
-    rules=["fit_noise", "extract_texture_bank", "render_heldout", "evaluate_renders", "choose_background",
-           "render_from_audio"],
+    rules=[
+        "fit_noise",
+        "extract_texture_bank",
+        "render_heldout",
+        "evaluate_renders",
+        "choose_background",
+        "render_from_audio",
+    ],
     params=["seed", "render", "synthesis"],
     after=["mmm", "trajectory", "stabilize"],
 )

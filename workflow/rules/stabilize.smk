@@ -18,20 +18,20 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("estimate_head_motion
         output:
             motion=[directory(d) for d in per_utterance(Motion.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
             timing=timing_of("estimate_head_motion", "shard").format(shard=shard),
-        params:
-            ids=UTTERANCE_SHARDS[shard],
-            stabilize=STAB,
-            masks_digest=MASKS_DIGEST,
-            code=code_digest("estimate_head_motion.py"),
-        threads: 1
-        resources:
-            mem_mb=600,
         log:
             f"{RESULTS}/logs/stabilize/motion/{shard}.log",
         benchmark:
             shard_benchmark("estimate_head_motion", shard)
         conda:
             ENV
+        threads: 1
+        resources:
+            mem_mb=600,
+        params:
+            ids=UTTERANCE_SHARDS[shard],
+            stabilize=STAB,
+            masks_digest=MASKS_DIGEST,
+            code=code_digest("estimate_head_motion.py"),
         script:
             "../scripts/estimate_head_motion.py"
 
@@ -43,18 +43,20 @@ checkpoint choose_crop:
         masks=rules.derive_masks.output.masks,
     output:
         crop=f"{RESULTS}/stabilize/crop.json",
-    params:
-        margin=STAB["crop_margin_px"],
-        code=code_digest("choose_crop.py"),
     log:
         f"{RESULTS}/logs/stabilize/choose_crop.log",
     conda:
         ENV
+    params:
+        margin=STAB["crop_margin_px"],
+        code=code_digest("choose_crop.py"),
     script:
         "../scripts/choose_crop.py"
 
 
-for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("stabilize_utterance", [StabilisedUtterance.pattern(RESULTS)])):
+for shard, rule_name in zip(
+    UTTERANCE_SHARDS, sharded_step("stabilize_utterance", [StabilizedUtterance.pattern(RESULTS)])
+):
 
     rule:
         name:
@@ -65,8 +67,17 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("stabilize_utterance"
             masks=MASKS_INPUT,
             crop=CROP_INPUT,
         output:
-            stable=[directory(d) for d in per_utterance(StabilisedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
+            stable=[directory(d) for d in per_utterance(StabilizedUtterance.pattern(RESULTS), UTTERANCE_SHARDS[shard])],
             timing=timing_of("stabilize_utterance", "shard").format(shard=shard),
+        log:
+            f"{RESULTS}/logs/stabilize/utterances/{shard}.log",
+        benchmark:
+            shard_benchmark("stabilize_utterance", shard)
+        conda:
+            ENV
+        threads: 1
+        resources:
+            mem_mb=600,
         params:
             ids=UTTERANCE_SHARDS[shard],
             stabilize=STAB,
@@ -74,15 +85,6 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("stabilize_utterance"
             crop_digest=CROP_DIGEST,
             region={k: config["mmm"][k] for k in ("region", "region_grow")},
             code=code_digest("stabilize_utterance.py"),
-        threads: 1
-        resources:
-            mem_mb=600,
-        log:
-            f"{RESULTS}/logs/stabilize/utterances/{shard}.log",
-        benchmark:
-            shard_benchmark("stabilize_utterance", shard)
-        conda:
-            ENV
         script:
             "../scripts/stabilize_utterance.py"
 
@@ -90,7 +92,7 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("stabilize_utterance"
 rule summarize_stabilization:
     input:
         motion=expand(Motion.pattern(RESULTS), uid=UTTERANCES),
-        stable=expand(StabilisedUtterance.pattern(RESULTS), uid=UTTERANCES),
+        stable=expand(StabilizedUtterance.pattern(RESULTS), uid=UTTERANCES),
         utterances=utterance_dirs,
         masks=rules.derive_masks.output.masks,
         crop=rules.choose_crop.output.crop,
@@ -103,14 +105,14 @@ rule summarize_stabilization:
             caption="../report/stabilization.rst",
             category="Preprocessing",
         ),
-    params:
-        stabilize=STAB,
-        corpus_name=CORPUS["name"],
-        code=code_digest("summarize_stabilization.py"),
     log:
         f"{RESULTS}/logs/stabilize/summarize_stabilization.log",
     conda:
         ENV
+    params:
+        stabilize=STAB,
+        corpus_name=CORPUS["name"],
+        code=code_digest("summarize_stabilization.py"),
     script:
         "../scripts/summarize_stabilization.py"
 
@@ -122,8 +124,12 @@ rule stabilize:
 
 dvc_stage(
     "stabilize",
-    rules=[*SHARDED_STEPS["estimate_head_motion"]["rules"], "choose_crop", *SHARDED_STEPS["stabilize_utterance"]["rules"],
-           "summarize_stabilization"],
+    rules=[
+        *SHARDED_STEPS["estimate_head_motion"]["rules"],
+        "choose_crop",
+        *SHARDED_STEPS["stabilize_utterance"]["rules"],
+        "summarize_stabilization",
+    ],
     params=["stabilize", "mmm.region", "mmm.region_grow"],
     after=["corpus", "masks"],
 )

@@ -9,8 +9,11 @@ SWEEP_POINT = f"{TRAJ_DIR}/sweep/lambda_{{lam}}_order_{{order}}.json"
 SWEEP_LAMBDAS = [f"{v:g}" for v in TRAJ["sweep"]["lambdas"]]
 SWEEP_POINTS = expand(SWEEP_POINT, lam=SWEEP_LAMBDAS, order=TRAJ["sweep"]["orders"])
 
-TRAJ_INPUTS = dict(region=rules.extract_region.output.region, analysis=rules.merge_analysis.output.analysis,
-                   aligned=expand(Alignment.pattern(RESULTS), uid=UTTERANCES))
+TRAJ_INPUTS = dict(
+    region=rules.extract_region.output.region,
+    analysis=rules.merge_analysis.output.analysis,
+    aligned=expand(Alignment.pattern(RESULTS), uid=UTTERANCES),
+)
 
 
 rule trajectory_sweep_point:
@@ -21,23 +24,23 @@ rule trajectory_sweep_point:
     output:
         point=SWEEP_POINT,
         timing=timing_of("trajectory_sweep_point", "lam", "order"),
+    log:
+        f"{RESULTS}/logs/trajectory/sweep_{{lam}}_{{order}}.log",
+    benchmark:
+        benchmark_of("trajectory_sweep_point", "lam", "order")
+    wildcard_constraints:
+        lam=r"[0-9.e+-]+",
+        order=r"\d+",
+    conda:
+        ENV
+    threads: 1
+    resources:
+        mem_mb=800,
     params:
         trajectory=TRAJ,
         articulation=config["articulation"],
         seed=config["seed"],
         code=code_digest("trajectory_sweep_point.py"),
-    wildcard_constraints:
-        lam=r"[0-9.e+-]+",
-        order=r"\d+",
-    threads: 1
-    resources:
-        mem_mb=800,
-    log:
-        f"{RESULTS}/logs/trajectory/sweep_{{lam}}_{{order}}.log",
-    benchmark:
-        benchmark_of("trajectory_sweep_point", "lam", "order")
-    conda:
-        ENV
     script:
         "../scripts/trajectory_sweep_point.py"
 
@@ -47,14 +50,14 @@ rule trajectory_baselines:
         **TRAJ_INPUTS,
     output:
         baseline=f"{TRAJ_DIR}/sweep/baselines.json",
-    params:
-        trajectory=TRAJ,
-        seed=config["seed"],
-        code=code_digest("trajectory_baselines.py"),
     log:
         f"{RESULTS}/logs/trajectory/baselines.log",
     conda:
         ENV
+    params:
+        trajectory=TRAJ,
+        seed=config["seed"],
+        code=code_digest("trajectory_baselines.py"),
     script:
         "../scripts/trajectory_baselines.py"
 
@@ -66,13 +69,13 @@ rule summarize_sweep:
     output:
         table=f"{RESULTS}/metrics/trajectory_sweep.csv",
         markdown=f"{TRAJ_DIR}/sweep_table.md",
-        optimum=f"{TRAJ_DIR}/optimum.json",
-    params:
-        code=code_digest("summarize_sweep.py"),
+        optimum=SweepOptimum.pattern(RESULTS),
     log:
         f"{RESULTS}/logs/trajectory/summarize_sweep.log",
     conda:
         ENV
+    params:
+        code=code_digest("summarize_sweep.py"),
     script:
         "../scripts/summarize_sweep.py"
 
@@ -86,45 +89,47 @@ rule train_trajectory_models:
         table=rules.summarize_sweep.output.table,
         truth=truth_files(),
     output:
-        models=f"{TRAJ_DIR}/models.npz",
-        articulator=f"{TRAJ_DIR}/articulator.npz",
+        models=PhoneModels.pattern(RESULTS),
+        articulator=Articulator.pattern(RESULTS),
         metrics=f"{RESULTS}/metrics/trajectory.json",
         ablation=f"{TRAJ_DIR}/articulation_table.md",
         examples=f"{TRAJ_DIR}/examples.npz",
         timing=timing_of("train_trajectory_models"),
-    params:
-        trajectory=TRAJ,
-        articulation=config["articulation"],
-        code=code_digest("train_trajectory_models.py"),
-    threads: 1
-    resources:
-        mem_mb=1000,
     log:
         f"{RESULTS}/logs/trajectory/train_trajectory_models.log",
     benchmark:
         benchmark_of("train_trajectory_models")
     conda:
         ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
+    params:
+        trajectory=TRAJ,
+        articulation=config["articulation"],
+        code=code_digest("train_trajectory_models.py"),
     script:
         "../scripts/train_trajectory_models.py"
 
 
 rule plot_trajectory_figures:
     input:
-        examples=rules.train_trajectory_models.output.examples,
         **TRAJ_INPUTS,
+        examples=rules.train_trajectory_models.output.examples,
     output:
-        histograms=report(f"{RESULTS}/report/figure_7-1_histograms.png", caption="../report/figure_7-1.rst",
-                          category="Trajectory"),
-        trajectories=report(f"{RESULTS}/report/figure_7-2_trajectories.png", caption="../report/figure_7-2.rst",
-                            category="Trajectory"),
-    params:
-        corpus_name=CORPUS["name"],
-        code=code_digest("plot_trajectory_figures.py"),
+        histograms=report(
+            f"{RESULTS}/report/figure_7-1_histograms.png", caption="../report/figure_7-1.rst", category="Trajectory"
+        ),
+        trajectories=report(
+            f"{RESULTS}/report/figure_7-2_trajectories.png", caption="../report/figure_7-2.rst", category="Trajectory"
+        ),
     log:
         f"{RESULTS}/logs/report/plot_trajectory_figures.log",
     conda:
         ENV
+    params:
+        corpus_name=CORPUS["name"],
+        code=code_digest("plot_trajectory_figures.py"),
     script:
         "../scripts/plot_trajectory_figures.py"
 
@@ -138,8 +143,13 @@ rule trajectory:
 
 dvc_stage(
     "trajectory",
-    rules=["trajectory_sweep_point", "trajectory_baselines", "summarize_sweep", "train_trajectory_models",
-           "plot_trajectory_figures"],
+    rules=[
+        "trajectory_sweep_point",
+        "trajectory_baselines",
+        "summarize_sweep",
+        "train_trajectory_models",
+        "plot_trajectory_figures",
+    ],
     params=["seed", "trajectory", "articulation"],
     after=["mmm", "align"],
 )

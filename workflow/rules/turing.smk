@@ -19,12 +19,12 @@ rule encode_real_clip:
         utterance=IngestedUtterance.pattern(RESULTS),
     output:
         video=f"{TURING_DIR}/real/{{uid}}.mp4",
-    params:
-        code=code_digest("encode_real_clip.py"),
     log:
         f"{RESULTS}/logs/turing/real/{{uid}}.log",
     conda:
         ENV
+    params:
+        code=code_digest("encode_real_clip.py"),
     script:
         "../scripts/encode_real_clip.py"
 
@@ -37,11 +37,17 @@ rule export_turing:
         practice_real=lambda wc: expand(rules.encode_real_clip.output.video, uid=practice_ids()),
         practice_synthetic=lambda wc: expand(rules.render_heldout.output.video, method=[METHOD], uid=practice_ids()),
         media_check=lambda wc: expand(rules.encode_real_clip.output.video, uid=background_uid()),
-        utterances=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=[*turing_ids(), *practice_ids(), background_uid()]),
-        region=rules.extract_region.output.region,               # the checkpoint the utterances come from
+        utterances=lambda wc: expand(
+            IngestedUtterance.pattern(RESULTS), uid=[*turing_ids(), *practice_ids(), background_uid()]
+        ),
+        region=rules.extract_region.output.region,  # the checkpoint the utterances come from
         node_modules=f"{TURING['node_modules']}/.installed",
     output:
         export=directory(f"{TURING_DIR}/export"),
+    log:
+        f"{RESULTS}/logs/turing/export_turing.log",
+    conda:
+        ENV
     params:
         uids=turing_ids,
         practice_uids=practice_ids,
@@ -51,10 +57,6 @@ rule export_turing:
         lipreading=TURING["lipreading"],
         seed=config["seed"],
         code=code_digest("export_turing.py"),
-    log:
-        f"{RESULTS}/logs/turing/export_turing.log",
-    conda:
-        ENV
     script:
         "../scripts/export_turing.py"
 
@@ -63,21 +65,34 @@ rule export_turing:
 # (render.heldout_utterances), with the landmarks and mouth appearance of the lip-sync stage.
 rule analyze_turing:
     input:
+        **{
+            m: (lambda wc, m=m: expand(rules.render_heldout.output.video, method=[m], uid=rendered_ids()))
+            for m in METHODS
+        },
+        **{f"{m}_landmarks": f"{LIPSYNC_DIR}/landmarks/heldout_{m}.npz" for m in METHODS},
+        **{f"{m}_appearance": f"{LIPSYNC_DIR}/appearance/heldout_{m}.npz" for m in METHODS},
         export=rules.export_turing.output.export,
         region=rules.extract_region.output.region,
         responses=TURING_RESPONSES,
         real=lambda wc: expand(rules.encode_real_clip.output.video, uid=rendered_ids()),
         real_landmarks=rules.lipsync_real_landmarks.output.reencoded,
         real_appearance=rules.lipsync_real_landmarks.output.reencoded_appearance,
-        **{m: (lambda wc, m=m: expand(rules.render_heldout.output.video, method=[m], uid=rendered_ids())) for m in METHODS},
-        **{f"{m}_landmarks": f"{LIPSYNC_DIR}/landmarks/heldout_{m}.npz" for m in METHODS},
-        **{f"{m}_appearance": f"{LIPSYNC_DIR}/appearance/heldout_{m}.npz" for m in METHODS},
     output:
         metrics=f"{RESULTS}/metrics/turing.json",
         table=report(f"{RESULTS}/report/table_10-1.md", caption="../report/table_10-1.rst", category="Turing tests"),
-        intelligibility=report(f"{RESULTS}/report/table_intelligibility.md", caption="../report/table_intelligibility.rst",
-                               category="Turing tests"),
+        intelligibility=report(
+            f"{RESULTS}/report/table_intelligibility.md",
+            caption="../report/table_intelligibility.rst",
+            category="Turing tests",
+        ),
         simulated=directory(f"{TURING_DIR}/simulated"),
+    log:
+        f"{RESULTS}/logs/turing/analyze_turing.log",
+    conda:
+        ENV
+    threads: 1
+    resources:
+        mem_mb=1000,
     params:
         uids=turing_ids,
         turing=TURING,
@@ -86,13 +101,6 @@ rule analyze_turing:
         fold_seeds=TURING["observer_fold_seeds"],
         seed=config["seed"],
         code=code_digest("analyze_turing.py"),
-    threads: 1
-    resources:
-        mem_mb=1000,
-    log:
-        f"{RESULTS}/logs/turing/analyze_turing.log",
-    conda:
-        ENV
     script:
         "../scripts/analyze_turing.py"
 

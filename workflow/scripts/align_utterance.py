@@ -1,6 +1,6 @@
 """Rule align_utterance_<shard>: words and phones of the shard's utterances, and their per-frame phone streams."""
 
-from speechmorph.phonetic.stage import align_shard
+from speechmorph.align.stage import align_shard
 from speechmorph.logs import start_job
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)

@@ -2,7 +2,7 @@
 
 from speechmorph.atomic import write_json
 from speechmorph.corpus.manifest import read_manifest
-from speechmorph.phonetic.stage import check_vocabulary, load_aligner
+from speechmorph.align.stage import check_vocabulary, load_aligner
 from speechmorph.logs import start_job
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)

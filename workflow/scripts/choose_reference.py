@@ -1,4 +1,4 @@
-"""Rule choose_reference: the neutral, closed-mouth frame the corpus is stabilised to."""
+"""Rule choose_reference: the neutral, closed-mouth frame the corpus is stabilized to."""
 
 from speechmorph.atomic import write_json
 from speechmorph.logs import start_job

@@ -2,7 +2,7 @@
 SSIM, lip-opening correlation), render speed, the side-by-side figure and figure 8-2."""
 
 from speechmorph.logs import start_job
-from speechmorph.render.jobs import evaluate_heldout
+from speechmorph.render.stage import evaluate_heldout
 from speechmorph.report.render_figures import plot_heldout
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)

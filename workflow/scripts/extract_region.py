@@ -1,4 +1,4 @@
-"""Checkpoint extract_region: every stabilised frame of the usable utterances cut to the MMM region."""
+"""Checkpoint extract_region: every stabilized frame of the usable utterances cut to the MMM region."""
 
 import numpy as np
 

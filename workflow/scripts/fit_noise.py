@@ -2,7 +2,7 @@
 
 from speechmorph.logs import start_job
 from speechmorph.render import noise
-from speechmorph.render.stage import fit_noise_of_corpus
+from speechmorph.render.renderer import fit_noise_of_corpus
 from speechmorph.report.render_figures import plot_noise
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)

@@ -2,7 +2,7 @@
 audio and transcript alone (force-aligned as a new input is), onto the background sequence."""
 
 from speechmorph.logs import start_job
-from speechmorph.render.jobs import Renderer, render_from_audio
+from speechmorph.render.stage import Renderer, render_from_audio
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)

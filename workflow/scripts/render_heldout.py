@@ -3,7 +3,7 @@ alignment onto its own real frames (re-synthesis), compared with the real video 
 
 from speechmorph import timing
 from speechmorph.logs import start_job
-from speechmorph.render.jobs import Renderer, render_heldout
+from speechmorph.render.stage import Renderer, render_heldout
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)

@@ -2,7 +2,7 @@
 sequence by the chosen articulation method."""
 
 from speechmorph.logs import start_job
-from speechmorph.render.jobs import Renderer, render_input
+from speechmorph.render.stage import Renderer, render_input
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)

@@ -1,7 +1,7 @@
 """Rule render_say: a render.say sentence's speech rendered as the talker saying it."""
 
 from speechmorph.logs import start_job
-from speechmorph.render.jobs import Renderer
+from speechmorph.render.stage import Renderer
 from speechmorph.say.stage import render_speech
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)

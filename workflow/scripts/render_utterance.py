@@ -2,7 +2,7 @@
 the chosen articulation method."""
 
 from speechmorph.logs import start_job
-from speechmorph.render.jobs import Renderer, render_corpus_utterance
+from speechmorph.render.stage import Renderer, render_corpus_utterance
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)

@@ -1,7 +1,7 @@
 """Rule summarize_alignment: alignment metrics and the boundary-error histogram."""
 
 from speechmorph.atomic import write_json
-from speechmorph.phonetic.summary import summarize
+from speechmorph.align.summary import summarize
 from speechmorph.report.alignment_errors import plot_boundary_errors
 from speechmorph.logs import start_job
 

@@ -1,4 +1,4 @@
-"""The reference frame of a corpus: a neutral, closed-mouth frame that stabilisation aligns to.
+"""The reference frame of a corpus: a neutral, closed-mouth frame that stabilization aligns to.
 
 Rule: among frames labelled silence by the alignment (the talker at rest, mouth
 closed, before and after speaking), sampled evenly across the corpus, the one

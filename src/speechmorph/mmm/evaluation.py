@@ -31,7 +31,7 @@ from ..atomic import read_json, write_csv, write_json, write_npz, write_text
 from ..image_metrics import psnr, ssim
 from ..logs import Progress
 from . import qp
-from .model import MMM
+from .model import MMM, load_model
 
 log = logging.getLogger(__name__)
 
@@ -136,7 +136,7 @@ def true_correspondence(d_first: np.ndarray, d_frame: np.ndarray, ref_pose: np.n
 
     ``d_first``, ``d_frame``: the true mouth fields (2, H, W) of I_1's frame and of the frame
     (neutral face coordinates: q moves to q + d(q)); ``ref_pose``: the true homography of the
-    stabilisation reference frame (neutral -> frame); stabilised coordinates s relate to the
+    stabilization reference frame (neutral -> frame); stabilized coordinates s relate to the
     articulated face x by s = ref_pose(x). For each region pixel s1 of I_1, the neutral point
     q with ref_pose(q + d_first(q)) = s1 is found by fixed-point iteration; the flow is
     ref_pose(q + d_frame(q)) - s1.
@@ -235,7 +235,6 @@ def evaluate_outputs(region_dir: Path, pca_dir: Path, prototypes_dir: Path, flow
     ``truth`` to measure them against. Returns {"table", "examples", "metrics", "timing"}
     (``metrics``: what ``metrics/mmm.json`` holds; ``timing``: the solvers' ms per solve)."""
     from ..flow import FlowEstimator
-    from .stage import load_model
 
     region, flows, analysis = Region(region_dir), Flows(flows_dir), Analysis(analysis_dir)
     index, box, rows = region.index(), region.box(), Prototypes(prototypes_dir).rows()

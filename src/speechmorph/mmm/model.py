@@ -16,9 +16,11 @@ the QP 6.11 on the N warped, hole-filled prototypes (6.10).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
+from ..artifacts import Flows
 from . import qp
 from .warping import Blender, warp_prototypes
 
@@ -83,3 +85,9 @@ class MMM:
         """(α, β) of ``image`` (H, W, 3) float32 with its correspondence (2, H, W) from I_1."""
         alpha = self.alpha(correspondence)
         return alpha, self.beta(image, self.warped_prototypes(alpha), solver)
+
+
+def load_model(flows_dir: Path, direct: bool = False) -> MMM:
+    """The MMM of the flows stage (with the direct prototype flows when ``direct``)."""
+    m = Flows(flows_dir).arrays()
+    return MMM(m["images"], m["direct_flows"] if direct else m["flows"])

@@ -4,7 +4,7 @@ With PCA coefficients p (S, D) and eigenvalues Σ (D,), the Mahalanobis distance
 (p_m - p_n)ᵀ Σ⁻¹ (p_m - p_n) is the squared Euclidean distance between whitened
 coefficients z = p / sqrt(Σ), so k-means runs on z. The prototypes are the real frames
 nearest to the N cluster centres (distinct frames). The reference image I_1 is the
-prototype nearest to the stabilisation reference frame (a neutral, closed-mouth
+prototype nearest to the stabilization reference frame (a neutral, closed-mouth
 silence frame; see :mod:`speechmorph.masks.reference`): a closed mouth is visible
 in every other mouth shape, so flows from it are well defined.
 """
@@ -76,7 +76,7 @@ def choose(points: np.ndarray, candidates: np.ndarray, *, count: int, reference_
     """Prototype rows into ``points`` (S, D whitened), reference I_1 first.
 
     ``candidates`` (bool (S,)) marks the frames that may become prototypes (the training
-    utterances); ``reference_row`` is the stabilisation reference frame's row.
+    utterances); ``reference_row`` is the stabilization reference frame's row.
     Returns {"rows": (N,) int, "centres": (N, D), "labels": (S_candidates,)}.
     """
     pool = np.flatnonzero(candidates)

@@ -1,12 +1,12 @@
 """The image region the MMM models, and the corpus frames cut to it.
 
-The region is a box in stabilised (cropped) frame coordinates (:mod:`speechmorph.region_box`):
+The region is a box in stabilized (cropped) frame coordinates (:mod:`speechmorph.region_box`):
 the bounding box of the mouth mask (``region: mouth``, the default; the thesis notes that the
 MMM "need only be performed on the region around the mouth") or of the head mask (``face``),
 grown by ``grow`` times its size on every side and clipped to the frame. The stabilize stage
 keeps its pixels of every frame; :func:`extract` gathers them.
 
-``region.json`` holds the box (``x``, ``y``, ``width``, ``height``; px, stabilised
+``region.json`` holds the box (``x``, ``y``, ``width``, ``height``; px, stabilized
 coordinates; add the crop margin for reference-frame coordinates). ``frames.npy`` holds
 every corpus frame cut to the box, (S, height, width, 3) uint8 RGB, in the row order of
 ``index.tsv`` (``row``, ``utterance``, ``frame``, ``holdout``, ``valid``). A frame is not
@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import media
-from ..artifacts import Region, StabilisedUtterance
+from ..artifacts import Region, StabilizedUtterance
 from ..atomic import atomic_file, write_json
 from ..logs import Progress
 
@@ -35,11 +35,11 @@ MIN_TEXTURE_SHARE = 0.25
 
 def extract(stable_dirs: list[Path], box: dict, holdout: set[str], *, out_dir: Path) -> int:
     """Write ``frames.npy``, ``index.tsv`` and ``region.json`` (see the module text) from the
-    stabilised utterance folders, whose frames are cut to ``box`` already (skipped ones are left
+    stabilized utterance folders, whose frames are cut to ``box`` already (skipped ones are left
     out); returns the frame count S."""
-    ok = [d for d in map(StabilisedUtterance, stable_dirs) if d.ok]
+    ok = [d for d in map(StabilizedUtterance, stable_dirs) if d.ok]
     if not ok:
-        raise ValueError("region: no stabilised utterance to take frames from")
+        raise ValueError("region: no stabilized utterance to take frames from")
     for d in ok:
         if d.record.get("box") != box:
             raise ValueError(f"{d.record_path}: cut to the box {d.record.get('box')}, not the region's {box}: "

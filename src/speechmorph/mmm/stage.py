@@ -37,7 +37,7 @@ from .. import region_box
 from ..logs import Progress
 from ..npy_rows import NpyRows
 from . import empca, flows, graph, prototypes, region
-from .model import MMM
+from .model import load_model
 
 log = logging.getLogger(__name__)
 #: Frames per EM-PCA chunk.
@@ -46,7 +46,7 @@ CHUNK_FRAMES = 256
 
 def extract_region(stable_dirs: list[Path], aligned_dirs: list[Path], masks: dict, out_dir: Path, *, margin: int,
                    cfg: dict, holdout: set[str]) -> dict:
-    """Cut every stabilised frame of the utterances that were aligned (the two lists pairwise) to the
+    """Cut every stabilized frame of the utterances that were aligned (the two lists pairwise) to the
     MMM region (``cfg`` = the ``mmm`` params block): an utterance skipped at alignment takes no
     part in any later stage, not even as a held-out one."""
     box = region_box.box_for(masks, cfg, margin)
@@ -123,7 +123,7 @@ def _total_variance(frames: np.ndarray, keep: np.ndarray, mean: np.ndarray) -> f
 
 
 def reference_row(index: dict, reference: dict) -> int:
-    """Row of the stabilisation reference frame (utterance id and frame of ``reference.json``)."""
+    """Row of the stabilization reference frame (utterance id and frame of ``reference.json``)."""
     hit = np.flatnonzero((index["utterance"] == reference["id"]) & (index["frame"] == reference["frame"]))
     if not hit.size:
         raise ValueError(f"reference frame {reference['id']}:{reference['frame']} is not in the region frames")
@@ -132,7 +132,7 @@ def reference_row(index: dict, reference: dict) -> int:
 
 def choose_prototypes(region_dir: Path, pca_dir: Path, reference: dict, *, out_dir: Path, count: int,
                       seed: int) -> dict:
-    """k-means prototypes among the training frames; I_1 nearest to the stabilisation reference."""
+    """k-means prototypes among the training frames; I_1 nearest to the stabilization reference."""
     index = Region(region_dir).index()
     training = int((~index["holdout"] & index["valid"]).sum())
     if count > training:
@@ -142,9 +142,9 @@ def choose_prototypes(region_dir: Path, pca_dir: Path, reference: dict, *, out_d
     ref_row = reference_row(index, reference)
     chosen = prototypes.choose(z, ~index["holdout"] & index["valid"], count=count, reference_row=ref_row, seed=seed)
     rows = chosen["rows"]
-    info = {"count": int(count), "reference_rule": "the prototype nearest (Mahalanobis) to the stabilisation "
+    info = {"count": int(count), "reference_rule": "the prototype nearest (Mahalanobis) to the stabilization "
                                                    "reference frame (neutral, closed mouth)",
-            "stabilisation_reference": {"id": reference["id"], "frame": reference["frame"]},
+            "stabilization_reference": {"id": reference["id"], "frame": reference["frame"]},
             "prototypes": [{"row": int(r), "utterance": str(index["utterance"][r]), "frame": int(index["frame"][r]),
                             "cluster_size": int((chosen["labels"] == i).sum())} for i, r in enumerate(rows)]}
     with atomic_dir(out_dir) as tmp:
@@ -188,12 +188,6 @@ def compute_flows(region_dir: Path, pca_dir: Path, prototypes_dir: Path, *, out_
                 "flows_per_second": round(len(frames) / max(flow_cpu, 1e-9), 1), "workers": workers}
         write_json(written.graph_path, untimed(info))
     return info
-
-
-def load_model(flows_dir: Path, direct: bool = False) -> MMM:
-    """The MMM of the flows stage (with the direct prototype flows when ``direct``)."""
-    m = Flows(flows_dir).arrays()
-    return MMM(m["images"], m["direct_flows"] if direct else m["flows"])
 
 
 def shard_rows(total: int, shards: int, shard: int) -> np.ndarray:

@@ -1,6 +1,6 @@
 """Compositing a synthetic mouth onto a background sequence (thesis 8.2).
 
-The synthetic mouth region lives in stabilised (reference-frame) coordinates. Each
+The synthetic mouth region lives in stabilized (reference-frame) coordinates. Each
 background frame has its homography H_t (reference -> frame) from the stabilize stage,
 which is the perspective warp that puts the reference's head onto that frame: the thesis
 estimates it from flow between the background and synthetic frames inside the head mask;

@@ -2,7 +2,7 @@
 
 Synthetic mouths are cleaner than camera images. Over ``count`` corpus frames, the
 difference original - synthetic (analysis then synthesis, in the MMM region, [0, 1]
-scale; see :func:`speechmorph.render.stage.fit_noise`) gives a per-pixel mean and
+scale; see :func:`speechmorph.render.renderer.fit_noise`) gives a per-pixel mean and
 standard deviation (H, W, 3). Inside the mouth the
 difference is mostly synthesis error, not noise, so there the values are replaced by
 those of the cheeks (the region outside the grown mouth mask, averaged per channel),

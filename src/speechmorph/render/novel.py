@@ -16,9 +16,9 @@ import numpy as np
 from .. import media
 from ..alignment import read_textgrid
 from ..errors import InputError
-from ..phonetic.aligner import AlignmentFailed, frame_phones
-from ..phonetic.pronunciations import normalise
-from ..phonetic.stage import load_aligner
+from ..align.aligner import AlignmentFailed, frame_phones
+from ..align.pronunciations import normalise
+from ..align.stage import load_aligner
 
 
 #: Audio shorter than this per transcript word cannot be that transcript.

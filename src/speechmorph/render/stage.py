@@ -1,188 +1,199 @@
-"""The render stage: the noise model, and utterances rendered from their phones onto a
-background sequence, with held-out re-synthesis measured against the real video.
-
-Rendering one utterance (phones per frame, T frames): α and β trajectories from an
-articulator (:mod:`speechmorph.trajectory.articulator`: the thesis' phone models and 7.6, or
-the default method); each frame's mouth by MMM synthesis (6.7, top-K β of the positive
-weights, renormalised); camera noise (8.1; independent per frame, or the temporal model);
-composited onto the background frame through its stabilisation homography (8.2); H.264 +
-AAC mp4 with the utterance's audio. With ``render.synthesis: selection`` the default method's
-mouths are real training frames chosen along its trajectory instead (:mod:`.selection`).
-
-Lip opening (for the held-out comparison) is measured the same way on real and synthetic
-region images: the darkness of the mouth's centre (1 - mean grey over the central third of
-the mouth mask), which rises as the lips part and show the mouth cavity.
-"""
+"""The render stage's jobs on the earlier stages' outputs: held-out re-synthesis measured against
+the real video, renders from audio + transcript and of new inputs onto the background sequence,
+real clips through the renders' encoder, and the held-out evaluation with its figures."""
 
 from __future__ import annotations
 
-import time
-from dataclasses import dataclass
+import logging
 from pathlib import Path
 
 import cv2
 import numpy as np
 
 from .. import media
-from ..artifacts import Analysis, IngestedUtterance, Region
-from ..image_metrics import psnr, ssim
-from ..mmm.model import MMM
-from ..mmm.stage import load_model
-from ..trajectory import METHODS
-from . import composite, noise
+from ..artifacts import Alignment, Analysis, IngestedUtterance, Motion, Region, TextureBank
+from .. import timing
+from ..atomic import atomic_dir, write_json, write_npz, write_text
+from ..logs import Progress
+from ..errors import InputError
+from ..align.stage import load_aligner
+from ..trajectory import articulator
+from ..trajectory.data import read_frame_phones
+from . import selection, texture
 from .encode import write_mp4
+from .evaluation import markdown, summarize
+from .novel import phones_from_audio, phones_of, ping_pong
+from .renderer import MouthModel, audio_of, compare, render
+
+log = logging.getLogger(__name__)
 
 
-@dataclass
-class MouthModel:
-    """What rendering needs of the MMM stages: the ``mmm``, the region's ``masks`` (cut to the
-    region: ``mouth``, ``mouth_soft``, ...), its ``box`` (region.json) and the ``noise`` model."""
+#: The kernels of the compositing warp (``render.compositing``), by name.
+KERNELS = {"linear": cv2.INTER_LINEAR, "lanczos": cv2.INTER_LANCZOS4}
 
-    mmm: MMM
-    masks: dict
-    box: dict
-    noise: noise.NoiseModel
+
+class Renderer:
+    """An articulation method's articulator and mouth model (the MMM stages' ``region``,
+    ``flows``, the fitted ``noise``), with the render settings ``fps``, ``top_k``, ``seed``; the
+    default method's mouths by ``synthesis`` "mmm", "selection" or "samples" (the ``render``
+    params ``synthesis``, ``selection`` and ``samples``; both need the ``analysis``, samples the
+    ``texture`` bank too), composited with the ``compositing`` kernel. The thesis-exact method is
+    always MMM synthesis composited bilinearly."""
+
+    def __init__(self, region: Path, flows: Path, noise: Path, articulator_path: Path, method: str, *, fps: float,
+                 top_k: int, seed: int, analysis: Path | None = None, synthesis: str = "mmm",
+                 selection_costs: dict | None = None, samples: dict | None = None, texture_bank: Path | None = None,
+                 compositing: str = "linear"):
+        self.mouth = MouthModel.load(Path(region), Path(flows), Path(noise), method=method)
+        self.articulator = articulator.load(articulator_path)
+        self.method, self.fps, self.top_k, self.seed = method, fps, top_k, seed
+        self.selector = self.texturer = None
+        if synthesis not in ("mmm", "selection", "samples"):
+            raise ValueError(f"render.synthesis {synthesis!r}: expected mmm, selection or samples")
+        if compositing not in KERNELS:
+            raise ValueError(f"render.compositing {compositing!r}: expected one of {', '.join(KERNELS)}")
+        self.interpolation = KERNELS[compositing] if method == "default" else cv2.INTER_LINEAR
+        if method == "default" and synthesis != "mmm":
+            mouth_region = Region(region)
+            bank = selection.SampleBank.of(self.articulator, mouth_region.index(), Analysis(analysis).alpha())
+            if synthesis == "selection":
+                self.selector = selection.Selector(bank, mouth_region.frames(), self.mouth.mmm,
+                                                   selection.Costs(**(selection_costs or {})))
+            else:
+                self.texturer = texture.Texturer(bank, TextureBank(texture_bank).frames(), self.mouth.mmm,
+                                                 texture.TextureSettings(**(samples or {})))
 
     @classmethod
-    def load(cls, region_dir: Path, flows_dir: Path, noise_path: Path, *, method: str) -> "MouthModel":
-        """The MMM, masks and box of the MMM stages and the noise model of ``method``: the
-        thesis' independent noise, or the default's temporal one (as fitted)."""
-        if method not in METHODS:
-            raise ValueError(f"articulation method {method!r}: expected one of {METHODS}")
-        region = Region(region_dir)
-        model = noise.load(noise_path)
-        return cls(load_model(Path(flows_dir)), region.masks(), region.box(),
-                   model if method == "default" else model.temporal(1.0, 0.0))
+    def from_rule(cls, inputs, params, method: str, *, fps: float | None) -> "Renderer":
+        """The renderer of a render rule's ``inputs`` (region, flows, noise, articulator, analysis,
+        texture) and ``params`` (top_k, seed, synthesis, selection, samples, compositing)."""
+        bank = list(inputs.get("texture") or [])                # one file, or none (another synthesis)
+        return cls(inputs.region, inputs.flows, inputs.noise, inputs.articulator, method, fps=fps, top_k=params.top_k,
+                   seed=params.seed, analysis=inputs.analysis, synthesis=params.synthesis,
+                   selection_costs=dict(params.selection), samples=dict(params.samples),
+                   texture_bank=bank[0] if bank else None, compositing=params.compositing)
+
+    def onto(self, phones: list[str], backgrounds: np.ndarray, homographies: np.ndarray, out: Path, *,
+             audio: tuple | None, session: str, fps: float | None = None) -> dict:
+        """:func:`.stage.render` of ``phones`` onto frames of ``session`` (ping-ponged to length),
+        at ``fps`` (default: the renderer's)."""
+        order = ping_pong(len(backgrounds), len(phones))
+        return render(phones, self.articulator, self.mouth, backgrounds[order], homographies[order], out=Path(out),
+                      fps=fps or self.fps, top_k=self.top_k, seed=self.seed, audio=audio, session=session,
+                      selector=self.selector or self.texturer, interpolation=self.interpolation)
+
+    def onto_utterance(self, phones: list[str], ingest_dir: Path, motion_dir: Path, out: Path, *,
+                       audio: tuple | None) -> dict:
+        """Render onto the frames (and head motion) of an ingested corpus utterance."""
+        ingest = IngestedUtterance(ingest_dir)
+        return self.onto(phones, media.read_frames(ingest.frames), np.load(Motion(motion_dir).homographies), out,
+                         audio=audio, session=ingest.name)
 
 
-def positive_beta(beta: np.ndarray) -> np.ndarray:
-    """A synthesised β row made a blend: negatives clipped to 0, renormalised (the largest
-    weight alone if none is positive)."""
-    b = np.maximum(beta, 0)
-    if b.sum() <= 0:
-        b = (beta == beta.max()).astype(float)
-    return b / b.sum()
+def render_corpus_utterance(renderer: Renderer, ingest_dir: Path, aligned_dir: Path, background_dir: Path,
+                            background_motion: Path, *, video: Path) -> dict:
+    """A corpus utterance's alignment and audio rendered onto the background sequence."""
+    return renderer.onto_utterance(read_frame_phones(Alignment(aligned_dir).frame_phones), background_dir,
+                                   background_motion, video, audio=audio_of(ingest_dir))
 
 
-def lip_opening(region: np.ndarray, mouth: np.ndarray) -> float:
-    """1 - mean grey (float [0, 1] RGB region) over the central third of the mouth mask's rows."""
-    rows = np.flatnonzero(mouth.any(1))
-    third = max(1, len(rows) // 3)
-    centre = np.zeros_like(mouth)
-    centre[rows[third]: rows[-third] + 1 if len(rows) > 2 else rows[-1] + 1] = True
-    sel = mouth & centre
-    return float(1 - region.mean(2)[sel].mean())
+def render_input(renderer: Renderer, sources: list[Path], *, name: str, background_dir: Path, background_motion: Path,
+                 video: Path, dictionary_extra: str | None) -> dict:
+    """A new input (``sources``: its ``<name>.TextGrid``, or ``<name>.wav`` + ``<name>.txt``; see
+    :mod:`.novel`) rendered onto the background sequence."""
+    phones, audio = phones_of(Path(sources[0]).parent, name=name, fps=renderer.fps, dictionary_extra=dictionary_extra)
+    return renderer.onto_utterance(phones, background_dir, background_motion, video, audio=audio)
 
 
-def fit_noise(frames: np.ndarray, index: dict, model: MMM, alpha: np.ndarray, beta: np.ndarray, masks: dict, *,
-              count: int, clips: int, top_k: int, seed: int, level: float = 1.0,
-              contrast: float = 0.0) -> noise.NoiseModel:
-    """The noise model from ``count`` seeded valid training frames: original - reconstruction,
-    the reconstruction first colour-matched to the original as compositing matches it to the
-    background (otherwise the difference holds each session's lighting, not camera noise);
-    then the temporal model's level and correlation (:func:`.noise.fit_temporal`) from
-    ``clips`` seeded training utterances, real against their reconstructions; the level times
-    ``level``, and the temporal ``contrast`` (the ``render`` params ``noise_level`` and
-    ``temporal_contrast``)."""
-    rng = np.random.default_rng(seed)
-    usable = index["valid"] & ~index["holdout"]
-    valid_rows = np.flatnonzero(usable)
-    rows = np.sort(rng.choice(valid_rows, min(count, len(valid_rows)), replace=False))
-    ring = ring_of(masks["mouth"])
-
-    def reconstructed(at: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Original frames ``at`` and their reconstructions, colour-matched as one sequence."""
-        original = np.asarray(frames[at], np.float32) / 255
-        synthetic = np.stack([model.synthesize(alpha[r], beta[r], top_k) for r in at])
-        gain, offset = composite.colour_transform(synthetic, original, ring)
-        return original, np.clip(synthetic * gain + offset, 0, 1)
-
-    diffs = [np.subtract(*reconstructed(np.array([r])))[0] for r in rows]
-    fitted = noise.fit(np.stack(diffs), masks["mouth"], masks["mouth_soft"])
-    ids = sorted(set(index["utterance"][usable].tolist()))
-    pairs = [reconstructed(np.flatnonzero(index["utterance"] == uid))
-             for uid in rng.choice(ids, min(clips, len(ids)), replace=False)]
-    scale, rho = noise.fit_temporal(fitted, [p[0] for p in pairs], [p[1] for p in pairs], masks["mouth"])
-    return fitted.temporal(scale * level, rho, contrast)
+def render_heldout(renderer: Renderer, ingest_dir: Path, aligned_dir: Path, motion_dir: Path, region_dir: Path, *,
+                   video: Path, comparison: Path) -> dict:
+    """A held-out utterance re-synthesised from its own alignment onto its own frames, written to
+    ``video``, and compared with the real frames in the MMM region (``comparison``, .npz)."""
+    ingest, region = IngestedUtterance(ingest_dir), Region(region_dir)
+    index = region.index()
+    rows = np.flatnonzero(index["utterance"] == ingest.name)
+    if not rows.size:
+        raise ValueError(f"{ingest.path}: utterance {ingest.name} was not stabilized (skipped), it cannot be rendered")
+    backgrounds = media.read_frames(ingest.frames)
+    result = renderer.onto(read_frame_phones(Alignment(aligned_dir).frame_phones), backgrounds,
+                           np.load(Motion(motion_dir).homographies), video, audio=audio_of(ingest.path),
+                           session=ingest.name, fps=ingest.record["fps"])
+    real = np.asarray(region.frames()[rows], np.float32) / 255
+    cmp = compare(real, result["regions"], renderer.mouth.masks["mouth"])
+    mid = len(real) // 2
+    write_npz(comparison, id=ingest.name, psnr_db=cmp["psnr_db"], ssim=cmp["ssim"], lip_real=cmp["lip_opening_real"],
+              lip_synthetic=cmp["lip_opening_synthetic"], lip_correlation=cmp["lip_opening_correlation"],
+              frames=result["frames"], real_example=real[mid],
+              synthetic_example=result["regions"][mid], background=backgrounds[mid],
+              synthetic_regions=np.clip(np.round(result["regions"] * 255), 0, 255).astype(np.uint8))
+    return {"frames": result["frames"], "seconds": result["seconds"], "psnr_db": float(np.mean(cmp["psnr_db"])),
+            "ssim": float(np.mean(cmp["ssim"])), "lip_correlation": cmp["lip_opening_correlation"]}
 
 
-def ring_of(mouth: np.ndarray) -> np.ndarray:
-    """Region pixels outside the mouth mask grown by a few pixels: skin in both images."""
-    return ~noise.grown_mouth(mouth)
+def render_from_audio(renderer: Renderer, ingest_dirs: list[Path], background_dir: Path, background_motion: Path, *,
+                      out_dir: Path, dictionary_extra: str | None) -> dict:
+    """Every utterance of ``ingest_dirs`` rendered from its audio and transcript alone (force-aligned
+    as a new input is) onto the background utterance; ``out_dir`` gets ``<id>.mp4`` and ``renders.json``."""
+    background = IngestedUtterance(background_dir)
+    frames, homs = media.read_frames(background.frames), np.load(Motion(background_motion).homographies)
+    aligner = load_aligner(dictionary_extra)
+    rendered, failed = [], {}
+    progress = Progress(log, f"renders from audio ({renderer.method})", len(ingest_dirs))
+    with atomic_dir(Path(out_dir)) as tmp:
+        for ingest in map(IngestedUtterance, ingest_dirs):
+            try:
+                phones = phones_from_audio(ingest.audio_16k, transcript=ingest.record["transcript"], fps=renderer.fps,
+                                           aligner=aligner)
+            except InputError as err:                     # the aligner failed, or the audio is unusable
+                failed[ingest.name] = str(err)
+                log.warning("%s: the aligner failed (%s); not rendered", ingest.path, err)
+                continue
+            renderer.onto(phones, frames, homs, tmp / f"{ingest.name}.mp4", audio=audio_of(ingest.path),
+                          session=background.name)
+            rendered.append(ingest.name)
+            progress.step()
+        info = {"method": renderer.method, "background": background.name, "rendered": rendered,
+                "alignment_failed": failed}
+        write_json(tmp / "renders.json", info)
+    return info
 
 
-def render(phones: list[str], articulator, mouth: MouthModel, backgrounds: np.ndarray, homographies: np.ndarray,
-           *, out: Path, fps: float, top_k: int, seed: int, audio: tuple[np.ndarray, int] | None = None,
-           session: str | None = None, selector=None, interpolation: int = cv2.INTER_LINEAR) -> dict:
-    """Render ``phones`` (T,) onto ``backgrounds`` (at least T frames (H, W, 3) uint8) whose
-    homographies (>= T, 3, 3) map reference -> frame; write ``out`` (mp4). ``articulator`` gives
-    α, β (``parameters(phones, session)``; ``session``: the corpus utterance the backgrounds are
-    from), the mouths made by MMM synthesis and the camera noise, or by ``selector`` when given
-    (its ``mouths(articulator, phones, session)``: sample selection, :mod:`.selection`, or the
-    texture of real frames, :mod:`.texture`, which keep the camera's own noise); composited with
-    OpenCV's ``interpolation`` kernel. Returns the synthetic regions as composited ((T, h, w, 3)
-    float32, colour matched to the background), the frame count and seconds."""
-    if len(backgrounds) < len(phones):
-        raise ValueError(f"{out}: {len(backgrounds)} background frames for {len(phones)} phone frames")
-    t0 = time.perf_counter()
-    if selector is not None:
-        mouths = selector.mouths(articulator, phones, session)
-    else:
-        alpha, beta = articulator.parameters(phones, session)
-        clean = np.stack([mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), top_k)
-                          for t in range(len(phones))])
-        mouths = mouth.noise.add_to_clip(clean, np.random.default_rng(seed))
-    shown = colour_matched(mouths, backgrounds, homographies, mouth)
-    frames = composited(shown, backgrounds, homographies, mouth, interpolation)
-    samples, rate = audio if audio is not None else (None, None)
-    n = write_mp4(out, frames, fps=fps, size=backgrounds[0].shape[:2], audio=samples, audio_rate=rate)
-    return {"regions": shown, "frames": n, "seconds": time.perf_counter() - t0}
+def encode_real_clip(ingest_dir: Path, out: Path) -> int:
+    """A real utterance re-encoded exactly as the synthetic clips are (H.264 + AAC, the same
+    settings), so that compression gives no cue; returns the frame count."""
+    ingest = IngestedUtterance(ingest_dir)
+    if not ingest.ok:
+        raise ValueError(f"{ingest.path}: utterance {ingest.name} was skipped at ingest, it has no real clip")
+    frames = media.read_frames(ingest.frames)
+    samples, rate = audio_of(ingest.path)
+    return write_mp4(out, iter(frames), fps=ingest.record["fps"], size=frames.shape[1:3], audio=samples,
+                     audio_rate=rate)
 
 
-def colour_matched(mouths: np.ndarray, backgrounds: np.ndarray, homographies: np.ndarray,
-                   mouth: MouthModel) -> np.ndarray:
-    """Synthetic regions (T, h, w, 3) float in [0, 1] matched in colour to the first T
-    ``backgrounds``' own regions (one per-channel gain and offset for the clip, fitted on the
-    skin around the mouth), clipped to [0, 1]: float32."""
-    corner, shape = composite.corner_of(mouth.box), mouth.masks["mouth"].shape
-    own = np.stack([composite.background_region(backgrounds[t], corner=corner, h=homographies[t], shape=shape)
-                    for t in range(len(mouths))])
-    gain, offset = composite.colour_transform(mouths, own, ring_of(mouth.masks["mouth"]))
-    return np.clip(mouths * gain + offset, 0, 1).astype(np.float32)
-
-
-def composited(shown: np.ndarray, backgrounds: np.ndarray, homographies: np.ndarray, mouth: MouthModel,
-               interpolation: int = cv2.INTER_LINEAR):
-    """The frames (H, W, 3) uint8, one per region of ``shown`` (T, h, w, 3), with the region
-    blended into its background through the feathered mouth mask, warped with OpenCV's
-    ``interpolation`` kernel (a generator)."""
-    corner = composite.corner_of(mouth.box)
-    return (composite.composite(backgrounds[t], shown[t], mouth.masks["mouth_soft"], corner=corner, h=homographies[t],
-                                interpolation=interpolation)
-            for t in range(len(shown)))
-
-
-def compare(real: np.ndarray, synthetic: np.ndarray, mouth: np.ndarray) -> dict:
-    """Per-frame PSNR and SSIM of synthetic against real regions (T, h, w, 3) float, and the
-    correlation of their lip-opening trajectories."""
-    p = [psnr(s, r) for s, r in zip(synthetic, real)]
-    s_ = [ssim(s, r) for s, r in zip(synthetic, real)]
-    lo_real = np.array([lip_opening(r, mouth) for r in real])
-    lo_syn = np.array([lip_opening(s, mouth) for s in synthetic])
-    corr = float(np.corrcoef(lo_real, lo_syn)[0, 1]) if lo_real.std() > 0 and lo_syn.std() > 0 else float("nan")
-    return {"psnr_db": p, "ssim": s_, "lip_opening_real": lo_real.tolist(), "lip_opening_synthetic": lo_syn.tolist(),
-            "lip_opening_correlation": corr}
-
-
-def audio_of(ingest_dir: Path) -> tuple[np.ndarray, int]:
-    """The utterance's original audio (C, N) float32 and rate."""
-    samples, rate = media.read_wav(IngestedUtterance(ingest_dir).audio_orig)
-    return samples, rate
-
-
-def fit_noise_of_corpus(region_dir: Path, flows_dir: Path, analysis_dir: Path, *, count: int, clips: int, top_k: int,
-                        seed: int, level: float = 1.0, contrast: float = 0.0) -> noise.NoiseModel:
-    """:func:`fit_noise` on the outputs of the MMM stages."""
-    region, analysis = Region(region_dir), Analysis(analysis_dir)
-    return fit_noise(region.frames(), region.index(), load_model(Path(flows_dir)), analysis.alpha(), analysis.beta(),
-                     region.masks(), count=count, clips=clips, top_k=top_k, seed=seed, level=level, contrast=contrast)
+def evaluate_heldout(comparisons: list[Path], videos: list[Path], timings: list[Path], *, method: str, metrics: Path,
+                     table: Path, timing_out: Path) -> dict:
+    """The held-out table of every method (the comparisons' folder name) and ``metrics/render.json``
+    (the chosen ``method``'s figures); the render speed of each method from the render jobs' timing
+    files ``timings`` (``<method>_<uid>.json``, frames and seconds) to ``timing_out``; returns
+    {"summaries", "parts", "video"}: the chosen method's comparisons and the video of its first for
+    the figures."""
+    by_method = {}
+    for path in map(Path, comparisons):
+        by_method.setdefault(path.parent.name, []).append(np.load(path))
+    if not by_method:
+        raise ValueError("render: no held-out utterance to evaluate (the corpus has fewer utterances than "
+                         "mmm.holdout_every; set it smaller)")
+    summaries = {m: summarize(parts) for m, parts in by_method.items()}
+    write_json(metrics, summaries[method] | {"method": method, "methods": summaries})
+    write_text(table, markdown(summaries))
+    spent = {}
+    for path, figures in zip(map(Path, timings), timing.read(timings)):
+        kind = path.stem.split("_", 1)[0]
+        frames, seconds = spent.get(kind, (0, 0.0))
+        spent[kind] = (frames + figures["frames"], seconds + figures["seconds"])
+    timing.write(timing_out, {"render_frames_per_s_one_core": {m: round(f / max(t, 1e-9), 2)
+                                                               for m, (f, t) in sorted(spent.items())},
+                              "method": method})
+    parts = by_method[method]
+    video = next(p for p in map(Path, videos) if p.stem == str(parts[0]["id"]))
+    return {"summaries": summaries, "parts": parts, "video": video}

@@ -50,7 +50,7 @@ INVERSE_ITERATIONS = 3
 def texture_regions(frames, homographies: np.ndarray, masks: dict, box: dict) -> np.ndarray:
     """The MMM region of each camera frame (``frames``: T images (H, W, 3) uint8, ``homographies``
     (T, 3, 3) reference -> frame) resampled once onto the reference with Lanczos-4, the reference
-    eyes pasted as the stabilised regions have them: (T, height, width, 3) uint8, pixel for pixel
+    eyes pasted as the stabilized regions have them: (T, height, width, 3) uint8, pixel for pixel
     where the stabilize stage's bilinear regions are."""
     m = box["margin_px"]
     corner = np.array([[1.0, 0.0, m + box["x"]], [0.0, 1.0, m + box["y"]], [0.0, 0.0, 1.0]])

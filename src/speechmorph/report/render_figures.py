@@ -62,7 +62,7 @@ def plot_side_by_side(real: list, synthetic: list, labels: list[str], *, out: st
 
 def plot_heldout(result: dict, method: str, *, frames_out: Path, compositing_out: Path, corpus_name: str) -> None:
     """The side-by-side figure of held-out frames and figure 8-2 from
-    :func:`speechmorph.render.jobs.evaluate_heldout`'s ``result`` (the chosen ``method``)."""
+    :func:`speechmorph.render.stage.evaluate_heldout`'s ``result`` (the chosen ``method``)."""
     from ..media import frame_at
 
     parts, s = result["parts"], result["summaries"][method]

@@ -1,4 +1,4 @@
-"""Stabilisation figure: a frame before and after, and the mean and standard deviation of the stabilised corpus."""
+"""Stabilization figure: a frame before and after, and the mean and standard deviation of the stabilized corpus."""
 
 from __future__ import annotations
 
@@ -18,8 +18,8 @@ def plot_stabilization(raw: np.ndarray, stable: np.ndarray, mean: np.ndarray, st
     """Four panels; ``raw``/``stable`` uint8 RGB, ``mean``/``std`` float RGB on the 0-255 scale."""
     fig, axes = plt.subplots(1, 4, figsize=(13, 3.3))
     std_grey = std.mean(axis=2)
-    panels = [(raw, "raw frame"), (stable, "stabilised (cropped, eyes pasted)"),
-              (np.clip(mean / 255, 0, 1), "mean of the stabilised corpus"),
+    panels = [(raw, "raw frame"), (stable, "stabilized (cropped, eyes pasted)"),
+              (np.clip(mean / 255, 0, 1), "mean of the stabilized corpus"),
               (std_grey / max(np.percentile(std_grey, 99.5), 1e-6), "standard deviation")]
     for ax, (img, label) in zip(axes, panels):
         ax.imshow(np.clip(img, 0, 1) if img.dtype != np.uint8 else img, cmap="magma" if img.ndim == 2 else None)

@@ -41,7 +41,7 @@ def speeds(timing_files: list[Path]) -> dict[str, float]:
     def rate(rule: str) -> float:
         return round(per_utterance(rule, "frames") / max(per_utterance(rule, "seconds"), 1e-9), 1)
 
-    out = {"stabilisation: head tracking": rate("estimate_head_motion"), "stabilisation: warping": rate("stabilize_utterance"),
+    out = {"stabilization: head tracking": rate("estimate_head_motion"), "stabilization: warping": rate("stabilize_utterance"),
            "MMM analysis (alpha, one warp per prototype, beta QP)": by_rule["merge_analysis"][0]["frames_per_s_one_core"],
            "concatenated flows": by_rule["compute_flows"][0]["flows_per_s_one_core"]}
     renders = by_rule["evaluate_renders"][0]

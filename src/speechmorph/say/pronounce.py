@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..atomic import write_text
-from ..phonetic.pronunciations import espeak_pronunciations, normalise
+from ..align.pronunciations import espeak_pronunciations, normalise
 
 
 def missing_pronunciations(text: str, known, *, voice: str) -> dict[str, str]:
@@ -22,7 +22,7 @@ def missing_pronunciations(text: str, known, *, voice: str) -> dict[str, str]:
 
 def write_dictionary(path: Path, entries: dict[str, str], extra: Path | None = None) -> None:
     """A pronunciation file (``word PH ON ES`` per line) of ``entries`` after the lines of ``extra``
-    (the user's ``align.dictionary_extra``), for :func:`speechmorph.phonetic.stage.load_aligner`."""
+    (the user's ``align.dictionary_extra``), for :func:`speechmorph.align.stage.load_aligner`."""
     lines = [line for line in Path(extra).read_text().splitlines()] if extra else []
     lines += [f"{w} {p}" for w, p in sorted(entries.items())]
     write_text(path, "\n".join(lines) + "\n")

@@ -14,9 +14,9 @@ from pathlib import Path
 from .. import media
 from ..atomic import write_text
 from ..errors import InputError
-from ..phonetic.aligner import AlignmentFailed, ForcedAligner
-from ..phonetic.pronunciations import read_pronunciations
-from ..render.jobs import Renderer
+from ..align.aligner import AlignmentFailed, ForcedAligner
+from ..align.pronunciations import read_pronunciations
+from ..render.stage import Renderer
 from ..render.novel import phones_from_audio
 from .. import espeak
 from . import pronounce

@@ -1,4 +1,4 @@
-"""The stabilize stage: per-utterance head motion, the crop, stabilised frames, metrics.
+"""The stabilize stage: per-utterance head motion, the crop, stabilized frames, metrics.
 
 Rigid region: the head mask less the (grown) mouth and eye masks; flow
 correspondences are taken there only, and residual motion is measured there.
@@ -6,19 +6,19 @@ correspondences are taken there only, and residual motion is measured there.
 Per utterance, ``motion/<id>/`` holds ``homographies.npy`` (T, 3, 3) float64
 (reference -> frame), ``own_reference.npy`` (the utterance's first non-blank frame warped onto
 the reference, grey uint8: what its frames are tracked against) and ``record.json``;
-``utterances/<id>/`` holds ``region.mkv`` (the stabilised frames -- warped, reference eyes
-pasted, cropped -- cut to the MMM region: the only stabilised pixels later stages read),
-``homographies.npy`` and ``record.json`` (with the region ``box``). Whole stabilised frames are
-made where they are needed (:func:`stabilised`, the summary's figure), not stored.
+``utterances/<id>/`` holds ``region.mkv`` (the stabilized frames -- warped, reference eyes
+pasted, cropped -- cut to the MMM region: the only stabilized pixels later stages read),
+``homographies.npy`` and ``record.json`` (with the region ``box``). Whole stabilized frames are
+made where they are needed (:func:`stabilized`, the summary's figure), not stored.
 
 Residual motion (median flow magnitude over the rigid region, px, on the frames of
 :func:`measured_frames`: every ``metric_every``-th frame of the corpus, each utterance taking
 one of ``metric_phases`` interleaved shares of them) is measured two ways: against the corpus
-reference (``residual_before_px`` for the raw frame, ``residual_after_px`` for the stabilised one; across recording
+reference (``residual_before_px`` for the raw frame, ``residual_after_px`` for the stabilized one; across recording
 sessions this includes what flow makes of changed hair and lighting), and within the
 utterance (``within_before_px``: raw frame against that raw frame;
-``within_after_px``: stabilised frame against the utterance's own reference), which
-measures the jitter that stabilisation must remove.
+``within_after_px``: stabilized frame against the utterance's own reference), which
+measures the jitter that stabilization must remove.
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ import cv2
 import numpy as np
 
 from .. import media
-from ..artifacts import IngestedUtterance, Motion, Recorded, StabilisedUtterance, SyntheticTruth
+from ..artifacts import IngestedUtterance, Motion, Recorded, StabilizedUtterance, SyntheticTruth
 from ..atomic import atomic_dir
 from ..region_box import cut_reference
 from .. import timing
@@ -165,14 +165,14 @@ def choose_crop(motion_records: list[dict], margin_px: int | None, frame_size: t
             "chosen": "measured" if margin <= cap else f"capped at {MAX_MARGIN_SHARE:.0%} of the frame"}
 
 
-def stabilised(warped: np.ndarray, masks: dict, margin: int) -> np.ndarray:
+def stabilized(warped: np.ndarray, masks: dict, margin: int) -> np.ndarray:
     """A frame already warped onto the reference (H, W, 3) uint8 with the reference eyes pasted
     (``masks["eyes_soft"]``) and ``margin`` px cropped on every side: (H - 2m, W - 2m, 3) uint8."""
     return warp.crop(warp.paste(warped, masks["reference"], masks["eyes_soft"]), margin)
 
 
-def stabilised_region(frame: np.ndarray, h: np.ndarray, masks: dict, box: dict) -> np.ndarray:
-    """``cut(stabilised(warp.to_reference(frame, h), masks, box["margin_px"]), box)``, computed on
+def stabilized_region(frame: np.ndarray, h: np.ndarray, masks: dict, box: dict) -> np.ndarray:
+    """``cut(stabilized(warp.to_reference(frame, h), masks, box["margin_px"]), box)``, computed on
     the box alone: (height, width, 3) uint8."""
     m = box["margin_px"]
     region = warp.box_to_reference(frame, h, x0=m + box["x"], y0=m + box["y"], width=box["width"],
@@ -183,8 +183,8 @@ def stabilised_region(frame: np.ndarray, h: np.ndarray, masks: dict, box: dict) 
 def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, *, cfg: dict, out_dir: Path,
                         box: dict) -> dict:
     """Warp every frame onto the reference, paste the reference eyes, crop by ``box["margin_px"]``,
-    cut to the MMM region ``box`` (stabilised coordinates, see :mod:`speechmorph.region_box`):
-    :func:`stabilised_region`; write ``out_dir``.
+    cut to the MMM region ``box`` (stabilized coordinates, see :mod:`speechmorph.region_box`):
+    :func:`stabilized_region`; write ``out_dir``.
     ``cfg``: the ``stabilize`` params block (``flow_backend``; ``metric_every`` and
     ``metric_phases``: residual motion is measured on the frames of :func:`measured_frames`)."""
     ingest, motion = IngestedUtterance(ingest_dir), Motion(motion_dir)
@@ -206,10 +206,10 @@ def stabilize_utterance(ingest_dir: Path, motion_dir: Path, masks: dict, *, cfg:
                 grey = to_grey(warp.to_reference(frame, homs[i]))
                 for motion, to in ((after, ref_grey), (within, own_ref)):
                     motion.append(median_motion(window_flow(est, to, grey, region=region, window=window), region, window))
-            yield stabilised_region(frame, homs[i], masks, box)
+            yield stabilized_region(frame, homs[i], masks, box)
 
     with atomic_dir(out_dir) as tmp:
-        out = StabilisedUtterance(tmp)
+        out = StabilizedUtterance(tmp)
         media.write_video(out.region, frames(), fps=rec["fps"], size=(box["height"], box["width"]))
         np.save(out.homographies, homs)
         record = {"id": rec["id"], "status": "ok", "frames": len(homs), "margin_px": box["margin_px"], "box": box,
@@ -269,13 +269,13 @@ class MeanStd:
 
 def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingests: dict[str, IngestedUtterance], masks: dict,
               crop: dict, *, cfg: dict) -> tuple[dict, dict]:
-    """Stabilisation metrics (``cfg``: the ``stabilize`` params block), and the images of the figure:
-    the per-pixel ``mean`` and ``std`` of every ``metric_every``-th stabilised frame, and
+    """Stabilization metrics (``cfg``: the ``stabilize`` params block), and the images of the figure:
+    the per-pixel ``mean`` and ``std`` of every ``metric_every``-th stabilized frame, and
     ``worst_id``, the utterance of largest head motion. The
     folders pairwise, in order; ``ingests`` by utterance id."""
     motion = [Motion(d).record for d in motion_dirs]
-    stable = [StabilisedUtterance(d).record for d in stable_dirs]
-    ok = [(m, s, StabilisedUtterance(d)) for m, s, d in zip(motion, stable, stable_dirs) if s["status"] == "ok"]
+    stable = [StabilizedUtterance(d).record for d in stable_dirs]
+    ok = [(m, s, StabilizedUtterance(d)) for m, s, d in zip(motion, stable, stable_dirs) if s["status"] == "ok"]
     def stats(values: list) -> dict:
         v = np.concatenate(values)
         return {"median": round(float(np.median(v)), 4), "p90": round(float(np.percentile(v, 90)), 4)}
@@ -303,7 +303,7 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingests: dict[st
         homs = np.load(d.homographies)
         for i, frame in enumerate(media.iter_frames(ingests[d.name].frames)):
             if i % every == 0:
-                acc.add(stabilised(warp.to_reference(frame, homs[i]), masks, crop["margin_px"]))
+                acc.add(stabilized(warp.to_reference(frame, homs[i]), masks, crop["margin_px"]))
     mean, std = acc.result()
     worst_m, _, worst_d = max(ok, key=lambda t: t[0]["max_head_shift_px"])
     return metrics, {"worst_id": worst_d.name, "mean": mean, "std": std}
@@ -312,7 +312,7 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingests: dict[st
 def summarize_corpus(motion_dirs: list[Path], stable_dirs: list[Path], ingest_dirs: list[Path], masks: dict,
                      crop: dict, reference: dict, truth: SyntheticTruth | None, *, cfg: dict) -> tuple[dict, dict]:
     """:func:`summarize`, with the homography corner error against the truth of the synthetic corpus,
-    and the frames of the figure: the raw and stabilised frame of largest head motion (``raw``,
+    and the frames of the figure: the raw and stabilized frame of largest head motion (``raw``,
     ``stable``, ``worst_id``, ``frame``) besides ``mean`` and ``std``. The folders pairwise, in order."""
     ingests = {d.name: d for d in map(IngestedUtterance, ingest_dirs)}
     metrics, images = summarize(motion_dirs, stable_dirs, ingests, masks, crop, cfg=cfg)
@@ -325,5 +325,5 @@ def summarize_corpus(motion_dirs: list[Path], stable_dirs: list[Path], ingest_di
     homs = np.load({d.name: d for d in map(Motion, motion_dirs)}[worst].homographies)
     images["frame"] = int(np.argmax([np.abs(h - np.eye(3)).sum() for h in homs]))
     images["raw"] = media.frame_at(ingests[worst].frames, images["frame"])
-    images["stable"] = stabilised(warp.to_reference(images["raw"], homs[images["frame"]]), masks, crop["margin_px"])
+    images["stable"] = stabilized(warp.to_reference(images["raw"], homs[images["frame"]]), masks, crop["margin_px"])
     return metrics, images

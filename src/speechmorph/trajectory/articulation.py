@@ -16,7 +16,7 @@ def _design(alpha: np.ndarray, beta: np.ndarray) -> np.ndarray:
 
 
 def fit_map(alpha: np.ndarray, beta: np.ndarray, articulation: np.ndarray) -> np.ndarray:
-    """Weights ((2N + 1), 3) of articulation ≈ [α, β, 1] W, by ridge-stabilised least squares."""
+    """Weights ((2N + 1), 3) of articulation ≈ [α, β, 1] W, by ridge-stabilized least squares."""
     x = _design(alpha, beta)
     ridge = 1e-6 * np.trace(x.T @ x) / x.shape[1]
     return np.linalg.solve(x.T @ x + ridge * np.eye(x.shape[1]), x.T @ articulation)

@@ -114,12 +114,12 @@ def clip_features(frames: np.ndarray, mouth: np.ndarray) -> np.ndarray:
     """Clip-level features of (T, h, w, 3) float mouth-region frames: temporal change (mean and
     std of frame-difference energy), sharpness (mean gradient energy), fine noise (std of the
     difference from a 3x3 box blur), and mouth motion: the standard deviation of the lip
-    opening (:func:`speechmorph.render.stage.lip_opening` in the mouth mask ``mouth`` (h, w))
+    opening (:func:`speechmorph.render.renderer.lip_opening` in the mouth mask ``mouth`` (h, w))
     and its mean absolute frame-to-frame change (speed) — cues a synthetic mouth could give
     away, by its noise or by how it moves."""
     import cv2
 
-    from ..render.stage import lip_opening
+    from ..render.renderer import lip_opening
 
     opening = np.array([lip_opening(f, mouth) for f in frames])
     speed = np.abs(np.diff(opening)).mean() if len(opening) > 1 else 0.0

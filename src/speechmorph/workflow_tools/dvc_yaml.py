@@ -35,7 +35,7 @@ HEADER = ("# Generated from the Snakemake workflow by `make dvc-yaml`; do not ed
 SNAKEMAKE = ".venv/bin/snakemake"
 RERUN_TRIGGERS = "code input params software-env"
 #: Workflow files every stage depends on.
-COMMON_DEPS = ["Snakefile", "workflow/rules/common.smk", "src/speechmorph/params.schema.yaml"]
+COMMON_DEPS = ["Snakefile", "workflow/Snakefile", "workflow/rules/common.smk", "src/speechmorph/params.schema.yaml"]
 #: The repository this tool writes dvc.yaml for: the checkout the package is installed from (editable).
 REPO = Path(__file__).resolve().parents[3]
 

@@ -95,7 +95,7 @@ def to_arpabet(phonemes: list[str]) -> list[str]:
         if not ph or all(c in MARKS for c in ph):
             continue
         if ph not in TABLE:
-            raise ValueError(f"eSpeak phoneme {ph!r} has no ARPAbet equivalent in speechmorph.phonetic.arpabet.TABLE")
+            raise ValueError(f"eSpeak phoneme {ph!r} has no ARPAbet equivalent in speechmorph.align.arpabet.TABLE")
         for phone in TABLE[ph].split():
             if not (phone == "R" and out and out[-1] in ("R", "ER")):    # eSpeak links r after r-coloured vowels
                 out.append(phone)

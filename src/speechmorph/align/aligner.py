@@ -36,7 +36,7 @@ class ForcedAligner:
     Parameters
     ----------
     extra : ``{word: "PH ON ES"}`` added to the dictionary (see
-        :func:`speechmorph.phonetic.pronunciations.read_pronunciations`).
+        :func:`speechmorph.align.pronunciations.read_pronunciations`).
     """
 
     def __init__(self, extra: dict[str, str] | None = None):
