@@ -664,6 +664,7 @@ stages:
     - src/speechmorph/params.schema.yaml
     - workflow/rules/report.smk
     - workflow/scripts/plot_contact_sheet.py
+    - workflow/scripts/summarize_run.py
     - workflow/scripts/timing_table.py
     - src/speechmorph/__init__.py
     - src/speechmorph/artifacts.py
@@ -675,6 +676,7 @@ stages:
     - src/speechmorph/media.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/contact_sheet.py
+    - src/speechmorph/report/summary.py
     - src/speechmorph/report/timing.py
     - results/synthetic/corpus/source
     - results/synthetic/corpus/truth
@@ -729,4 +731,9 @@ stages:
     - report
     outs:
     - results/synthetic/report/corpus_contact_sheet.png:
+        persist: true
+    - results/synthetic/report/summary.md:
+        persist: true
+    metrics:
+    - results/synthetic/metrics/summary.json:
         persist: true

@@ -1,4 +1,5 @@
-"""The ``speechmorph`` command: ``speechmorph say "place blue at f two now" -o out.mp4``.
+"""The ``speechmorph`` command: ``speechmorph say "place blue at f two now" -o out.mp4``,
+``speechmorph check results/grid_s1``.
 
 ``say`` runs the workflow's ``render/say/<name>.mp4`` target of a trained corpus (only the
 speech and render jobs: the models are reused, never retrained) and copies the video to
@@ -6,6 +7,10 @@ speech and render jobs: the models are reused, never retrained) and copies the v
 nothing under that name). ``--output`` is checked before any work. Calls on one corpus take
 turns (a lock file in its ``render/say/``): a second call waits for the first instead of failing.
 Run it from the repository (or give ``--repo``).
+
+``check`` compares a finished run's headline figures (``metrics/summary.json``) with the committed
+reference (``docs/reference/<corpus>.json``): each figure, the reference, the difference and
+whether it is within the figure's tolerance; exit 1 when one moved or is missing.
 """
 
 from __future__ import annotations
@@ -14,6 +19,7 @@ import argparse
 import contextlib
 import fcntl
 import hashlib
+import json
 import os
 import shutil
 import subprocess
@@ -25,7 +31,8 @@ import yaml
 
 from . import config
 from .artifacts import Analysis, Articulator, Flows, NoiseModel, PhoneModels, SaidSentence
-from .errors import ParamsError
+from .errors import InputError, ParamsError
+from .report import reference
 from .words import dropped_symbols, normalise
 from . import espeak
 
@@ -56,6 +63,12 @@ def _parser() -> argparse.ArgumentParser:
     say.add_argument("--audio", type=Path, help="your own recording of TEXT, spoken instead of eSpeak NG's voice")
     say.add_argument("--repo", type=Path, default=Path.cwd(), help="the speechmorph checkout; default: here")
     say.add_argument("--cores", default="all", help="cores for Snakemake; default all")
+    chk = sub.add_parser("check", help="compare a run's headline figures with the committed reference",
+                         description="Compare RESULTS/metrics/summary.json with docs/reference/<corpus>.json within "
+                                     "each figure's tolerance; exit 1 when a figure moved or is missing.")
+    chk.add_argument("results", type=Path, help="the run's results folder, e.g. results/grid_s1")
+    chk.add_argument("--reference", type=Path,
+                     help="the reference file; default docs/reference/<name of RESULTS>.json")
     return ap
 
 
@@ -169,11 +182,26 @@ def say(args) -> Path:
     return args.output
 
 
+def check(args) -> bool:
+    """Print the comparison of a run with its reference; True when every figure is within tolerance."""
+    results = args.results
+    path = args.reference or reference.REFERENCES / f"{results.resolve().name}.json"
+    if not path.is_file():
+        raise CliError(f"{path}: no reference to compare {results} with (give --reference)")
+    ref = json.loads(path.read_text())
+    rows = reference.check(reference.run_figures(results), ref)
+    print(f"{results} against {path} (commit {ref['commit']}, {ref['machine']})\n")
+    print(reference.check_table(rows), end="")
+    return all(r["verdict"] == "ok" for r in rows)
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
+        if args.command == "check":
+            return 0 if check(args) else 1
         out = say(args)
-    except (CliError, espeak.SpeechError) as err:
+    except (CliError, InputError, espeak.SpeechError) as err:
         print(f"speechmorph {args.command}: {err}", file=sys.stderr)
         return 2
     print(f"wrote {out}")

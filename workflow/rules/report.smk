@@ -77,15 +77,38 @@ rule timing_table:
         "../scripts/timing_table.py"
 
 
+# The headline figures of every stage, with ceilings and floors (speechmorph.report.summary);
+# `speechmorph check results/<corpus>` compares them with docs/reference/<corpus>.json.
+rule summarize_run:
+    input:
+        metrics=[
+            f"{RESULTS}/metrics/{stage}.json"
+            for stage in ("corpus", "align", "stabilize", "mmm", "trajectory", "render", "lipsync", "turing")
+        ],
+    output:
+        summary=f"{RESULTS}/metrics/summary.json",
+        table=report(f"{RESULTS}/report/summary.md", caption="../report/summary.rst", category="Summary"),
+    log:
+        f"{RESULTS}/logs/report/summarize_run.log",
+    conda:
+        ENV
+    params:
+        corpus_name=CORPUS["name"],
+        code=code_digest("summarize_run.py"),
+    script:
+        "../scripts/summarize_run.py"
+
+
 rule report:
     input:
         rules.plot_contact_sheet.output,
         rules.timing_table.output,
+        rules.summarize_run.output,
 
 
 dvc_stage(
     "report",
-    rules=["plot_contact_sheet", "timing_table"],
+    rules=["plot_contact_sheet", "timing_table", "summarize_run"],
     params=["report"],
     after=["corpus", "stabilize", "mmm", "trajectory", "render", "turing"],
 )

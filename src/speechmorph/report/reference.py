@@ -1,0 +1,185 @@
+"""Reference figures: a run's headline figures committed as ``docs/reference/<corpus>.json``,
+the README's and docs' tables generated from them, and a new run checked against them.
+
+A reference file: ``{"corpus", "commit", "machine", "command", "figures": {key: value},
+"cost": {name: value}}``; ``figures`` is a run's ``metrics/summary.json`` figures
+(:mod:`.summary`), ``cost`` what the run took (not compared: machines of one kind differ 2x).
+
+Generated tables sit in markdown between ``<!-- reference: <corpus> <group> [pivot] -->`` and
+``<!-- /reference -->``; :func:`fill` rewrites them from the references. ``pivot`` prints the
+figures labelled ``row: column`` as a row per clip and a column per measure.
+
+Command line::
+
+    python -m speechmorph.report.reference write results/grid_s1 --commit C --machine M [--wall-s S]
+    python -m speechmorph.report.reference fill [--check]      # README.md and docs/*.md
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+from pathlib import Path
+
+from ..atomic import read_json, write_json, write_text
+from ..errors import InputError
+from .summary import FIGURES, GROUPS, formatted
+from .timing import rule_costs, speeds
+
+REPO = Path(__file__).resolve().parents[3]
+REFERENCES = REPO / "docs" / "reference"
+#: The markdown files whose generated tables :func:`fill` keeps current.
+DOCUMENTS = ("README.md", "docs/*.md")
+BLOCK = re.compile(r"(<!-- reference: (\S+) (\S+)( pivot)? -->\n)(.*?)(<!-- /reference -->)", re.S)
+#: A run's cost, as the reference lists it: name -> (label, digits).
+COST_LABELS = {"wall_min": ("`snakemake all` from empty results, wall (min)", 1),
+               "peak_rss_gb": ("peak resident memory of the run (GB)", 2),
+               "jobs_summed_min": ("the jobs' time summed, as on one core (min)", 1),
+               "render_fps_default": ("rendering, default: frames/s on one core", 1),
+               "render_fps_thesis": ("rendering, thesis-exact: frames/s on one core", 1),
+               "analysis_fps": ("MMM analysis: frames/s on one core", 1)}
+
+
+def run_figures(results: Path) -> dict:
+    """The figures of the run at ``results`` (its ``metrics/summary.json``)."""
+    path = Path(results) / "metrics" / "summary.json"
+    if not path.is_file():
+        raise InputError(f"{path}: missing; make the run's summary first "
+                         f"(`snakemake {path} --cores all` with the run's --configfile)")
+    return read_json(path)["figures"]
+
+
+def cost(results: Path, wall_s: float | None, peak_rss_mb: float | None) -> dict:
+    """What the run at ``results`` took: its jobs' summed time and per-frame speeds (benchmark and
+    timing files), and the wall time and peak memory measured around it when given."""
+    results = Path(results)
+    costs = rule_costs(sorted(results.glob("benchmarks/*/*.tsv")))
+    rates = speeds(sorted(results.glob("timing/*/*.json")))
+    out = {"jobs_summed_min": round(sum(r["summed_s"] for r in costs) / 60, 1)}
+    for name, key in (("render_fps_default", "rendering, default method"), ("render_fps_thesis", "rendering, thesis method"),
+                      ("analysis_fps", "MMM analysis")):
+        out[name] = next(round(v, 1) for k, v in rates.items() if k.startswith(key))
+    if wall_s is not None:
+        out["wall_min"] = round(wall_s / 60, 1)
+    if peak_rss_mb is not None:
+        out["peak_rss_gb"] = round(peak_rss_mb / 1000, 2)
+    return {k: out[k] for k in COST_LABELS if k in out}
+
+
+def check(figures: dict, reference: dict) -> list[dict]:
+    """Rows (key, label, reference, run, difference, tolerance, verdict) for every reference
+    figure; verdict ``ok`` within tolerance, ``moved`` outside it, ``missing`` when the run
+    lacks it."""
+    rows = []
+    for fig in (f for f in FIGURES if f.key in reference["figures"]):
+        key, ref = fig.key, reference["figures"][fig.key]
+        run = figures.get(key)
+        diff = None if run is None else round(run - ref, fig.digits + 1)
+        verdict = "missing" if run is None else ("ok" if abs(run - ref) <= fig.tolerance + 1e-9 else "moved")
+        rows.append({"key": key, "label": f"{GROUPS[fig.group].split(' (')[0]}: {fig.label}", "reference": ref,
+                     "run": run, "difference": diff, "tolerance": fig.tolerance, "verdict": verdict})
+    return rows
+
+
+def check_table(rows: list[dict]) -> str:
+    """:func:`check`'s rows as a markdown table, the figures that moved named below it."""
+    lines = ["| figure | reference | run | difference | tolerance | verdict |", "|---|---:|---:|---:|---:|---|"]
+    for r in rows:
+        run = "—" if r["run"] is None else formatted(r["key"], r["run"])
+        diff = "—" if r["difference"] is None else f"{r['difference']:+g}"
+        lines.append(f"| {r['label']} | {formatted(r['key'], r['reference'])} | {run} | {diff} | "
+                     f"{r['tolerance']:g} | {r['verdict']} |")
+    bad = [r for r in rows if r["verdict"] != "ok"]
+    ok = len(rows) - len(bad)
+    lines += ["", f"{ok} of {len(rows)} figures within tolerance" + (":" if bad else "")]
+    lines += [f"- {r['verdict']}: {r['label']} ({formatted(r['key'], r['reference'])} -> "
+              f"{'—' if r['run'] is None else formatted(r['key'], r['run'])})" for r in bad]
+    return "\n".join(lines) + "\n"
+
+
+def table(reference: dict, group: str, pivot: bool = False) -> str:
+    """One group's figures of a reference as a markdown table (``group`` ``cost``: its cost)."""
+    if group == "cost":
+        spent = reference["cost"]
+        rows = [f"| {label} | {spent[k]:.{digits}f} |" for k, (label, digits) in COST_LABELS.items() if k in spent]
+        return "\n".join(["| measured | value |", "|---|---:|", *rows]) + "\n"
+    if group not in GROUPS:
+        raise InputError(f"reference table: no group {group!r} (groups: {', '.join(GROUPS)}, cost)")
+    figs = [f for f in FIGURES if f.group == group and f.key in reference["figures"]]
+    value = {f.key: formatted(f.key, reference["figures"][f.key]) for f in figs}
+    if not pivot:
+        return "\n".join(["| figure | value |", "|---|---:|", *[f"| {f.label} | {value[f.key]} |" for f in figs]]) + "\n"
+    cells: dict[str, dict[str, str]] = {}
+    columns: list[str] = []
+    for f in figs:
+        row, column = f.label.split(": ", 1)
+        cells.setdefault(row, {})[column] = value[f.key]
+        columns += [column] if column not in columns else []
+    lines = ["| clip | " + " | ".join(columns) + " |", "|---|" + "---:|" * len(columns)]
+    lines += [f"| {row} | " + " | ".join(c.get(col, "—") for col in columns) + " |" for row, c in cells.items()]
+    return "\n".join(lines) + "\n"
+
+
+def load(corpus: str, folder: Path = REFERENCES) -> dict:
+    path = Path(folder) / f"{corpus}.json"
+    if not path.is_file():
+        raise InputError(f"{path}: no reference for corpus {corpus!r}")
+    return read_json(path)
+
+
+def fill(text: str, folder: Path = REFERENCES) -> str:
+    """``text`` with every generated table rewritten from the references in ``folder``."""
+    def block(m: re.Match) -> str:
+        ref = load(m.group(2), folder)
+        caption = f"*{ref['corpus']}, commit {ref['commit']}, {ref['machine']}.*\n\n"
+        return m.group(1) + caption + table(ref, m.group(3), bool(m.group(4))) + m.group(6)
+    return BLOCK.sub(block, text)
+
+
+def documents(repo: Path = REPO) -> list[Path]:
+    return [p for pattern in DOCUMENTS for p in sorted(repo.glob(pattern))]
+
+
+def write(results: Path, commit: str, machine: str, command: str, wall_s: float | None,
+          peak_rss_mb: float | None, out: Path) -> dict:
+    """Write the reference of the run at ``results`` to ``out``; returns it."""
+    reference = {"corpus": Path(results).name, "commit": commit, "machine": machine, "command": command,
+                 "figures": run_figures(results), "cost": cost(results, wall_s, peak_rss_mb)}
+    write_json(out, reference)
+    return reference
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m speechmorph.report.reference", description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="action", required=True)
+    w = sub.add_parser("write", help="write docs/reference/<corpus>.json from a finished run")
+    w.add_argument("results", type=Path)
+    w.add_argument("--commit", required=True)
+    w.add_argument("--machine", required=True)
+    w.add_argument("--command", default="snakemake all --cores all --workflow-profile profiles/default")
+    w.add_argument("--wall-s", type=float)
+    w.add_argument("--peak-rss-mb", type=float)
+    f = sub.add_parser("fill", help="rewrite the generated tables of README.md and docs/*.md")
+    f.add_argument("--check", action="store_true", help="only report the files whose tables are stale")
+    args = parser.parse_args(argv)
+    if args.action == "write":
+        out = REFERENCES / f"{args.results.name}.json"
+        write(args.results, args.commit, args.machine, args.command, args.wall_s, args.peak_rss_mb, out)
+        print(f"wrote {out}")
+        return 0
+    stale = []
+    for path in documents():
+        text = path.read_text()
+        new = fill(text)
+        if new != text:
+            stale.append(path)
+            if not args.check:
+                write_text(path, new)
+    verb = "stale" if args.check else "rewrote"
+    print("\n".join(f"{verb} {p.relative_to(REPO)}" for p in stale) or "every generated table is current")
+    return 1 if args.check and stale else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
