@@ -15,7 +15,7 @@ export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 # bytecode (the first import of a module compiles it once) even where the shell says not to.
 unexport PYTHONDONTWRITEBYTECODE
 
-.PHONY: all test venv lock lint dvc-yaml report clean node_modules browser espeak
+.PHONY: all test venv lock lint dvc-yaml config-docs reference-tables report clean node_modules browser espeak
 
 # The run is recorded in DVC afterwards (outs cached, dvc.lock current), so that `dvc status`
 # reports nothing changed and `dvc repro` reruns nothing until code, params or data change.
@@ -66,10 +66,19 @@ lock: $(STAMP)
 
 lint: $(STAMP)
 	$(BIN)/snakemake --lint --cores 1
+	$(BIN)/snakefmt --check Snakefile workflow
 
 # Regenerate dvc.yaml from the workflow (tests fail while it is stale).
 dvc-yaml: $(STAMP)
 	$(BIN)/python -m speechmorph.workflow_tools.dvc_yaml --write dvc.yaml
+
+# Regenerate config/README.md from the params schema (tests fail while it is stale).
+config-docs: $(STAMP)
+	$(BIN)/python -m speechmorph.workflow_tools.config_docs --write config/README.md
+
+# Rewrite the README's and docs' generated tables from docs/reference/*.json.
+reference-tables: $(STAMP)
+	$(BIN)/python -m speechmorph.report.reference fill
 
 report: $(STAMP)
 	$(BIN)/snakemake all --cores 1 --workflow-profile profiles/default --report report.zip

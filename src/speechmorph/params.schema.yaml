@@ -13,6 +13,7 @@ properties:
     description: Seeds every random choice of the pipeline; same seed, same numbers.
 
   corpus:
+    description: "The talker's recordings: where they are, their layout and what counts as bad input."
     type: object
     additionalProperties: false
     required: [name, kind]
@@ -64,6 +65,7 @@ properties:
           fail: the first bad utterance stops the run with its file and reason;
           skip: bad utterances are left out and listed in the validation report.
       fetch:
+        description: "Download the corpus before the run (off by default: GRID s1 is read from ../shared)."
         type: object
         additionalProperties: false
         default: {}
@@ -83,6 +85,7 @@ properties:
             default: null
             description: sha256sum listing (paths relative to the corpus folder) every fetched file must match.
       synthetic:
+        description: "The built-in synthetic talker (a face with ground-truth motion and articulation)."
         type: object
         additionalProperties: false
         default: {}
@@ -100,9 +103,9 @@ properties:
             default: {}
             description: Relative frequencies of 1-syllable words, 2-syllable words and sentences (thesis ch. 4).
             properties:
-              one_syllable: {type: number, minimum: 0, default: 0.35}
-              two_syllable: {type: number, minimum: 0, default: 0.35}
-              sentence: {type: number, minimum: 0, default: 0.30}
+              one_syllable: {type: number, minimum: 0, default: 0.35, description: Share of 1-syllable words.}
+              two_syllable: {type: number, minimum: 0, default: 0.35, description: Share of 2-syllable words.}
+              sentence: {type: number, minimum: 0, default: 0.30, description: Share of sentences.}
 
   align:
     type: object
@@ -128,10 +131,10 @@ properties:
         additionalProperties: false
         required: [head, mouth, eyes, background]
         properties:
-          head: {type: string}
-          mouth: {type: string}
-          eyes: {type: string}
-          background: {type: string}
+          head: {type: string, description: The head mask image (white inside).}
+          mouth: {type: string, description: The mouth mask image.}
+          eyes: {type: string, description: The eyes mask image.}
+          background: {type: string, description: The background mask image.}
         description: Image files (non-zero inside) of the four masks on the reference frame, when masks.source is files.
       feather_px: {type: number, minimum: 0, default: 4, description: Width (px) over which mask edges are blurred.}
       utterances: {type: integer, minimum: 1, default: 40, description: Utterances (evenly spread) whose motion locates the mouth and eyes.}
@@ -167,7 +170,7 @@ properties:
     description: EM-PCA (6.2.1).
     properties:
       components: {type: integer, minimum: 1, default: 15, description: D, the number of principal components.}
-      em_iterations: {type: integer, minimum: 1, default: 10}
+      em_iterations: {type: integer, minimum: 1, default: 10, description: Iterations of the EM algorithm.}
       validation_frames: {type: integer, minimum: 2, default: 1500, description: EM-PCA is compared with exact PCA (SVD) on this many training frames.}
 
   prototypes:
@@ -204,7 +207,7 @@ properties:
     default: {}
     description: MMM synthesis (6.3, chapter 9).
     properties:
-      top_k_beta: {type: integer, minimum: 1, default: 10}
+      top_k_beta: {type: integer, minimum: 1, default: 10, description: "Prototypes warped per synthesized frame: the K largest β, renormalised (chapter 9)."}
 
   trajectory:
     type: object
@@ -222,8 +225,8 @@ properties:
         default: {}
         description: "The cross-validated lambda x order grid (one Snakemake job per point)."
         properties:
-          lambdas: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1, default: [1, 10, 100, 1000, 10000]}
-          orders: {type: array, items: {type: integer, minimum: 1}, minItems: 1, default: [1, 2, 3, 4]}
+          lambdas: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 1, default: [1, 10, 100, 1000, 10000], description: The regularization weights λ of the grid.}
+          orders: {type: array, items: {type: integer, minimum: 1}, minItems: 1, default: [1, 2, 3, 4], description: The smoothness orders of the grid (the derivative penalised).}
           folds: {type: integer, minimum: 2, default: 5, description: K folds over the training utterances.}
 
   articulation:
@@ -309,6 +312,7 @@ properties:
       responses: {type: [string, "null"], default: null, description: "A folder of jsPsych CSV files from a real experiment (server.py saves them in results/<corpus>/turing/answers/); null analyses the simulated run."}
       node_modules: {type: string, default: node_modules, description: "Where `make node_modules` installed jsPsych (relative to the repository)."}
       lipreading:
+        description: "The lipreading paradigm: what participants type and how it is scored."
         type: object
         additionalProperties: false
         default: {}
@@ -324,14 +328,15 @@ properties:
           information: {type: string, default: "<p>You will watch short videos of a talker and answer a question about each.</p>", description: "Information for participants (HTML) on the first page, above the consent box."}
           consent: {type: string, default: I have read the information above and agree to take part., description: "The consent statement the participant ticks to go on."}
           instructions:
+            description: "What each paradigm's instructions page says."
             type: object
             additionalProperties: false
             default: {}
             properties:
-              single: {type: string, default: "After each video press R if you think it is real, S if you think it is synthetic."}
-              fast: {type: string, default: "While each video plays press R (real) or S (synthetic) as fast as you can."}
-              double: {type: string, default: "After the second video press 1 if the first was real, 2 if the second was real."}
-              lipreading: {type: string, default: "After each silent video, report the words you think the talker said."}
+              single: {type: string, default: "After each video press R if you think it is real, S if you think it is synthetic.", description: The single-presentation paradigm's instructions.}
+              fast: {type: string, default: "While each video plays press R (real) or S (synthetic) as fast as you can.", description: The fast paradigm's instructions.}
+              double: {type: string, default: "After the second video press 1 if the first was real, 2 if the second was real.", description: The double-presentation paradigm's instructions.}
+              lipreading: {type: string, default: "After each silent video, report the words you think the talker said.", description: The lipreading paradigm's instructions.}
           practice: {type: integer, minimum: 0, default: 2, description: "Practice utterances: held-out utterances rendered (render.heldout_utterances) beyond the M of the test; fewer if fewer are left."}
           attention_checks: {type: integer, minimum: 0, default: 2, description: "Instructed key presses inserted at seeded places of every trial list."}
           max_attention_failures: {type: integer, minimum: 0, default: 0, description: "The exclusion rule: subjects who fail more attention checks than this are left out of every table."}
@@ -345,15 +350,17 @@ properties:
         properties:
           accuracy: {type: number, exclusiveMinimum: 0.5, exclusiveMaximum: 1, default: 0.6, description: "Turing tests: a true % correct (as a share) to detect against 50 %."}
           difference: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.15, description: "Lipreading: a word-accuracy difference (a share), real minus synthetic, to detect."}
-          power: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.8}
-          alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05}
+          power: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.8, description: The power wanted.}
+          alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05, description: The tests' significance level.}
 
   report:
+    description: "Report figures."
     type: object
     additionalProperties: false
     default: {}
     properties:
       contact_sheet:
+        description: "The corpus contact sheet (one frame of each of the first utterances)."
         type: object
         additionalProperties: false
         default: {}

@@ -45,8 +45,8 @@ def run_figures(results: Path) -> dict:
     """The figures of the run at ``results`` (its ``metrics/summary.json``)."""
     path = Path(results) / "metrics" / "summary.json"
     if not path.is_file():
-        raise InputError(f"{path}: missing; make the run's summary first "
-                         f"(`snakemake {path} --cores all` with the run's --configfile)")
+        raise InputError(path, f"missing; make the run's summary first "
+                               f"(`snakemake {path} --cores all` with the run's --configfile)")
     return read_json(path)["figures"]
 
 
@@ -105,7 +105,7 @@ def table(reference: dict, group: str, pivot: bool = False) -> str:
         rows = [f"| {label} | {spent[k]:.{digits}f} |" for k, (label, digits) in COST_LABELS.items() if k in spent]
         return "\n".join(["| measured | value |", "|---|---:|", *rows]) + "\n"
     if group not in GROUPS:
-        raise InputError(f"reference table: no group {group!r} (groups: {', '.join(GROUPS)}, cost)")
+        raise ValueError(f"reference table: no group {group!r} (groups: {', '.join(GROUPS)}, cost)")
     figs = [f for f in FIGURES if f.group == group and f.key in reference["figures"]]
     value = {f.key: formatted(f.key, reference["figures"][f.key]) for f in figs}
     if not pivot:
@@ -124,7 +124,7 @@ def table(reference: dict, group: str, pivot: bool = False) -> str:
 def load(corpus: str, folder: Path = REFERENCES) -> dict:
     path = Path(folder) / f"{corpus}.json"
     if not path.is_file():
-        raise InputError(f"{path}: no reference for corpus {corpus!r}")
+        raise InputError(path, f"no reference for corpus {corpus!r}")
     return read_json(path)
 
 
@@ -133,7 +133,7 @@ def fill(text: str, folder: Path = REFERENCES) -> str:
     def block(m: re.Match) -> str:
         ref = load(m.group(2), folder)
         caption = f"*{ref['corpus']}, commit {ref['commit']}, {ref['machine']}.*\n\n"
-        return m.group(1) + caption + table(ref, m.group(3), bool(m.group(4))) + m.group(6)
+        return m.group(1) + caption + table(ref, m.group(3), bool(m.group(4))) + "\n" + m.group(6)
     return BLOCK.sub(block, text)
 
 

@@ -1,4 +1,4 @@
-"""The README's bad-input table says what the tests assert: every message in it appears in a test."""
+"""The bad-input table of docs/corpora.md says what the tests assert: every message in it appears in a test."""
 
 from __future__ import annotations
 
@@ -11,9 +11,9 @@ PLACEHOLDER = re.compile(r"<[^>]*>|\.\.\.")
 CODE = re.compile(r"``(.+?)``|`([^`]+)`")
 
 
-def bad_input_messages(readme: str) -> list[str]:
-    """The messages (code spans of the table's second column) under "### Bad input"."""
-    section = readme.split("### Bad input", 1)[1].split("\n### ", 1)[0]
+def bad_input_messages(page: str) -> list[str]:
+    """The messages (code spans of the table's second column) under "## Bad input"."""
+    section = page.split("\n## Bad input", 1)[1].split("\n## ", 1)[0]
     rows = [line for line in section.splitlines() if line.startswith("| ") and not line.startswith("| input")]
     cells = [re.split(r"(?<!`)\|(?!`)", row)[2] for row in rows]
     return [a or b for cell in cells for a, b in CODE.findall(cell)]
@@ -36,9 +36,9 @@ def strings_of_the_tests() -> str:
     return re.sub(r"\\(.)", r"\1", "\n".join(out))
 
 
-def test_every_bad_input_message_in_the_readme_is_asserted_by_a_test():
+def test_every_bad_input_message_in_the_docs_is_asserted_by_a_test():
     tests = strings_of_the_tests()
-    messages = bad_input_messages((REPO / "README.md").read_text())
+    messages = bad_input_messages((REPO / "docs" / "corpora.md").read_text())
     assert len(messages) >= 30, messages
     missing = {m: [f for f in fragments(m) if f not in tests] for m in messages}
     assert {m: f for m, f in missing.items() if f} == {}
@@ -46,5 +46,5 @@ def test_every_bad_input_message_in_the_readme_is_asserted_by_a_test():
 
 def test_the_check_reads_placeholders_and_code_spans():
     assert fragments("<clip>: frame rate 30 fps differs (corpus.fps)") == ["frame rate 30 fps differs (corpus.fps"]
-    table = "### Bad input\n\n| input | message | when |\n|---|---|---|\n| x | `413` / ``a `b` c`` | now |\n"
+    table = "\n## Bad input\n\n| input | message | when |\n|---|---|---|\n| x | `413` / ``a `b` c`` | now |\n"
     assert bad_input_messages(table) == ["413", "a `b` c"]

@@ -1,0 +1,151 @@
+"""The run's headline figures, the committed references, the tables generated from them and
+`speechmorph check`."""
+
+import json
+import re
+
+import pytest
+
+from speechmorph import cli
+from speechmorph.report import reference, summary
+from speechmorph.workflow_tools import config_docs
+
+from conftest import REPO
+
+
+def _metrics(folder, **overrides):
+    """A metrics folder with a few of the stages' files (values as the stages write them)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    files = {
+        "corpus.json": {"ok": 300, "duration_s": 899.92},
+        "align.json": {"word_boundary_error": {"median_ms": 20.0, "within_one_frame": 0.8642}},
+        "mmm.json": {"reconstruction": {"mmm": {"psnr_mean_db": 33.8034, "ssim_mean": float("nan")}}},
+    }
+    for name, data in {**files, **overrides}.items():
+        (folder / name).write_text(json.dumps(data))
+    return folder
+
+
+def test_summarize_reads_scales_and_rounds_and_leaves_out_what_the_run_lacks(tmp_path):
+    figures = summary.summarize(_metrics(tmp_path / "metrics"))
+    assert figures["corpus.utterances"] == 300
+    assert figures["corpus.minutes"] == 15.0                        # 899.92 s / 60, one digit
+    assert figures["align.within_one_frame"] == 86.4                # a share printed as %
+    assert figures["mmm.mmm.psnr"] == 33.80
+    assert "mmm.mmm.ssim" not in figures                            # NaN: not a figure
+    assert "lipsync.from_audio.default.opening_r" not in figures    # no lipsync.json
+    assert list(figures) == [f.key for f in summary.FIGURES if f.key in figures]
+
+
+def test_every_figure_has_a_unique_key_a_known_group_and_a_tolerance():
+    keys = [f.key for f in summary.FIGURES]
+    assert len(keys) == len(set(keys))
+    assert {f.group for f in summary.FIGURES} <= set(summary.GROUPS)
+    assert all(f.tolerance >= 0 for f in summary.FIGURES)
+
+
+def _reference(figures):
+    return {"corpus": "x", "commit": "abc1234", "machine": "m", "figures": figures,
+            "cost": {"wall_min": 39.7, "jobs_summed_min": 65.5}}
+
+
+def test_check_says_ok_within_tolerance_moved_outside_it_and_missing():
+    ref = _reference({"mmm.mmm.psnr": 33.80, "mmm.mmm.ssim": 0.948, "align.boundary_median_ms": 20})
+    rows = {r["key"]: r for r in reference.check({"mmm.mmm.psnr": 33.88, "mmm.mmm.ssim": 0.940}, ref)}
+    assert rows["mmm.mmm.psnr"]["verdict"] == "ok"                  # 0.08 dB <= 0.1
+    assert rows["mmm.mmm.ssim"]["verdict"] == "moved"               # 0.008 > 0.005
+    assert rows["mmm.mmm.ssim"]["difference"] == pytest.approx(-0.008)
+    assert rows["align.boundary_median_ms"]["verdict"] == "missing"
+    text = reference.check_table(list(rows.values()))
+    assert "1 of 3 figures within tolerance:" in text
+    assert "- moved: Multidimensional morphable model: MMM analysis-synthesis (thesis 6.4): held-out SSIM " \
+           "(0.948 -> 0.940)" in text
+
+
+def test_a_pivot_table_has_a_row_per_clip_and_a_column_per_measure():
+    ref = _reference({"lipsync.from_audio.reencoded.opening_r": 0.97, "lipsync.from_audio.default.opening_r": 0.802,
+                      "lipsync.from_audio.default.lmd": 2.28})
+    lines = reference.table(ref, "lipsync", pivot=True).splitlines()
+    assert lines[0] == "| clip | landmark opening r | LMD (% inter-ocular distance) |"
+    assert lines[2] == "| ceiling, real re-encoded | 0.970 | — |"
+    assert lines[3] == "| default | 0.802 | 2.28 |"
+    assert reference.table(ref, "cost").splitlines()[2] == "| `snakemake all` from empty results, wall (min) | 39.7 |"
+
+
+def test_fill_rewrites_only_the_generated_blocks(tmp_path):
+    (tmp_path / "x.json").write_text(json.dumps(_reference({"corpus.utterances": 300})))
+    text = "intro 1.5\n<!-- reference: x corpus -->\nstale\n<!-- /reference -->\nend\n"
+    new = reference.fill(text, tmp_path)
+    assert new.startswith("intro 1.5\n<!-- reference: x corpus -->\n*x, commit abc1234, m.*\n")
+    assert "| utterances | 300 |\n\n<!-- /reference -->\nend\n" in new and "stale" not in new
+    assert reference.fill(new, tmp_path) == new
+
+
+def test_the_committed_tables_agree_with_the_references():
+    stale = [p.name for p in reference.documents() if reference.fill(p.read_text()) != p.read_text()]
+    assert not stale, f"{stale}: tables disagree with docs/reference; run `make reference-tables`"
+
+
+def test_the_references_name_only_known_figures():
+    for path in sorted(reference.REFERENCES.glob("*.json")):
+        ref = json.loads(path.read_text())
+        assert set(ref["figures"]) <= set(summary.BY_KEY), path
+        assert set(ref["cost"]) <= set(reference.COST_LABELS), path
+
+
+def _prose(text: str) -> str:
+    """``text`` without its generated blocks, fenced code and inline code."""
+    text = reference.BLOCK.sub("", text)
+    text = re.sub(r"\b(?:Table|table|equation|figure|figures) \d+\.\d+", "", text)     # the thesis' numbering
+    text = re.sub(r"```.*?```", "", text, flags=re.S)
+    return re.sub(r"`[^`\n]*`", "", text)
+
+
+def test_every_measured_number_in_the_readme_comes_from_a_reference():
+    """Outside the generated tables the README states no measured figure (a decimal number or a
+    percentage); counts such as "300 utterances" are facts of the corpus, and "Table 10.1" is the
+    thesis' numbering, not measurements."""
+    prose = _prose((REPO / "README.md").read_text())
+    measured = re.findall(r"(?<![\w.])\d+\.\d+(?![\w.])|\d+ ?%", prose)
+    assert not measured, f"numbers in README.md outside the generated tables: {measured}"
+
+
+def test_the_readme_is_short():
+    assert len((REPO / "README.md").read_text().splitlines()) <= 250
+
+
+def test_check_command_prints_the_table_and_exits_by_the_verdict(tmp_path, capsys):
+    run = tmp_path / "results" / "x"
+    (run / "metrics").mkdir(parents=True)
+    ref = tmp_path / "x.json"
+    ref.write_text(json.dumps(_reference({"mmm.mmm.psnr": 33.80, "corpus.utterances": 300})))
+    (run / "metrics" / "summary.json").write_text(json.dumps({"figures": {"mmm.mmm.psnr": 33.85,
+                                                                        "corpus.utterances": 300}}))
+    assert cli.main(["check", str(run), "--reference", str(ref)]) == 0
+    out = capsys.readouterr().out
+    assert "| Multidimensional morphable model: MMM analysis-synthesis (thesis 6.4): held-out PSNR (dB) | 33.80 | " \
+           "33.85 | +0.05 | 0.1 | ok |" in out and "2 of 2 figures within tolerance\n" in out
+    (run / "metrics" / "summary.json").write_text(json.dumps({"figures": {"mmm.mmm.psnr": 33.5,
+                                                                        "corpus.utterances": 300}}))
+    assert cli.main(["check", str(run), "--reference", str(ref)]) == 1
+    assert "- moved: Multidimensional morphable model: MMM analysis-synthesis (thesis 6.4): held-out PSNR (dB) " \
+           "(33.80 -> 33.50)" in capsys.readouterr().out
+
+
+def test_check_command_names_a_missing_summary_and_a_missing_reference(tmp_path, capsys):
+    run = tmp_path / "results" / "x"
+    run.mkdir(parents=True)
+    ref = tmp_path / "x.json"
+    ref.write_text(json.dumps(_reference({})))
+    assert cli.main(["check", str(run), "--reference", str(ref)]) == 2
+    assert f"{run / 'metrics' / 'summary.json'}: missing; make the run's summary first" in capsys.readouterr().err
+    assert cli.main(["check", str(run), "--reference", str(tmp_path / "no.json")]) == 2
+    assert f"{tmp_path / 'no.json'}: no reference to compare {run} with" in capsys.readouterr().err
+
+
+def test_the_configuration_page_is_current_and_describes_every_setting():
+    text = config_docs.render()
+    assert (REPO / "config" / "README.md").read_text() == text, "config/README.md is stale: run `make config-docs`"
+    undocumented = [k for k, t, _, m in config_docs.rows(config_docs.yaml.safe_load(config_docs.SCHEMA.read_text()))
+                    if not m]
+    assert not undocumented, f"settings without a description in the params schema: {undocumented}"
