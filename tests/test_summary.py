@@ -66,7 +66,7 @@ def test_a_pivot_table_has_a_row_per_clip_and_a_column_per_measure():
     ref = _reference({"lipsync.from_audio.reencoded.opening_r": 0.97, "lipsync.from_audio.default.opening_r": 0.802,
                       "lipsync.from_audio.default.lmd": 2.28})
     lines = reference.table(ref, "lipsync", pivot=True).splitlines()
-    assert lines[0] == "| clip | landmark opening r | LMD (% inter-ocular distance) |"
+    assert lines[0] == "| | landmark opening r | LMD (% inter-ocular distance) |"
     assert lines[2] == "| ceiling, real re-encoded | 0.970 | — |"
     assert lines[3] == "| default | 0.802 | 2.28 |"
     assert reference.table(ref, "cost").splitlines()[2] == "| `snakemake all` from empty results, wall (min) | 39.7 |"
@@ -76,7 +76,7 @@ def test_fill_rewrites_only_the_generated_blocks(tmp_path):
     (tmp_path / "x.json").write_text(json.dumps(_reference({"corpus.utterances": 300})))
     text = "intro 1.5\n<!-- reference: x corpus -->\nstale\n<!-- /reference -->\nend\n"
     new = reference.fill(text, tmp_path)
-    assert new.startswith("intro 1.5\n<!-- reference: x corpus -->\n*x, commit abc1234, m.*\n")
+    assert new.startswith("intro 1.5\n<!-- reference: x corpus -->\n*x: the run of commit abc1234 on m.*\n")
     assert "| utterances | 300 |\n\n<!-- /reference -->\nend\n" in new and "stale" not in new
     assert reference.fill(new, tmp_path) == new
 

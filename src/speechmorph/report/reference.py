@@ -116,7 +116,7 @@ def table(reference: dict, group: str, pivot: bool = False) -> str:
         row, column = f.label.split(": ", 1)
         cells.setdefault(row, {})[column] = value[f.key]
         columns += [column] if column not in columns else []
-    lines = ["| clip | " + " | ".join(columns) + " |", "|---|" + "---:|" * len(columns)]
+    lines = ["| | " + " | ".join(columns) + " |", "|---|" + "---:|" * len(columns)]
     lines += [f"| {row} | " + " | ".join(c.get(col, "—") for col in columns) + " |" for row, c in cells.items()]
     return "\n".join(lines) + "\n"
 
@@ -132,7 +132,7 @@ def fill(text: str, folder: Path = REFERENCES) -> str:
     """``text`` with every generated table rewritten from the references in ``folder``."""
     def block(m: re.Match) -> str:
         ref = load(m.group(2), folder)
-        caption = f"*{ref['corpus']}, commit {ref['commit']}, {ref['machine']}.*\n\n"
+        caption = f"*{ref['corpus']}: the run of commit {ref['commit']} on {ref['machine']}.*\n\n"
         return m.group(1) + caption + table(ref, m.group(3), bool(m.group(4))) + "\n" + m.group(6)
     return BLOCK.sub(block, text)
 
