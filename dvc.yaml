@@ -36,6 +36,8 @@ stages:
     - src/speechmorph/synthetic/script.py
     - src/speechmorph/synthetic/vocabulary.py
     - src/speechmorph/words.py
+    - src/speechmorph/workflow_tools/__init__.py
+    - src/speechmorph/workflow_tools/param_use.py
     params:
     - seed
     - corpus
@@ -84,6 +86,8 @@ stages:
     - src/speechmorph/report/alignment_errors.py
     - src/speechmorph/timing.py
     - src/speechmorph/words.py
+    - src/speechmorph/workflow_tools/__init__.py
+    - src/speechmorph/workflow_tools/param_use.py
     - results/synthetic/corpus/source
     - results/synthetic/corpus/truth
     - results/synthetic/corpus/utterances
@@ -133,6 +137,8 @@ stages:
     - src/speechmorph/stabilize/__init__.py
     - src/speechmorph/stabilize/homography.py
     - src/speechmorph/stabilize/warp.py
+    - src/speechmorph/workflow_tools/__init__.py
+    - src/speechmorph/workflow_tools/param_use.py
     - results/synthetic/corpus/source
     - results/synthetic/corpus/truth
     - results/synthetic/corpus/utterances
@@ -185,6 +191,8 @@ stages:
     - src/speechmorph/stabilize/track.py
     - src/speechmorph/stabilize/warp.py
     - src/speechmorph/timing.py
+    - src/speechmorph/workflow_tools/__init__.py
+    - src/speechmorph/workflow_tools/param_use.py
     - results/synthetic/corpus/source
     - results/synthetic/corpus/truth
     - results/synthetic/corpus/utterances
@@ -253,6 +261,8 @@ stages:
     - src/speechmorph/report/mmm_figures.py
     - src/speechmorph/split.py
     - src/speechmorph/timing.py
+    - src/speechmorph/workflow_tools/__init__.py
+    - src/speechmorph/workflow_tools/param_use.py
     - results/synthetic/stabilize/motion
     - results/synthetic/stabilize/crop.json
     - results/synthetic/stabilize/utterances
@@ -332,6 +342,8 @@ stages:
     - src/speechmorph/trajectory/synthesis.py
     - src/speechmorph/trajectory/training.py
     - src/speechmorph/trajectory/window.py
+    - src/speechmorph/workflow_tools/__init__.py
+    - src/speechmorph/workflow_tools/param_use.py
     - results/synthetic/mmm/region
     - results/synthetic/mmm/pca
     - results/synthetic/mmm/prototypes
@@ -440,6 +452,8 @@ stages:
     - src/speechmorph/trajectory/training.py
     - src/speechmorph/trajectory/window.py
     - src/speechmorph/words.py
+    - src/speechmorph/workflow_tools/__init__.py
+    - src/speechmorph/workflow_tools/param_use.py
     - results/synthetic/mmm/region
     - results/synthetic/mmm/pca
     - results/synthetic/mmm/prototypes
@@ -524,6 +538,8 @@ stages:
     - src/speechmorph/report/lipsync_figures.py
     - src/speechmorph/report/mouth_detail.py
     - src/speechmorph/trajectory/__init__.py
+    - src/speechmorph/workflow_tools/__init__.py
+    - src/speechmorph/workflow_tools/param_use.py
     - results/synthetic/render/noise.npz
     - results/synthetic/report/figure_8-1_noise.png
     - results/synthetic/render/texture_bank.npy
@@ -620,6 +636,8 @@ stages:
     - src/speechmorph/turing/stage.py
     - src/speechmorph/turing/trials.py
     - src/speechmorph/words.py
+    - src/speechmorph/workflow_tools/__init__.py
+    - src/speechmorph/workflow_tools/param_use.py
     - package.json
     - package-lock.json
     - results/synthetic/render/noise.npz
@@ -678,6 +696,8 @@ stages:
     - src/speechmorph/report/contact_sheet.py
     - src/speechmorph/report/summary.py
     - src/speechmorph/report/timing.py
+    - src/speechmorph/workflow_tools/__init__.py
+    - src/speechmorph/workflow_tools/param_use.py
     - results/synthetic/corpus/source
     - results/synthetic/corpus/truth
     - results/synthetic/corpus/utterances

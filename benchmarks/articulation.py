@@ -53,7 +53,7 @@ from speechmorph import config, media  # noqa: E402
 from speechmorph.lipsync import measures  # noqa: E402
 from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
 from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
-from speechmorph.artifacts import (Alignment, Analysis, Background, Flows, IngestedUtterance, Motion, NoiseModel, Pca,  # noqa: E402
+from speechmorph.artifacts import (Alignment, Analysis, Background, Flows, IngestedUtterance, Motion, Pca,  # noqa: E402
                                    Region, SweepOptimum, SyntheticTruth)
 from speechmorph.render.novel import ping_pong  # noqa: E402
 from speechmorph.render import selection  # noqa: E402
@@ -198,7 +198,7 @@ def main() -> None:
     test = sorted(heldout, key=lambda u: u.id)[: args.utterances]
     flows = Flows.of(r).arrays()["flows"]
     best = SweepOptimum.of(r).read()["default"]
-    mouth = MouthModel.load(Region.of(r).path, Flows.of(r).path, NoiseModel.of(r).path, method="default")
+    mouth = MouthModel.of_run(r, params["render"])
     real_lm = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz")
     detector = LandmarkDetector()
     traj = params["trajectory"]

@@ -33,7 +33,7 @@ import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
 from speechmorph import config, media  # noqa: E402
-from speechmorph.artifacts import (Alignment, Analysis, CorpusMasks, Flows, IngestedUtterance, Motion, NoiseModel, Pca,  # noqa: E402
+from speechmorph.artifacts import (Alignment, Analysis, CorpusMasks, Flows, IngestedUtterance, Motion, Pca,  # noqa: E402
                                    Region, SweepOptimum)
 from speechmorph.lipsync import appearance, measures  # noqa: E402
 from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
@@ -114,7 +114,7 @@ def main() -> None:
         return arts[key]
 
     art = art_of(None)
-    mouth = MouthModel.load(region.path, Flows.of(r).path, NoiseModel.of(r).path, method="default")
+    mouth = MouthModel.of_run(r, params["render"])
     bank = SampleBank.of(art, index, Analysis.of(r).alpha())
     t0 = time.perf_counter()
     banks = {"region": region.frames(), "lanczos": lanczos_bank(r, index, {u.id for u in fit}, CorpusMasks.of(r).arrays(),

@@ -46,7 +46,7 @@ from scipy.ndimage import gaussian_filter, gaussian_filter1d  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import articulation as bench  # noqa: E402
 from speechmorph import config  # noqa: E402
-from speechmorph.artifacts import Alignment, Analysis, Flows, NoiseModel, Pca, Region  # noqa: E402
+from speechmorph.artifacts import Alignment, Analysis, Flows, Pca, Region  # noqa: E402
 from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
 from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
 from speechmorph.render import selection  # noqa: E402
@@ -109,7 +109,7 @@ def main() -> None:
     utterances = data.load(region, Analysis.of(r), Alignment.every(r), pca_dir=Pca.of(r))
     train, heldout, _ = data.split_usable(utterances)
     test = sorted(heldout, key=lambda u: u.id)[args.offset: args.offset + args.utterances]
-    mouth = MouthModel.load(region.path, Flows.of(r).path, NoiseModel.of(r).path, method="default")
+    mouth = MouthModel.of_run(r, params["render"])
     real_lm, detector = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz"), LandmarkDetector()
     traj, top_k = params["trajectory"], params["synthesis"]["top_k_beta"]
     cheek_scale = mouth.noise.scale / params["render"]["noise_level"]        # the level fitted on the cheeks

@@ -58,7 +58,8 @@ def main() -> None:
     frames = sum(len(w[1]) for w in work)
     params = yaml.safe_load((REPO / "params.yaml").read_text())["render"]
     common = dict(fps=25, top_k=top_k, seed=0, analysis=Analysis.of(r).path, selection_costs=params["selection"],
-                  samples=params["samples"], texture_bank=TextureBank.of(r).path)
+                  samples=params["samples"], texture_bank=TextureBank.of(r).path, noise_level=params["noise_level"],
+                  temporal_contrast=params["temporal_contrast"])
     methods = {"thesis": ("thesis", "mmm", "linear"), "default, MMM synthesis": ("default", "mmm", "linear"),
                "default, sample selection": ("default", "selection", "linear"),
                "default, samples (the default)": ("default", "samples", "lanczos")}

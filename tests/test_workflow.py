@@ -19,7 +19,7 @@ import yaml
 
 from speechmorph.corpus.manifest import read_manifest
 from speechmorph.turing import analysis
-from speechmorph.workflow_tools import compare, dvc_yaml
+from speechmorph.workflow_tools import compare, dvc_yaml, param_use
 
 from conftest import GRID_IDS, REPO, SNAKEMAKE, dvc, make_clip, merged, run
 
@@ -51,7 +51,7 @@ def _git(repo: Path, *args: str) -> str:
     return proc.stdout
 
 
-def test_synthetic_corpus_end_to_end(repo, tmp_path):
+def test_synthetic_corpus_end_to_end(repo, tmp_path, monkeypatch):
     """The whole pipeline as `make all` runs it (snakemake all, then dvc commit), with the ci
     corpus as the default in params.yaml; then DVC agrees with the run, a code change shows
     in exactly the stages whose scripts import it, a run killed during the MMM analysis
@@ -70,7 +70,11 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
     dvc(repo, "init", "-q")
     _git(repo, "add", "-A")
     _git(repo, "commit", "-qm", "the workflow")
+    monkeypatch.setenv(param_use.ENV, str(tmp_path / "params_read"))
     run(repo, "all")
+    monkeypatch.delenv(param_use.ENV)
+    # every rule reads every key its params hold (so that no other key reruns it)
+    assert param_use.unread(tmp_path / "params_read") == {}
     dvc(repo, "commit", "--force", "-q")
     assert json.loads(dvc(repo, "status", "--json")) == {}
     assert "Running stage" not in dvc(repo, "repro")
@@ -170,11 +174,35 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path):
         assert len({(tmp_path / f"same{k}.mp4").read_bytes() for k in range(3)}) == 1
     again = run(repo, "all", "--dry-run")     # the run is complete (and `say` retrained nothing)
     assert "Nothing to be done" in again.stdout + again.stderr
+    _reruns_follow_the_keys_read(repo)
     _a_run_killed_during_the_mmm_analysis_resumes_to_the_same_outputs(repo)
     _a_dvc_experiment_applies_cleanly(repo)
     _corpus_limits_are_checked_whatever_results_exist(repo)
     _answers_survive_a_new_export(repo)
     _the_default_mouths_by_each_synthesis(repo)
+
+
+def planned(repo: Path, *args: str) -> dict[str, int]:
+    """The jobs a dry run of `snakemake all` plans, per rule (nothing: {})."""
+    proc = run(repo, "all", "--dry-run", *args)
+    stats = (proc.stdout + proc.stderr).split("Job stats:", 1)
+    rows = re.findall(r"^(\w+)\s+(\d+)$", stats[1], re.M) if len(stats) > 1 else []
+    return {rule: int(n) for rule, n in rows if rule != "total"}
+
+
+def _reruns_follow_the_keys_read(repo: Path) -> None:
+    """After a complete run: the same params with their keys in another order plan nothing; the final
+    lambda plans no sweep point (the sweep does not read it); the noise level plans renders but no
+    fit_noise. At 8766ae5 they planned the whole run, all 20 sweep points and fit_noise."""
+    params = repo / "params.yaml"
+    text = params.read_text()
+    params.write_text(yaml.safe_dump(yaml.safe_load(text), sort_keys=True))
+    assert planned(repo) == {}
+    params.write_text(text)
+    lam = planned(repo, "--config", "trajectory={lambda: 5.0}")
+    assert "train_trajectory_models" in lam and "trajectory_sweep_point" not in lam, lam
+    noise = planned(repo, "--config", "render={noise_level: 0.7}")
+    assert "render_heldout" in noise and "fit_noise" not in noise, noise
 
 
 def _a_dvc_experiment_applies_cleanly(repo: Path) -> None:

@@ -53,7 +53,10 @@ def start_job(job) -> logging.Logger:
     """
     import cv2
 
+    from .workflow_tools import param_use
+
     cv2.setNumThreads(1)
+    param_use.record(job)
     logger = log_to(job.log[0] if job.log else None)
     log_failures(logger)
     return logger

@@ -35,6 +35,7 @@ from speechmorph.workflow_tools.novel_inputs import input_names
 from speechmorph.workflow_tools.shards import shard_rule, utterance_shards
 from speechmorph.workflow_tools.code_digest import digest as script_code_digest
 from speechmorph.workflow_tools.compare import content_digest
+from speechmorph.workflow_tools.settings import canonical, pick
 
 import json
 import os
@@ -255,16 +256,29 @@ def background_uid() -> str:
 
 def synthesis_of(method):
     """The render params of the mouths' synthesis for ``method`` (None: the rule's method
-    wildcard). render.synthesis, its settings and render.compositing apply to the default method
-    only; the thesis-exact path is MMM synthesis composited bilinearly, so that a change to them
+    wildcard). render.synthesis, the settings of the synthesis it names, render.compositing and the
+    camera noise's level and temporal contrast apply to the default method only; the thesis-exact
+    path is MMM synthesis composited bilinearly with the thesis' noise, so that a change to them
     reruns only the default's renders."""
-    keys = ("synthesis", "selection", "samples", "compositing")
+    keys = ("synthesis", "selection", "samples", "compositing", "noise_level", "temporal_contrast")
     if method is None:
         return {k: (lambda wc, k=k: synthesis_of(wc.method)[k]) for k in keys}
     render = config["render"]
     if method == "default":
-        return {k: render[k] for k in keys}
-    return {"synthesis": "mmm", "selection": {}, "samples": {}, "compositing": "linear"}
+        chosen = render["synthesis"]
+        return {
+            **pick(render, "synthesis", "compositing", "noise_level", "temporal_contrast"),
+            "selection": canonical(render["selection"]) if chosen == "selection" else {},
+            "samples": canonical(render["samples"]) if chosen == "samples" else {},
+        }
+    return {
+        "synthesis": "mmm",
+        "selection": {},
+        "samples": {},
+        "compositing": "linear",
+        "noise_level": 1.0,
+        "temporal_contrast": 0.0,
+    }
 
 
 def texture_of(method):

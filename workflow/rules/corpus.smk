@@ -1,6 +1,9 @@
 # Corpus stage (thesis ch. 4): generate or fetch the corpus, ingest every utterance
 # into the frame cache, write the manifest and the validation report.
 
+#: What the synthetic generator reads of corpus.synthetic for one clip (n_utterances only sets the ids).
+SYNTHETIC_CLIP_KEYS = ("audio_rate", "blink_rate_hz", "head_motion_px", "height", "width", "mix", "noise_sigma")
+
 
 if is_synthetic():
 
@@ -12,7 +15,7 @@ if is_synthetic():
         conda:
             ENV
         params:
-            synthetic=CORPUS["synthetic"],
+            synthetic=pick(CORPUS["synthetic"], "height", "width"),
             seed=config["seed"],
             code=code_digest("generate_synthetic_face.py"),
         script:
@@ -39,7 +42,7 @@ if is_synthetic():
                 ENV
             params:
                 ids=UTTERANCE_SHARDS[shard],
-                synthetic=CORPUS["synthetic"],
+                synthetic=pick(CORPUS["synthetic"], *SYNTHETIC_CLIP_KEYS),
                 fps=CORPUS["fps"],
                 seed=config["seed"],
                 code=code_digest("generate_synthetic_utterance.py"),
@@ -83,7 +86,7 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("ingest_utterance", [
             ENV
         params:
             ids=UTTERANCE_SHARDS[shard],
-            corpus=CORPUS,
+            corpus=pick(CORPUS, "fps", "kind", "min_frames", "on_error"),
             source_root=source_root,
             code=code_digest("ingest_utterance.py"),
         script:
@@ -101,7 +104,7 @@ rule write_manifest:
     conda:
         ENV
     params:
-        corpus=CORPUS,
+        corpus=pick(CORPUS, "name", "on_error"),
         code=code_digest("write_manifest.py"),
     script:
         "../scripts/write_manifest.py"

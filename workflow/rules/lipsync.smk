@@ -56,7 +56,6 @@ rule lipsync_landmarks:
     resources:
         mem_mb=1000,
     params:
-        fps=CORPUS["fps"],
         code=code_digest("lipsync_landmarks.py"),
     script:
         "../scripts/lipsync_landmarks.py"

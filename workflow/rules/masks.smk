@@ -47,7 +47,13 @@ checkpoint derive_masks:
     resources:
         mem_mb=800,
     params:
-        masks=config["masks"],
+        masks=pick(
+            config["masks"],
+            "feather_px",
+            "source",
+            "utterances",
+            *(["files"] if config["masks"]["source"] == "files" else []),
+        ),
         corpus_name=CORPUS["name"],
         code=code_digest("derive_masks.py"),
     script:

@@ -27,7 +27,7 @@ checkpoint extract_region:
     resources:
         mem_mb=1000,
     params:
-        mmm=config["mmm"],
+        mmm=canonical(config["mmm"]),
         ids=UTTERANCES,
         code=code_digest("extract_region.py"),
     script:
@@ -50,7 +50,7 @@ rule fit_pca:
     resources:
         mem_mb=1200,
     params:
-        pca=config["pca"],
+        pca=canonical(config["pca"]),
         seed=config["seed"],
         code=code_digest("fit_pca.py"),
     script:
@@ -97,7 +97,7 @@ rule compute_flows:
     resources:
         mem_mb=2500,
     params:
-        flows=config["flows"],
+        flows=canonical(config["flows"]),
         code=code_digest("compute_flows.py"),
     script:
         "../scripts/compute_flows.py"
@@ -173,7 +173,7 @@ rule evaluate_mmm:
     resources:
         mem_mb=1200,
     params:
-        analysis=config["analysis"],
+        analysis=pick(config["analysis"], "evaluate_every", "solver_check_frames"),
         flow_backend=config["flows"]["flow_backend"],
         top_k=config["synthesis"]["top_k_beta"],
         code=code_digest("evaluate_mmm.py"),

@@ -48,8 +48,6 @@ rule fit_noise:
     params:
         noise_images=RENDER["noise_images"],
         noise_clips=RENDER["noise_clips"],
-        noise_level=RENDER["noise_level"],
-        contrast=RENDER["temporal_contrast"],
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
         corpus_name=CORPUS["name"],

@@ -17,7 +17,7 @@ rule plot_contact_sheet:
     conda:
         ENV
     params:
-        sheet=config["report"]["contact_sheet"],
+        sheet=canonical(config["report"]["contact_sheet"]),
         corpus_name=CORPUS["name"],
         code=code_digest("plot_contact_sheet.py"),
     script:

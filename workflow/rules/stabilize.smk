@@ -3,6 +3,9 @@
 # reference eyes pasted through the feathered eye mask; kept: the MMM region of every frame.
 
 STAB = config["stabilize"]
+#: The settings of the head tracking, and of the residual-motion measurement (tracking and warping jobs).
+TRACKING_KEYS = ("correspondences", "flow_backend", "max_jump_share", "refine_iterations")
+RESIDUAL_KEYS = ("metric_every", "metric_phases")
 MASKS_INPUT, MASKS_DIGEST = corpus_wide("derive_masks", "masks")
 CROP_INPUT, CROP_DIGEST = corpus_wide("choose_crop", "crop")
 
@@ -29,7 +32,7 @@ for shard, rule_name in zip(UTTERANCE_SHARDS, sharded_step("estimate_head_motion
             mem_mb=600,
         params:
             ids=UTTERANCE_SHARDS[shard],
-            stabilize=STAB,
+            stabilize=pick(STAB, *TRACKING_KEYS, *RESIDUAL_KEYS),
             masks_digest=MASKS_DIGEST,
             code=code_digest("estimate_head_motion.py"),
         script:
@@ -80,10 +83,10 @@ for shard, rule_name in zip(
             mem_mb=600,
         params:
             ids=UTTERANCE_SHARDS[shard],
-            stabilize=STAB,
+            stabilize=pick(STAB, "flow_backend", *RESIDUAL_KEYS),
             masks_digest=MASKS_DIGEST,
             crop_digest=CROP_DIGEST,
-            region={k: config["mmm"][k] for k in ("region", "region_grow")},
+            region=pick(config["mmm"], "region", "region_grow"),
             code=code_digest("stabilize_utterance.py"),
         script:
             "../scripts/stabilize_utterance.py"
@@ -110,7 +113,7 @@ rule summarize_stabilization:
     conda:
         ENV
     params:
-        stabilize=STAB,
+        stabilize=pick(STAB, *RESIDUAL_KEYS),
         corpus_name=CORPUS["name"],
         code=code_digest("summarize_stabilization.py"),
     script:

@@ -9,6 +9,12 @@ SWEEP_POINT = f"{TRAJ_DIR}/sweep/lambda_{{lam}}_order_{{order}}.json"
 SWEEP_LAMBDAS = [f"{v:g}" for v in TRAJ["sweep"]["lambdas"]]
 SWEEP_POINTS = expand(SWEEP_POINT, lam=SWEEP_LAMBDAS, order=TRAJ["sweep"]["orders"])
 
+#: The gradient descent's settings (the sweep's points also read the folds; the final models the
+#: pinned lambda and order, which the sweep does not).
+TRAINING_KEYS = ("iterations", "learning_rate")
+#: The default method's articulator settings: everything of articulation but which method renders.
+ARTICULATOR = pick(config["articulation"], *(k for k in config["articulation"] if k != "method"))
+
 TRAJ_INPUTS = dict(
     region=rules.extract_region.output.region,
     analysis=rules.merge_analysis.output.analysis,
@@ -37,8 +43,8 @@ rule trajectory_sweep_point:
     resources:
         mem_mb=800,
     params:
-        trajectory=TRAJ,
-        articulation=config["articulation"],
+        trajectory=pick(TRAJ, *TRAINING_KEYS, "sweep.folds"),
+        articulation=ARTICULATOR,
         seed=config["seed"],
         code=code_digest("trajectory_sweep_point.py"),
     script:
@@ -55,7 +61,7 @@ rule trajectory_baselines:
     conda:
         ENV
     params:
-        trajectory=TRAJ,
+        trajectory=pick(TRAJ, "sweep.folds"),
         seed=config["seed"],
         code=code_digest("trajectory_baselines.py"),
     script:
@@ -105,8 +111,8 @@ rule train_trajectory_models:
     resources:
         mem_mb=1000,
     params:
-        trajectory=TRAJ,
-        articulation=config["articulation"],
+        trajectory=pick(TRAJ, *TRAINING_KEYS, "lambda", "order"),
+        articulation=ARTICULATOR,
         code=code_digest("train_trajectory_models.py"),
     script:
         "../scripts/train_trajectory_models.py"

@@ -7,6 +7,9 @@
 
 TURING = config["turing"]
 TURING_DIR = f"{RESULTS}/turing"
+#: What the export does not read of turing.experiment: the practice utterances arrive as ids, and the
+#: exclusion rule is the analysis'.
+ANALYSIS_ONLY = ("practice", "max_attention_failures")
 
 #: A real experiment's response CSVs (turing.responses), analysed instead of the simulated run.
 TURING_RESPONSES = sorted(str(p) for p in Path(TURING["responses"]).glob("*.csv")) if TURING["responses"] else []
@@ -53,8 +56,8 @@ rule export_turing:
         practice_uids=practice_ids,
         media_check_uid=lambda wc: background_uid(),
         subjects=TURING["subjects"],
-        experiment=TURING["experiment"],
-        lipreading=TURING["lipreading"],
+        experiment=pick(TURING["experiment"], *(k for k in TURING["experiment"] if k not in ANALYSIS_ONLY)),
+        lipreading=canonical(TURING["lipreading"]),
         seed=config["seed"],
         code=code_digest("export_turing.py"),
     script:
@@ -95,7 +98,9 @@ rule analyze_turing:
         mem_mb=1000,
     params:
         uids=turing_ids,
-        turing=TURING,
+        turing=pick(
+            TURING, "simulated_subjects", "power", "experiment.attention_checks", "experiment.max_attention_failures"
+        ),
         methods=METHODS,
         method=METHOD,
         fold_seeds=TURING["observer_fold_seeds"],

@@ -9,7 +9,7 @@ sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
 p = sm.params
 model = fit_noise_of_corpus(sm.input.region, sm.input.flows, sm.input.analysis, count=p.noise_images,
-                            clips=p.noise_clips, top_k=p.top_k, seed=p.seed, level=p.noise_level, contrast=p.contrast)
+                            clips=p.noise_clips, top_k=p.top_k, seed=p.seed)
 noise.save(sm.output.noise, model)
 plot_noise(model, sm.output.figure, f"{p.corpus_name}: camera noise from {p.noise_images} frames (original - "
                                     "synthetic), before and after the mouth replacement")

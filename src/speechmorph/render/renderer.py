@@ -24,7 +24,7 @@ import cv2
 import numpy as np
 
 from .. import media
-from ..artifacts import Analysis, IngestedUtterance, Region
+from ..artifacts import Analysis, Flows, IngestedUtterance, NoiseModel, Region
 from ..image_metrics import psnr, ssim
 from ..mmm.model import MMM
 from ..mmm.model import load_model
@@ -44,15 +44,25 @@ class MouthModel:
     noise: noise.NoiseModel
 
     @classmethod
-    def load(cls, region_dir: Path, flows_dir: Path, noise_path: Path, *, method: str) -> "MouthModel":
+    def load(cls, region_dir: Path, flows_dir: Path, noise_path: Path, *, method: str, level: float = 1.0,
+             contrast: float = 0.0) -> "MouthModel":
         """The MMM, masks and box of the MMM stages and the noise model of ``method``: the
-        thesis' independent noise, or the default's temporal one (as fitted)."""
+        thesis' independent noise, or the default's temporal one, its fitted level times ``level``
+        and with the temporal ``contrast`` (the ``render`` params ``noise_level`` and
+        ``temporal_contrast``)."""
         if method not in METHODS:
             raise ValueError(f"articulation method {method!r}: expected one of {METHODS}")
         region = Region(region_dir)
         model = noise.load(noise_path)
-        return cls(load_model(Path(flows_dir)), region.masks(), region.box(),
-                   model if method == "default" else model.temporal(1.0, 0.0))
+        chosen = model.temporal(model.scale * level, model.rho, contrast) if method == "default" else \
+            model.temporal(1.0, 0.0)
+        return cls(load_model(Path(flows_dir)), region.masks(), region.box(), chosen)
+
+    @classmethod
+    def of_run(cls, results: Path, render: dict, method: str = "default") -> "MouthModel":
+        """:meth:`load` on a finished run at ``results``, with its ``render`` params block."""
+        return cls.load(Region.of(results).path, Flows.of(results).path, NoiseModel.of(results).path, method=method,
+                        level=render["noise_level"], contrast=render["temporal_contrast"])
 
 
 def positive_beta(beta: np.ndarray) -> np.ndarray:
@@ -75,15 +85,13 @@ def lip_opening(region: np.ndarray, mouth: np.ndarray) -> float:
 
 
 def fit_noise(frames: np.ndarray, index: dict, model: MMM, alpha: np.ndarray, beta: np.ndarray, masks: dict, *,
-              count: int, clips: int, top_k: int, seed: int, level: float = 1.0,
-              contrast: float = 0.0) -> noise.NoiseModel:
+              count: int, clips: int, top_k: int, seed: int) -> noise.NoiseModel:
     """The noise model from ``count`` seeded valid training frames: original - reconstruction,
     the reconstruction first colour-matched to the original as compositing matches it to the
     background (otherwise the difference holds each session's lighting, not camera noise);
     then the temporal model's level and correlation (:func:`.noise.fit_temporal`) from
-    ``clips`` seeded training utterances, real against their reconstructions; the level times
-    ``level``, and the temporal ``contrast`` (the ``render`` params ``noise_level`` and
-    ``temporal_contrast``)."""
+    ``clips`` seeded training utterances, real against their reconstructions. The level a render
+    uses, and its temporal contrast, are the render's settings (:meth:`MouthModel.load`)."""
     rng = np.random.default_rng(seed)
     usable = index["valid"] & ~index["holdout"]
     valid_rows = np.flatnonzero(usable)
@@ -103,7 +111,7 @@ def fit_noise(frames: np.ndarray, index: dict, model: MMM, alpha: np.ndarray, be
     pairs = [reconstructed(np.flatnonzero(index["utterance"] == uid))
              for uid in rng.choice(ids, min(clips, len(ids)), replace=False)]
     scale, rho = noise.fit_temporal(fitted, [p[0] for p in pairs], [p[1] for p in pairs], masks["mouth"])
-    return fitted.temporal(scale * level, rho, contrast)
+    return fitted.temporal(scale, rho)
 
 
 def ring_of(mouth: np.ndarray) -> np.ndarray:
@@ -181,8 +189,8 @@ def audio_of(ingest_dir: Path) -> tuple[np.ndarray, int]:
 
 
 def fit_noise_of_corpus(region_dir: Path, flows_dir: Path, analysis_dir: Path, *, count: int, clips: int, top_k: int,
-                        seed: int, level: float = 1.0, contrast: float = 0.0) -> noise.NoiseModel:
+                        seed: int) -> noise.NoiseModel:
     """:func:`fit_noise` on the outputs of the MMM stages."""
     region, analysis = Region(region_dir), Analysis(analysis_dir)
     return fit_noise(region.frames(), region.index(), load_model(Path(flows_dir)), analysis.alpha(), analysis.beta(),
-                     region.masks(), count=count, clips=clips, top_k=top_k, seed=seed, level=level, contrast=contrast)
+                     region.masks(), count=count, clips=clips, top_k=top_k, seed=seed)

@@ -37,14 +37,16 @@ class Renderer:
     ``flows``, the fitted ``noise``), with the render settings ``fps``, ``top_k``, ``seed``; the
     default method's mouths by ``synthesis`` "mmm", "selection" or "samples" (the ``render``
     params ``synthesis``, ``selection`` and ``samples``; both need the ``analysis``, samples the
-    ``texture`` bank too), composited with the ``compositing`` kernel. The thesis-exact method is
-    always MMM synthesis composited bilinearly."""
+    ``texture`` bank too), composited with the ``compositing`` kernel, with its camera noise at
+    ``noise_level`` times the fitted level and the ``temporal_contrast``. The thesis-exact method
+    is always MMM synthesis composited bilinearly, with the thesis' independent noise."""
 
     def __init__(self, region: Path, flows: Path, noise: Path, articulator_path: Path, method: str, *, fps: float,
                  top_k: int, seed: int, analysis: Path | None = None, synthesis: str = "mmm",
                  selection_costs: dict | None = None, samples: dict | None = None, texture_bank: Path | None = None,
-                 compositing: str = "linear"):
-        self.mouth = MouthModel.load(Path(region), Path(flows), Path(noise), method=method)
+                 compositing: str = "linear", noise_level: float = 1.0, temporal_contrast: float = 0.0):
+        self.mouth = MouthModel.load(Path(region), Path(flows), Path(noise), method=method, level=noise_level,
+                                     contrast=temporal_contrast)
         self.articulator = articulator.load(articulator_path)
         self.method, self.fps, self.top_k, self.seed = method, fps, top_k, seed
         self.selector = self.texturer = None
@@ -66,12 +68,14 @@ class Renderer:
     @classmethod
     def from_rule(cls, inputs, params, method: str, *, fps: float | None) -> "Renderer":
         """The renderer of a render rule's ``inputs`` (region, flows, noise, articulator, analysis,
-        texture) and ``params`` (top_k, seed, synthesis, selection, samples, compositing)."""
+        texture) and ``params`` (top_k, seed, synthesis, selection, samples, compositing, noise_level,
+        temporal_contrast)."""
         bank = list(inputs.get("texture") or [])                # one file, or none (another synthesis)
         return cls(inputs.region, inputs.flows, inputs.noise, inputs.articulator, method, fps=fps, top_k=params.top_k,
                    seed=params.seed, analysis=inputs.analysis, synthesis=params.synthesis,
                    selection_costs=dict(params.selection), samples=dict(params.samples),
-                   texture_bank=bank[0] if bank else None, compositing=params.compositing)
+                   texture_bank=bank[0] if bank else None, compositing=params.compositing,
+                   noise_level=params.noise_level, temporal_contrast=params.temporal_contrast)
 
     def onto(self, phones: list[str], backgrounds: np.ndarray, homographies: np.ndarray, out: Path, *,
              audio: tuple | None, session: str, fps: float | None = None) -> dict:
