@@ -24,6 +24,25 @@ def test_stage_file_names_are_defined_once(name):
     assert len(hits) == 1 and hits[0].startswith("src/speechmorph/artifacts.py"), hits
 
 
+@pytest.mark.parametrize("name", ["models.npz", "articulator.npz", "noise.npz", "background.json", "optimum.json",
+                                  "texture_bank.npy", "correspondences.npy"])
+def test_downstream_outputs_are_named_once(name):
+    """A string literal ending in the file's name (a path or the bare name) appears once, in artifacts.py."""
+    hits = [f"{p.relative_to(REPO)}:{i}" for p in CODE for i, line in enumerate(p.read_text().splitlines(), 1)
+            if re.search(rf"""[/"']{re.escape(name)}["']""", line)]
+    assert len(hits) == 1 and hits[0].startswith("src/speechmorph/artifacts.py"), hits
+
+
+def test_every_report_result_has_a_caption_file():
+    """Every output marked for `snakemake --report` names a caption, and the caption file exists."""
+    calls = [(p.name, m.group(1)) for p in (REPO / "workflow" / "rules").glob("*.smk")
+             for m in re.finditer(r"\breport\((.*?)\)", p.read_text(), re.S)]
+    assert len(calls) >= 18
+    for name, args in calls:
+        caption = re.search(r'caption="\.\./report/([^"]+)"', args)
+        assert caption and (REPO / "workflow" / "report" / caption.group(1)).is_file(), (name, args)
+
+
 def test_rule_scripts_are_thin():
     long = {p.name: n for p in (REPO / "workflow" / "scripts").glob("*.py")
             if (n := len(p.read_text().splitlines())) > 15}
