@@ -35,30 +35,31 @@ class Figure:
     scale: float = 1.0
 
 
+#: The lip-sync measures of a clip kind: (name, label, key in lipsync.json, digits, tolerance).
+LIPSYNC = (("opening_r", "landmark opening r", "opening_r_mean", 3, 0.015),
+           ("lmd", "LMD (% inter-ocular distance)", "lmd_mean", 2, 0.05),
+           ("amplitude", "opening amplitude / real", "amplitude_ratio_mean", 2, 0.03))
+#: The mouth-appearance measures of a clip kind, likewise.
+APPEARANCE = (("teeth_recall", "teeth recall", "teeth_recall", 2, 0.05),
+              ("teeth_ratio", "teeth share / real", "teeth_ratio", 2, 0.05),
+              ("sharpness_ratio", "sharpness / real", "sharpness_ratio", 2, 0.03),
+              ("change_ratio", "frame-to-frame change / real", "change_ratio", 2, 0.03),
+              ("lip_delta_e", "lip colour ΔE (CIELAB)", "lip_delta_e", 1, 0.3))
+
+
+def _clip_figures(group: str, base: tuple, setting: str, clip: str, role: str, measures: tuple) -> list[Figure]:
+    """The figures of one clip kind (``clip``) of one ``setting`` of ``metrics/lipsync.json``."""
+    return [Figure(f"{group}.{setting}.{clip}.{name}", group, f"{role}: {label}", "lipsync.json",
+                   base + (setting, clip, key), digits, tolerance)
+            for name, label, key, digits, tolerance in measures]
+
+
 def _lipsync(setting: str, clip: str, role: str) -> list[Figure]:
-    base = ("summary", setting, clip)
-    name = f"{setting}.{clip}"
-    return [Figure(f"lipsync.{name}.opening_r", "lipsync", f"{role}: landmark opening r", "lipsync.json",
-                   base + ("opening_r_mean",), 3, 0.015),
-            Figure(f"lipsync.{name}.lmd", "lipsync", f"{role}: LMD (% inter-ocular distance)", "lipsync.json",
-                   base + ("lmd_mean",), 2, 0.05),
-            Figure(f"lipsync.{name}.amplitude", "lipsync", f"{role}: opening amplitude / real", "lipsync.json",
-                   base + ("amplitude_ratio_mean",), 2, 0.03)]
+    return _clip_figures("lipsync", ("summary",), setting, clip, role, LIPSYNC)
 
 
 def _appearance(setting: str, clip: str, role: str) -> list[Figure]:
-    base = ("appearance", "summary", setting, clip)
-    name = f"{setting}.{clip}"
-    return [Figure(f"mouth.{name}.teeth_recall", "mouth", f"{role}: teeth recall", "lipsync.json",
-                   base + ("teeth_recall",), 2, 0.05),
-            Figure(f"mouth.{name}.teeth_ratio", "mouth", f"{role}: teeth share / real", "lipsync.json",
-                   base + ("teeth_ratio",), 2, 0.05),
-            Figure(f"mouth.{name}.sharpness_ratio", "mouth", f"{role}: sharpness / real", "lipsync.json",
-                   base + ("sharpness_ratio",), 2, 0.03),
-            Figure(f"mouth.{name}.change_ratio", "mouth", f"{role}: frame-to-frame change / real", "lipsync.json",
-                   base + ("change_ratio",), 2, 0.03),
-            Figure(f"mouth.{name}.lip_delta_e", "mouth", f"{role}: lip colour ΔE (CIELAB)", "lipsync.json",
-                   base + ("lip_delta_e",), 1, 0.3)]
+    return _clip_figures("mouth", ("appearance", "summary"), setting, clip, role, APPEARANCE)
 
 
 def _reconstruction(method: str, role: str) -> list[Figure]:
