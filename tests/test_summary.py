@@ -69,7 +69,7 @@ def test_a_pivot_table_has_a_row_per_clip_and_a_column_per_measure():
     assert lines[0] == "| | landmark opening r | LMD (% inter-ocular distance) |"
     assert lines[2] == "| ceiling, real re-encoded | 0.970 | — |"
     assert lines[3] == "| default | 0.802 | 2.28 |"
-    assert reference.table(ref, "cost").splitlines()[2] == "| `snakemake all` from empty results, wall (min) | 39.7 |"
+    assert reference.table(ref, "cost").splitlines()[2] == "| `snakemake all`, every job run, wall (min) | 39.7 |"
 
 
 def test_fill_rewrites_only_the_generated_blocks(tmp_path):

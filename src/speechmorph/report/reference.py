@@ -33,7 +33,7 @@ REFERENCES = REPO / "docs" / "reference"
 DOCUMENTS = ("README.md", "docs/*.md")
 BLOCK = re.compile(r"(<!-- reference: (\S+) (\S+)( pivot)? -->\n)(.*?)(<!-- /reference -->)", re.S)
 #: A run's cost, as the reference lists it: name -> (label, digits).
-COST_LABELS = {"wall_min": ("`snakemake all` from empty results, wall (min)", 1),
+COST_LABELS = {"wall_min": ("`snakemake all`, every job run, wall (min)", 1),
                "peak_rss_gb": ("peak resident memory of the run (GB)", 2),
                "jobs_summed_min": ("the jobs' time summed, as on one core (min)", 1),
                "render_fps_default": ("rendering, default: frames/s on one core", 1),

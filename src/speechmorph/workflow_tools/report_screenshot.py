@@ -27,8 +27,12 @@ def screenshot(report: Path, out: Path, category: str, result: str, *, width: in
         page.get_by_text(category, exact=True).click()
         row = page.locator("tr", has_text=result).first
         buttons = row.locator("a, button")
-        buttons.nth(buttons.count() - 1).click()             # the result's page: the figure and its caption
+        buttons.nth(buttons.count() - 1).click()             # the result's page: its caption and path
         page.wait_for_timeout(1000)
+        shown = page.get_by_text("PATH").locator("xpath=following-sibling::*[1]").locator("a, button")
+        if shown.count():
+            shown.first.click()                               # show the result beside it (a zipped report loads it)
+        page.wait_for_timeout(2500)
         caption = page.get_by_text("DESCRIPTION").locator("xpath=following-sibling::*[1]").inner_text()
         page.screenshot(path=str(out))
         browser.close()
