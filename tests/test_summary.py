@@ -141,6 +141,9 @@ def test_check_command_names_a_missing_summary_and_a_missing_reference(tmp_path,
     assert f"{run / 'metrics' / 'summary.json'}: missing; make the run's summary first" in capsys.readouterr().err
     assert cli.main(["check", str(run), "--reference", str(tmp_path / "no.json")]) == 2
     assert f"{tmp_path / 'no.json'}: no reference to compare {run} with" in capsys.readouterr().err
+    (tmp_path / "bad.json").write_text("{not json")
+    assert cli.main(["check", str(run), "--reference", str(tmp_path / "bad.json")]) == 2
+    assert f"{tmp_path / 'bad.json'}: not a reference file (" in capsys.readouterr().err
 
 
 def test_the_configuration_page_is_current_and_describes_every_setting():

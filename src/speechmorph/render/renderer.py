@@ -1,5 +1,6 @@
-"""The render stage: the noise model, and utterances rendered from their phones onto a
-background sequence, with held-out re-synthesis measured against the real video.
+"""The renderer: the noise model, and utterances rendered from their phones onto a background
+sequence, with held-out re-synthesis measured against the real video (the render stage's jobs
+that use it: :mod:`.stage`).
 
 Rendering one utterance (phones per frame, T frames): α and β trajectories from an
 articulator (:mod:`speechmorph.trajectory.articulator`: the thesis' phone models and 7.6, or
@@ -26,8 +27,7 @@ import numpy as np
 from .. import media
 from ..artifacts import Analysis, Flows, IngestedUtterance, NoiseModel, Region
 from ..image_metrics import psnr, ssim
-from ..mmm.model import MMM
-from ..mmm.model import load_model
+from ..mmm.model import MMM, load_model
 from ..trajectory import METHODS
 from . import composite, noise
 from .encode import write_mp4
