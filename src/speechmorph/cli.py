@@ -19,7 +19,6 @@ import argparse
 import contextlib
 import fcntl
 import hashlib
-import json
 import os
 import shutil
 import subprocess
@@ -188,10 +187,7 @@ def check(args) -> bool:
     path = args.reference or reference.REFERENCES / f"{results.resolve().name}.json"
     if not path.is_file():
         raise CliError(f"{path}: no reference to compare {results} with (give --reference)")
-    try:
-        ref = json.loads(path.read_text())
-    except ValueError as err:
-        raise CliError(f"{path}: not a reference file ({err})") from None
+    ref = reference.read(path)
     rows = reference.check(reference.run_figures(results), ref)
     print(f"{results} against {path} (commit {ref['commit']}, {ref['machine']})\n")
     print(reference.check_table(rows), end="")

@@ -24,7 +24,7 @@ from pathlib import Path
 
 from ..atomic import read_json, write_json, write_text
 from ..errors import InputError
-from .summary import FIGURES, GROUPS, formatted
+from .summary import FIGURES, GROUPS, formatted, group_table
 from .timing import rule_costs, speeds
 
 REPO = Path(__file__).resolve().parents[3]
@@ -100,32 +100,26 @@ def check_table(rows: list[dict]) -> str:
 
 def table(reference: dict, group: str, pivot: bool = False) -> str:
     """One group's figures of a reference as a markdown table (``group`` ``cost``: its cost)."""
-    if group == "cost":
-        spent = reference["cost"]
-        rows = [f"| {label} | {spent[k]:.{digits}f} |" for k, (label, digits) in COST_LABELS.items() if k in spent]
-        return "\n".join(["| measured | value |", "|---|---:|", *rows]) + "\n"
-    if group not in GROUPS:
-        raise ValueError(f"reference table: no group {group!r} (groups: {', '.join(GROUPS)}, cost)")
-    figs = [f for f in FIGURES if f.group == group and f.key in reference["figures"]]
-    value = {f.key: formatted(f.key, reference["figures"][f.key]) for f in figs}
-    if not pivot:
-        return "\n".join(["| figure | value |", "|---|---:|", *[f"| {f.label} | {value[f.key]} |" for f in figs]]) + "\n"
-    cells: dict[str, dict[str, str]] = {}
-    columns: list[str] = []
-    for f in figs:
-        row, column = f.label.split(": ", 1)
-        cells.setdefault(row, {})[column] = value[f.key]
-        columns += [column] if column not in columns else []
-    lines = ["| | " + " | ".join(columns) + " |", "|---|" + "---:|" * len(columns)]
-    lines += [f"| {row} | " + " | ".join(c.get(col, "—") for col in columns) + " |" for row, c in cells.items()]
-    return "\n".join(lines) + "\n"
+    if group != "cost":
+        return group_table(reference["figures"], group, pivot)
+    spent = reference["cost"]
+    rows = [f"| {label} | {spent[k]:.{digits}f} |" for k, (label, digits) in COST_LABELS.items() if k in spent]
+    return "\n".join(["| measured | value |", "|---|---:|", *rows]) + "\n"
+
+
+def read(path: Path) -> dict:
+    """The reference file at ``path`` (InputError when it is not JSON)."""
+    try:
+        return read_json(path)
+    except ValueError as err:
+        raise InputError(path, f"not a reference file ({err})") from None
 
 
 def load(corpus: str, folder: Path = REFERENCES) -> dict:
     path = Path(folder) / f"{corpus}.json"
     if not path.is_file():
         raise InputError(path, f"no reference for corpus {corpus!r}")
-    return read_json(path)
+    return read(path)
 
 
 def fill(text: str, folder: Path = REFERENCES) -> str:

@@ -161,14 +161,30 @@ def formatted(key: str, value: float) -> str:
     return f"{value:.{BY_KEY[key].digits}f}"
 
 
+def group_table(figures: dict, group: str, pivot: bool = False) -> str:
+    """One group's ``figures`` ({key: value}) as a markdown table: figure | value, or with ``pivot``
+    a row per clip and a column per measure (the labels read ``row: column``)."""
+    if group not in GROUPS:
+        raise ValueError(f"no group {group!r} (groups: {', '.join(GROUPS)})")
+    figs = [f for f in FIGURES if f.group == group and f.key in figures]
+    value = {f.key: formatted(f.key, figures[f.key]) for f in figs}
+    if not pivot:
+        return "\n".join(["| figure | value |", "|---|---:|", *[f"| {f.label} | {value[f.key]} |" for f in figs]]) + "\n"
+    cells: dict[str, dict[str, str]] = {}
+    columns: list[str] = []
+    for f in figs:
+        row, column = f.label.split(": ", 1)
+        cells.setdefault(row, {})[column] = value[f.key]
+        columns += [column] if column not in columns else []
+    lines = ["| | " + " | ".join(columns) + " |", "|---|" + "---:|" * len(columns)]
+    lines += [f"| {row} | " + " | ".join(c.get(col, "—") for col in columns) + " |" for row, c in cells.items()]
+    return "\n".join(lines) + "\n"
+
+
 def markdown(figures: dict, title: str) -> str:
     """``report/summary.md``: one table per group (figure | value), ``title`` above them."""
     lines = [title, ""]
     for group, heading in GROUPS.items():
-        rows = [f for f in FIGURES if f.group == group and f.key in figures]
-        if not rows:
-            continue
-        lines += [f"### {heading}", "", "| figure | value |", "|---|---:|"]
-        lines += [f"| {f.label} | {formatted(f.key, figures[f.key])} |" for f in rows]
-        lines.append("")
+        if any(f.group == group and f.key in figures for f in FIGURES):
+            lines += [f"### {heading}", "", group_table(figures, group)]
     return "\n".join(lines)

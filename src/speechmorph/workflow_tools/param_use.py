@@ -105,12 +105,6 @@ class RecordingParams:
     def __getitem__(self, name):
         return self._get(name)
 
-    def items(self):
-        return [(k, self._get(k)) for k in self._params.keys()]
-
-    def keys(self):
-        return self._params.keys()
-
 
 def leaves(value, path: tuple = ()) -> list[tuple]:
     """The leaf paths of a param value (a dict's keys, recursively; anything else is one leaf)."""
