@@ -39,6 +39,16 @@ PRESS_DURING_CLIP = """key => {
   return true;
 }"""
 ATTENTION = re.compile(r"Attention check: press the (\w) key now")
+#: Notes in the page itself that the media check's clip was shown: a short clip can end between
+#: two looks of the walker's loop on a busy machine.
+MEDIA_CHECK_SEEN = """() => {
+  if (window.__mediaCheckObserver) return;
+  window.__mediaCheckObserver = new MutationObserver(() => {
+    if (document.querySelector("video") && document.body.innerText.includes("A test of your video"))
+      window.__mediaCheckShown = true;
+  });
+  window.__mediaCheckObserver.observe(document.documentElement, {childList: true, subtree: true});
+}"""
 
 
 def take_part(page, url: str, paradigm: str, *, shots: Path | None = None, timeout_s: float = 120) -> list[str]:
@@ -47,6 +57,7 @@ def take_part(page, url: str, paradigm: str, *, shots: Path | None = None, timeo
     passes every attention check; returns the kinds of page seen, in order (a screenshot of the
     first of each kind in ``shots``)."""
     page.goto(url)
+    page.evaluate(MEDIA_CHECK_SEEN)
     config = json.loads(page.evaluate("fetch('config.json').then(r => r.text())"))
     seen: list[str] = []
     phase = "trial"                                     # clips before the practice's end page are practice
@@ -88,6 +99,8 @@ def take_part(page, url: str, paradigm: str, *, shots: Path | None = None, timeo
             buttons = page.query_selector_all(BUTTONS)
             labels = [b.inner_text().strip() for b in buttons]
             if config["media_check"]["answer"] in labels or any(label.startswith("Yes, I saw") for label in labels):
+                if page.evaluate("window.__mediaCheckShown === true"):
+                    saw("media_check")                  # shown, if it ended before the loop looked
                 saw("media_check_question")
                 want = config["media_check"]["answer"] if paradigm != "lipreading" else labels[0]
                 buttons[labels.index(want)].click()
