@@ -4,6 +4,7 @@
 # every key. Overlays in configs/ change a few keys (e.g. configs/grid_s1.yaml).
 
 seed: 20020606              # seeds every random choice of the pipeline
+results: null               # the outputs' folder; null: results/<corpus.name> (the sweeps set their points')
 
 corpus:
   name: synthetic           # outputs land in results/<name>/
@@ -57,6 +58,7 @@ mmm:                        # chapter 6: the modelled region
   region: mouth             # mouth | face
   region_grow: 0.25         # the box around the mask grows by this share on every side
   holdout_every: 10         # every n-th utterance is kept out of PCA/prototypes and measures reconstruction
+  training_utterances: null # null: all training utterances; n: a seeded, nested subset of n (the corpus-size sweep)
 
 pca:                        # 6.2.1
   components: 15            # D
@@ -172,3 +174,7 @@ report:
   contact_sheet:
     utterances: 8           # rows of the contact sheet
     frames_per_utterance: 5
+
+sweeps:                     # snakemake sweeps: the thesis' open questions (chapter 10); docs/sweeps.md
+  prototypes: [16, 30, 46, 64, 96]   # values of prototypes.count
+  corpus_size: [5, 10, 22]  # values of mmm.training_utterances (GRID: 40, 75, 150, 270), the same held out at each

@@ -12,3 +12,5 @@ render:
   heldout_utterances: 30    # every held-out utterance re-synthesised: the lip-sync, appearance and observer figures on 30
   noise_level: 0.6          # the default's camera noise at 0.6 of its cheek-fitted level and its clips' temporal
   temporal_contrast: 0.2    # contrast raised by 0.2: fine noise and frame-change std as the real clips' (README "Articulation")
+sweeps:
+  corpus_size: [40, 75, 150, 270]   # nested training subsets, the same 30 held-out utterances at every size

@@ -95,6 +95,9 @@ def test_a_negative_seed_is_an_error(params):
                                      "held-out renders, lip sync and Turing export need at least one: set it between 1 and 24"),
     ({"trajectory": {"sweep": {"folds": 30}}}, "trajectory.sweep.folds: 30 folds, but only 22 training utterances; "
                                                "set it at most 22"),
+    ({"mmm": {"training_utterances": 23}}, "mmm.training_utterances: 23, but the corpus has only 22 training "
+                                           "utterances; set it at most 22"),
+    ({"mmm": {"training_utterances": 4}}, "trajectory.sweep.folds: 5 folds, but only 4 training utterances"),
 ])
 def test_corpus_limits_are_checked_up_front(overlay, message):
     import yaml

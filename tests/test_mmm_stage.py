@@ -5,7 +5,7 @@ import pytest
 
 from speechmorph import region_box
 from speechmorph.mmm import evaluation, stage
-from speechmorph.split import holdout_ids
+from speechmorph.split import holdout_ids, training_subset
 
 
 def test_region_box_grows_around_the_mask_in_cropped_coordinates():
@@ -22,6 +22,19 @@ def test_region_box_grows_around_the_mask_in_cropped_coordinates():
 def test_holdout_takes_every_nth_sorted_utterance():
     assert holdout_ids(["c", "a", "b", "e", "d", "f"], 3) == {"c", "f"}
     assert holdout_ids(["a", "b"], 0) == set()
+
+
+def test_training_subsets_are_seeded_nested_and_leave_the_held_out_set_alone():
+    ids = [f"u{i:02d}" for i in range(30)]
+    held = holdout_ids(ids, 10)
+    subsets = {n: training_subset(ids, held, n, seed=3) for n in (4, 9, 27)}
+    assert [len(s) for s in subsets.values()] == [4, 9, 27] and not any(s & held for s in subsets.values())
+    assert subsets[4] < subsets[9] < subsets[27] == set(ids) - held                 # nested, the last one all
+    assert training_subset(ids, held, 9, seed=3) == subsets[9] != training_subset(ids, held, 9, seed=4)
+    assert training_subset(ids, held, None, seed=3) == set(ids) - held
+    assert subsets[9] != {*sorted(set(ids) - held)[:9]}                                 # drawn, not the first ones
+    with pytest.raises(ValueError, match="mmm.training_utterances: 28, but only 27 training utterances"):
+        training_subset(ids, held, 28, seed=3)
 
 
 def test_shards_cover_every_frame_once_and_a_gap_is_an_error(tmp_path):
@@ -73,8 +86,13 @@ def test_an_utterance_skipped_at_alignment_is_in_no_set_of_the_region(tmp_path):
         a.write_record({"id": uid, "status": "skipped" if uid == "u1" else "ok", "reason": "alignment failed"})
         stable.append(s.path)
         aligned.append(a.path)
-    stage.extract_region(stable, aligned, masks, tmp_path / "region", margin=0,
-                         cfg={"region": "mouth", "region_grow": 0.0}, holdout={"u1", "u3"})
+    cfg = {"region": "mouth", "region_grow": 0.0, "training_utterances": None}
+    stage.extract_region(stable, aligned, masks, tmp_path / "region", margin=0, cfg=cfg, holdout={"u1", "u3"}, seed=0)
     region = Region(tmp_path / "region")
     assert region.box()["holdout_utterances"] == ["u3"] and region.box()["utterances"] == 3
     assert sorted(set(region.index()["utterance"].tolist())) == ["u0", "u2", "u3"]
+    # a training subset of one: the held-out utterance stays, one of the two usable training ones goes
+    stage.extract_region(stable, aligned, masks, tmp_path / "subset", margin=0,
+                         cfg={**cfg, "training_utterances": 1}, holdout={"u1", "u3"}, seed=0)
+    kept = sorted(set(Region(tmp_path / "subset").index()["utterance"].tolist()))
+    assert len(kept) == 2 and "u3" in kept and Region(tmp_path / "subset").box()["holdout_utterances"] == ["u3"]

@@ -143,6 +143,11 @@ def check_corpus_limits(config: dict, ids: list[str]) -> None:
                         f"held-out renders, lip sync and Turing export need at least one: set it between 1 and "
                         f"{max(len(ids), 1)}")
     folds, training = config["trajectory"]["sweep"]["folds"], len(ids) - len(held)
+    subset = config["mmm"]["training_utterances"]
+    if subset is not None and subset > training:
+        problems.append(f"mmm.training_utterances: {subset}, but the corpus has only {training} training "
+                        f"utterances; set it at most {training} (or null: all)")
+    training = training if subset is None else min(subset, training)
     if folds > training:
         problems.append(f"trajectory.sweep.folds: {folds} folds, but only {training} training utterances; "
                         f"set it at most {training}")

@@ -12,6 +12,11 @@ properties:
     default: 20020606
     description: Seeds every random choice of the pipeline; same seed, same numbers.
 
+  results:
+    type: [string, "null"]
+    default: null
+    description: "The folder outputs land in, relative to the repository; null: results/<corpus.name>. The sweeps set it for their points (results/<corpus>/sweeps/<sweep>/<value>)."
+
   corpus:
     description: "The talker's recordings: where they are, their layout and what counts as bad input."
     type: object
@@ -162,6 +167,7 @@ properties:
       region: {enum: [mouth, face], default: mouth, description: "mouth: the box around the mouth mask (the thesis: the MMM 'need only be performed on the region around the mouth'); face: around the head mask."}
       region_grow: {type: number, minimum: 0, default: 0.25, description: The box grows by this share of its size on every side.}
       holdout_every: {type: integer, minimum: 1, default: 10, description: "Every n-th utterance (sorted ids) is kept out of PCA, prototype selection and trajectory training, and used to measure reconstruction and rendering (at least one must be held out)."}
+      training_utterances: {type: [integer, "null"], minimum: 1, default: null, description: "null: every training utterance (those not held out) trains the MMM, the trajectory models and the texture; n: only a seeded subset of n of them (nested: with the same seed a smaller subset lies inside every larger one; the held-out set does not change). The corpus-size sweep sets it."}
 
   pca:
     type: object
@@ -367,3 +373,12 @@ properties:
         properties:
           utterances: {type: integer, minimum: 1, default: 8, description: Utterances (rows) on the contact sheet.}
           frames_per_utterance: {type: integer, minimum: 1, default: 5, description: Frames per row.}
+
+  sweeps:
+    description: "`snakemake sweeps`: the thesis' two open questions (chapter 10) as runs of the MMM stage onward, one per value, each in results/<corpus>/sweeps/<sweep>/<value>/ reusing the run's corpus, alignment, masks and stabilization (docs/sweeps.md)."
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      prototypes: {type: array, items: {type: integer, minimum: 2}, default: [16, 30, 46, 64, 96], description: "Values of prototypes.count (N): does videorealism keep rising beyond the thesis' 46?"}
+      corpus_size: {type: array, items: {type: integer, minimum: 1}, default: [5, 10, 22], description: "Values of mmm.training_utterances: how does performance change with the size of the corpus? Every size is evaluated on the same held-out utterances."}

@@ -1,9 +1,25 @@
-"""The held-out split shared by the MMM, trajectory, render, lip-sync and Turing stages."""
+"""The held-out split shared by the MMM, trajectory, render, lip-sync and Turing stages, and the
+training subsets of the corpus-size sweep."""
 
 from __future__ import annotations
+
+import numpy as np
 
 
 def holdout_ids(ids: list[str], every: int) -> set[str]:
     """Every ``every``-th utterance of the sorted ids (0 = none): kept out of PCA, prototype
     selection and trajectory training, and used to measure reconstruction and rendering."""
     return set(sorted(ids)[every - 1::every]) if every else set()
+
+
+def training_subset(ids: list[str], held: set[str], count: int | None, seed: int) -> set[str]:
+    """``count`` of the training utterances (``ids`` not in ``held``; None: all of them): the first
+    ``count`` of one seeded permutation of their sorted ids, so that with the same ids and seed a
+    smaller subset lies inside every larger one (nested). The held-out set does not depend on it."""
+    training = sorted(set(ids) - set(held))
+    if count is None:
+        return set(training)
+    if count > len(training):
+        raise ValueError(f"mmm.training_utterances: {count}, but only {len(training)} training utterances")
+    order = np.random.default_rng(seed).permutation(len(training))
+    return {training[i] for i in order[:count]}

@@ -58,7 +58,8 @@ except ParamsError as err:
     raise WorkflowError(str(err))
 
 CORPUS = config["corpus"]
-RESULTS = f"results/{CORPUS['name']}"
+#: Where the outputs land: params' results, else results/<corpus name> (a sweep point sets its own).
+RESULTS = config["results"] or f"results/{CORPUS['name']}"
 
 try:
     UTTERANCES = corpus_ids.ids_for(CORPUS, REPO)

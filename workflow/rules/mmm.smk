@@ -29,6 +29,7 @@ checkpoint extract_region:
     params:
         mmm=canonical(config["mmm"]),
         ids=UTTERANCES,
+        seed=config["seed"],
         code=code_digest("extract_region.py"),
     script:
         "../scripts/extract_region.py"

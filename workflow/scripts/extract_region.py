@@ -11,4 +11,5 @@ sm = snakemake  # noqa: F821 (injected by Snakemake)
 start_job(sm)
 held = holdout_ids(list(sm.params.ids), sm.params.mmm["holdout_every"])
 extract_region(sm.input.stable, sm.input.aligned, dict(np.load(sm.input.masks)), sm.output.region,
-               margin=read_json(sm.input.crop)["margin_px"], cfg=sm.params.mmm, holdout=held)
+               margin=read_json(sm.input.crop)["margin_px"], cfg=sm.params.mmm, holdout=held,
+               seed=sm.params.seed)
