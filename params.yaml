@@ -178,3 +178,4 @@ report:
 sweeps:                     # snakemake sweeps: the thesis' open questions (chapter 10); docs/sweeps.md
   prototypes: [16, 30, 46, 64, 96]   # values of prototypes.count
   corpus_size: [5, 10, 22]  # values of mmm.training_utterances (GRID: 40, 75, 150, 270), the same held out at each
+  profile: null             # the points' nested runs: null: this machine; profiles/slurm: the cluster

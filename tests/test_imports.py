@@ -8,7 +8,7 @@ from conftest import REPO
 
 SRC = REPO / "src"
 #: The stages' packages in pipeline order.
-STAGES = ("corpus", "align", "masks", "stabilize", "mmm", "trajectory", "render", "lipsync", "turing", "report")
+STAGES = ("corpus", "align", "masks", "stabilize", "mmm", "trajectory", "render", "lipsync", "turing", "report", "sweeps")
 #: Packages that drive the stages from outside (the command line, ``say``, the workflow's helpers).
 DRIVERS = ("cli", "say", "workflow_tools")
 #: The imports against the order that remain: the masks stage registers frames with the

@@ -382,3 +382,4 @@ properties:
     properties:
       prototypes: {type: array, items: {type: integer, minimum: 2}, default: [16, 30, 46, 64, 96], description: "Values of prototypes.count (N): does videorealism keep rising beyond the thesis' 46?"}
       corpus_size: {type: array, items: {type: integer, minimum: 1}, default: [5, 10, 22], description: "Values of mmm.training_utterances: how does performance change with the size of the corpus? Every size is evaluated on the same held-out utterances."}
+      profile: {type: [string, "null"], default: null, description: "The Snakemake workflow profile of the points' nested runs: null: this machine's cores (the points one after another); e.g. profiles/slurm: every point's jobs go to the cluster. It changes where the points run, not what they compute: no point reruns for it."}

@@ -29,6 +29,7 @@ from speechmorph.artifacts import (
 )
 from speechmorph.errors import InputError, ParamsError
 from speechmorph.split import holdout_ids
+from speechmorph.sweeps.points import SWEEP_KEYS, with_setting
 from speechmorph.trajectory import METHODS as ARTICULATION_METHODS
 from speechmorph.workflow_tools import corpus_ids
 from speechmorph.workflow_tools.novel_inputs import input_names
@@ -37,6 +38,7 @@ from speechmorph.workflow_tools.code_digest import digest as script_code_digest
 from speechmorph.workflow_tools.compare import content_digest
 from speechmorph.workflow_tools.settings import canonical, pick
 
+import hashlib
 import json
 import os
 
@@ -289,3 +291,23 @@ def texture_of(method):
         return lambda wc: texture_of(wc.method)
     used = method == "default" and config["render"]["synthesis"] == "samples"
     return [TextureBank.pattern(RESULTS)] if used else []
+
+
+def point_limits(wildcards):
+    """No files: a corpus-size value the corpus cannot meet stops the sweep before any job, named."""
+    try:
+        params_schema.check_corpus_limits(with_setting(config, wildcards.sweep, wildcards.value), UTTERANCES)
+    except (ParamsError, ValueError) as err:
+        raise WorkflowError(f"sweeps.{wildcards.sweep}: {wildcards.value}: {err}")
+    return []
+
+
+def workflow_code():
+    """The digest of everything a point's nested run executes: every rule script's code (with the
+    package code it imports) and the workflow's rule files, so that a change to any reruns the points."""
+    h = hashlib.sha256()
+    for script in sorted((REPO / "workflow" / "scripts").glob("*.py")):
+        h.update(code_digest(script.name).encode())
+    for smk in sorted((REPO / "workflow").glob("**/*.smk")) + [REPO / "workflow" / "Snakefile"]:
+        h.update(smk.read_bytes())
+    return h.hexdigest()[:16]
