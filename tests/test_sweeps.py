@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from speechmorph.report import sweep_tables
 from speechmorph.sweeps import points, report
 
 from conftest import merged, run
@@ -50,11 +51,25 @@ def test_shared_outputs_are_linked_relatively_and_a_missing_one_is_named(tmp_pat
             path.write_text(rel)
         else:
             path.mkdir(parents=True)
+    video = tmp_path / "corpora" / "u1.mpg"
+    video.parent.mkdir()
+    video.write_bytes(b"video")
+    utterance = run_dir / "corpus" / "utterances" / "u1"
+    utterance.mkdir(parents=True)
+    (utterance / "audio_16k.wav").write_bytes(b"audio")
+    (utterance / "record.json").write_text(json.dumps({"id": "u1", "video": "../../../../../corpora/u1.mpg"}))
+    (run_dir / "corpus" / "manifest.tsv").write_text("id\n")
     point = points.point_dir(run_dir, "prototypes", 16)
     points.link_shared(run_dir, point)
     points.link_shared(run_dir, point)                                  # again: the links are kept
     assert (point / "metrics" / "align.json").read_text() == "metrics/align.json"
-    assert all((point / rel).is_symlink() and not Path((point / rel).readlink()).is_absolute() for rel in points.SHARED)
+    linked = [rel for rel in points.SHARED if rel != "corpus"] + ["corpus/manifest.tsv", "corpus/utterances/u1/audio_16k.wav"]
+    assert all((point / rel).is_symlink() and not Path((point / rel).readlink()).is_absolute() for rel in linked)
+    # the ingested utterance's video, a path relative to its folder, still reaches the video from the point
+    from speechmorph.artifacts import IngestedUtterance
+
+    assert IngestedUtterance(point / "corpus" / "utterances" / "u1").frames.read_bytes() == b"video"
+    assert not (point / "corpus").is_symlink() and not (point / "corpus" / "utterances" / "u1" / "record.json").is_symlink()
     (run_dir / "turing" / "real").rmdir()
     with pytest.raises(FileNotFoundError, match="turing/real: missing; a sweep point reads it from the run"):
         points.link_shared(run_dir, points.point_dir(run_dir, "prototypes", 30))
@@ -71,11 +86,13 @@ def _summary(values, heldout=("u9",)):
 
 
 def test_the_table_marks_the_run_and_the_thesis_choice_and_names_the_held_out_set(tmp_path):
-    text = report.markdown(_summary([16, 46, 96]), "grid_s1")
-    assert "the same 1 held-out utterances at every point" in text
+    text = sweep_tables.markdown(_summary([16, 46, 96]), "grid_s1")
+    assert "the same 1 held-out utterances at every point" in text and text.count("### ") == 3
     rows = [line for line in text.splitlines() if line.startswith("| ") and line[2].isdigit()]
-    assert [r.split(" | ")[0] for r in rows] == ["| 16", "| 46 (the run) ◆", "| 96"]
-    assert "| 30.16 |" in rows[0] and rows[1].endswith("| — | — |") and rows[2].endswith("| 6.5 | 80 |")
+    assert [r.split(" | ")[0] for r in rows] == ["| 16", "| 46 (the run) ◆", "| 96"] * 3
+    assert "| 30.16 |" in rows[0] and rows[7].endswith("| — | — |") and rows[8].endswith("| 6.5 | 80 |")
+    small = sweep_tables.compact(_summary([16, 46, 96])).splitlines()
+    assert small[2].startswith("| 16 | 30.16 | — |") and small[3].endswith("| — |") and small[4].endswith("| 6.5 |")
     report.figure(_summary([16, 46, 96]), tmp_path / "sweep.png", "grid_s1")
     assert (tmp_path / "sweep.png").read_bytes()[:4] == b"\x89PNG"
 

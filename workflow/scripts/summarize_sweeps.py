@@ -2,7 +2,8 @@
 
 from speechmorph.atomic import read_json, write_json, write_text
 from speechmorph.logs import start_job
-from speechmorph.sweeps.report import figure, markdown, sweep_summary
+from speechmorph.report.sweep_tables import markdown
+from speechmorph.sweeps.report import figure, sweep_summary
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)

@@ -6,12 +6,14 @@ A reference file: ``{"corpus", "commit", "machine", "command", "figures": {key: 
 (:mod:`.summary`), ``cost`` what the run took (not compared: machines of one kind differ 2x).
 
 Generated tables sit in markdown between ``<!-- reference: <corpus> <group> [pivot] -->`` and
-``<!-- /reference -->``; :func:`fill` rewrites them from the references. ``pivot`` prints the
+``<!-- /reference -->`` (group ``sweep_<sweep>``: the reference's ``sweeps``, from the run's
+``metrics/sweeps.json`` when ``snakemake sweeps`` ran after it); :func:`fill` rewrites them from the references. ``pivot`` prints the
 figures labelled ``row: column`` as a row per clip and a column per measure.
 
 Command line::
 
     python -m speechmorph.report.reference write results/grid_s1 --commit C --machine M [--wall-s S]
+        [--peak-rss-mb M] [--sweeps-wall-s S]
     python -m speechmorph.report.reference fill [--check]      # README.md and docs/*.md
 """
 
@@ -24,6 +26,7 @@ from pathlib import Path
 
 from ..atomic import read_json, write_json, write_text
 from ..errors import InputError
+from . import sweep_tables
 from .summary import FIGURES, GROUPS, formatted, group_table
 from .timing import rule_costs, speeds
 
@@ -38,7 +41,8 @@ COST_LABELS = {"wall_min": ("`snakemake all`, every job run, wall (min)", 1),
                "jobs_summed_min": ("the jobs' time summed, as on one core (min)", 1),
                "render_fps_default": ("rendering, default: frames/s on one core", 1),
                "render_fps_thesis": ("rendering, thesis-exact: frames/s on one core", 1),
-               "analysis_fps": ("MMM analysis: frames/s on one core", 1)}
+               "analysis_fps": ("MMM analysis: frames/s on one core", 1),
+               "sweeps_wall_min": ("`snakemake sweeps` after the run, every point computed, wall (min)", 1)}
 
 
 def run_figures(results: Path) -> dict:
@@ -50,9 +54,10 @@ def run_figures(results: Path) -> dict:
     return read_json(path)["figures"]
 
 
-def cost(results: Path, wall_s: float | None, peak_rss_mb: float | None) -> dict:
+def cost(results: Path, wall_s: float | None, peak_rss_mb: float | None, sweeps_wall_s: float | None = None) -> dict:
     """What the run at ``results`` took: its jobs' summed time and per-frame speeds (benchmark and
-    timing files), and the wall time and peak memory measured around it when given."""
+    timing files), and the wall time and peak memory measured around it (and around `snakemake
+    sweeps` after it) when given."""
     results = Path(results)
     costs = rule_costs(sorted(results.glob("benchmarks/*/*.tsv")))
     rates = speeds(sorted(results.glob("timing/*/*.json")))
@@ -64,6 +69,8 @@ def cost(results: Path, wall_s: float | None, peak_rss_mb: float | None) -> dict
         out["wall_min"] = round(wall_s / 60, 1)
     if peak_rss_mb is not None:
         out["peak_rss_gb"] = round(peak_rss_mb / 1000, 2)
+    if sweeps_wall_s is not None:
+        out["sweeps_wall_min"] = round(sweeps_wall_s / 60, 1)
     return {k: out[k] for k in COST_LABELS if k in out}
 
 
@@ -99,7 +106,10 @@ def check_table(rows: list[dict]) -> str:
 
 
 def table(reference: dict, group: str, pivot: bool = False) -> str:
-    """One group's figures of a reference as a markdown table (``group`` ``cost``: its cost)."""
+    """One group's figures of a reference as a markdown table (``group`` ``cost``: its cost;
+    ``sweep_<sweep>``: that sweep's points)."""
+    if group.startswith("sweep_"):
+        return sweep_tables.compact(reference["sweeps"][group.removeprefix("sweep_")])
     if group != "cost":
         return group_table(reference["figures"], group, pivot)
     spent = reference["cost"]
@@ -136,10 +146,13 @@ def documents(repo: Path = REPO) -> list[Path]:
 
 
 def write(results: Path, commit: str, machine: str, command: str, wall_s: float | None,
-          peak_rss_mb: float | None, out: Path) -> dict:
+          peak_rss_mb: float | None, out: Path, sweeps_wall_s: float | None = None) -> dict:
     """Write the reference of the run at ``results`` to ``out``; returns it."""
     reference = {"corpus": Path(results).name, "commit": commit, "machine": machine, "command": command,
-                 "figures": run_figures(results), "cost": cost(results, wall_s, peak_rss_mb)}
+                 "figures": run_figures(results), "cost": cost(results, wall_s, peak_rss_mb, sweeps_wall_s)}
+    sweeps = Path(results) / "metrics" / "sweeps.json"
+    if sweeps.is_file():                # `snakemake sweeps` after the run: the README's sweep tables
+        reference["sweeps"] = read_json(sweeps)["sweeps"]
     write_json(out, reference)
     return reference
 
@@ -154,12 +167,14 @@ def main(argv: list[str] | None = None) -> int:
     w.add_argument("--command", default="snakemake all --cores all --workflow-profile profiles/default")
     w.add_argument("--wall-s", type=float)
     w.add_argument("--peak-rss-mb", type=float)
+    w.add_argument("--sweeps-wall-s", type=float, help="the wall time of `snakemake sweeps` after the run")
     f = sub.add_parser("fill", help="rewrite the generated tables of README.md and docs/*.md")
     f.add_argument("--check", action="store_true", help="only report the files whose tables are stale")
     args = parser.parse_args(argv)
     if args.action == "write":
         out = REFERENCES / f"{args.results.name}.json"
-        write(args.results, args.commit, args.machine, args.command, args.wall_s, args.peak_rss_mb, out)
+        write(args.results, args.commit, args.machine, args.command, args.wall_s, args.peak_rss_mb, out,
+              args.sweeps_wall_s)
         print(f"wrote {out}")
         return 0
     stale = []

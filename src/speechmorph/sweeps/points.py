@@ -3,7 +3,8 @@ folder ``results/<corpus>/sweeps/<sweep>/<value>/``.
 
 The point's folder links (relative symlinks) the run's outputs that no swept setting changes,
 :data:`SHARED`: the corpus, alignment, masks and stabilization, and the real clips' landmarks and
-encodings. Its nested Snakemake run may use only the other rules (``--allowed-rules``), so no job of
+encodings (an ingested utterance's ``record.json`` is copied, its source video's relative path
+re-rooted: the point's folder lies deeper than the run's). Its nested Snakemake run may use only the other rules (``--allowed-rules``), so no job of
 those stages runs inside a point. A value equal to the run's own setting is the run itself: nothing
 is computed for it. Each call appends to the point's ``sweep_runs.jsonl`` (wall and CPU time, the
 jobs run), so that a later call with nothing to do still reports what computing the point took.
@@ -24,7 +25,7 @@ from pathlib import Path
 
 import yaml
 
-from ..artifacts import Region
+from ..artifacts import RECORD, Region, path_from, resolve_from
 
 log = logging.getLogger(__name__)
 
@@ -80,19 +81,46 @@ def point_config(config: dict, sweep: str, value: int, results: str | Path, back
     return cfg
 
 
+def _link(source: Path, link: Path) -> None:
+    """A relative symlink ``link`` -> ``source`` (kept when it is one already)."""
+    link.parent.mkdir(parents=True, exist_ok=True)
+    if link.is_symlink() or link.exists():
+        if link.is_symlink() and link.resolve() == source.resolve():
+            return
+        raise FileExistsError(f"{link}: exists and is not a link to {source}; remove the sweep point's folder")
+    link.symlink_to(os.path.relpath(source, link.parent))
+
+
+def _link_utterance(source: Path, folder: Path) -> None:
+    """An ingested utterance of the run in the point: its files linked, its ``record.json`` copied
+    with the source video's path (relative to the folder) re-rooted at the point's folder, which
+    lies deeper than the run's."""
+    for f in sorted(source.iterdir()):
+        if f.name != RECORD:
+            _link(f, folder / f.name)
+    record = json.loads((source / RECORD).read_text())
+    if "video" in record:
+        record["video"] = path_from(folder, resolve_from(source, record["video"]))
+    text = json.dumps(record, indent=2, sort_keys=True) + "\n"
+    if not (folder / RECORD).is_file() or (folder / RECORD).read_text() != text:
+        (folder / RECORD).write_text(text)
+
+
 def link_shared(run: Path, point: Path) -> None:
-    """Link every :data:`SHARED` output of the run into the point (relative symlinks; a missing one
-    is named)."""
+    """Link every :data:`SHARED` output of the run into the point (relative symlinks; the ingested
+    utterances as folders of links, see :func:`_link_utterance`; a missing one is named)."""
     for rel in SHARED:
-        source, link = run / rel, point / rel
+        source = run / rel
         if not source.exists():
             raise FileNotFoundError(f"{source}: missing; a sweep point reads it from the run (make the run first)")
-        link.parent.mkdir(parents=True, exist_ok=True)
-        if link.is_symlink() or link.exists():
-            if link.is_symlink() and link.resolve() == source.resolve():
-                continue
-            raise FileExistsError(f"{link}: exists and is not a link to {source}; remove the sweep point's folder")
-        link.symlink_to(os.path.relpath(source, link.parent))
+        if rel != "corpus":
+            _link(source, point / rel)
+            continue
+        for entry in sorted(source.iterdir()):
+            if entry.name != "utterances":
+                _link(entry, point / rel / entry.name)
+        for utterance in sorted((source / "utterances").iterdir()):
+            _link_utterance(utterance, point / rel / "utterances" / utterance.name)
 
 
 def jobs_run(output: str) -> dict[str, int]:

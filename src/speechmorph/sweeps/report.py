@@ -1,6 +1,7 @@
-"""The sweeps' tables and figures: per point the quality figures the pipeline measures (the run's
+"""The sweeps' summaries and figures: per point the quality figures the pipeline measures (the
 ``metrics/summary.json`` figures of the point, :mod:`speechmorph.report.summary`), its speeds and
-what computing it took; ``metrics/sweeps.json``, ``report/sweep_<sweep>.md`` and ``.png``."""
+what computing it took (``metrics/sweeps.json``), and ``report/sweep_<sweep>.png``; the tables are
+:mod:`speechmorph.report.sweep_tables`'."""
 
 from __future__ import annotations
 
@@ -8,31 +9,12 @@ from pathlib import Path
 
 from ..atomic import read_json
 from ..report.reference import cost
-from ..report.summary import BY_KEY, formatted
+from ..report.sweep_tables import SETTING_LABEL, THESIS_CHOICE
 
-#: The thesis' choice of each sweep's setting, marked in the figures (None: the largest value, the
-#: thesis trained on all of its corpus).
-THESIS_CHOICE = {"prototypes": 46, "corpus_size": None}
-#: The setting's label in the tables and figures.
-SETTING_LABEL = {"prototypes": "prototypes N", "corpus_size": "training utterances"}
-#: The figures of each point in the table: (summary key, short label).
-COLUMNS = (("mmm.mmm.psnr", "MMM held-out PSNR"), ("mmm.mmm.ssim", "MMM held-out SSIM"),
-           ("render.thesis.psnr", "re-synthesis PSNR, thesis"), ("render.thesis.ssim", "re-synthesis SSIM, thesis"),
-           ("render.default.psnr", "re-synthesis PSNR, default"), ("render.default.ssim", "re-synthesis SSIM, default"),
-           ("lipsync.from_audio.thesis.opening_r", "opening r, thesis"),
-           ("lipsync.from_audio.default.opening_r", "opening r, default"),
-           ("lipsync.from_audio.thesis.lmd", "LMD, thesis"), ("lipsync.from_audio.default.lmd", "LMD, default"),
-           ("lipsync.from_audio.thesis.amplitude", "amplitude, thesis"),
-           ("lipsync.from_audio.default.amplitude", "amplitude, default"),
-           ("mouth.from_audio.thesis.teeth_recall", "teeth recall, thesis"),
-           ("mouth.from_audio.default.teeth_recall", "teeth recall, default"),
-           ("mouth.from_audio.thesis.sharpness_ratio", "sharpness, thesis"),
-           ("mouth.from_audio.default.sharpness_ratio", "sharpness, default"),
-           ("turing.observer.thesis", "observer %, thesis"), ("turing.observer.default", "observer %, default"))
 #: The ceilings (real video treated the same way) and floors beside the points, when measured.
-REFERENCES = {"lipsync.from_audio.reencoded.opening_r": "opening r", "lipsync.from_audio.reencoded.lmd": "LMD",
-              "lipsync.from_audio.frozen.lmd": "LMD", "mouth.from_audio.reencoded.teeth_recall": "teeth recall",
-              "mouth.from_audio.reencoded.sharpness_ratio": "sharpness"}
+REFERENCES = ("lipsync.from_audio.reencoded.opening_r", "lipsync.from_audio.reencoded.lmd",
+              "lipsync.from_audio.frozen.lmd", "mouth.from_audio.reencoded.teeth_recall",
+              "mouth.from_audio.reencoded.sharpness_ratio")
 
 
 def point_row(point: dict) -> dict:
@@ -64,31 +46,6 @@ def sweep_summary(sweep: str, points: list[dict]) -> dict:
     choice = THESIS_CHOICE[sweep] if THESIS_CHOICE[sweep] is not None else max((r["value"] for r in rows), default=None)
     return {"sweep": sweep, "setting": points[0]["setting"] if points else None, "thesis_choice": choice,
             "heldout": list(heldout.pop()) if heldout else [], "points": rows, "references": refs}
-
-
-def _cell(key: str, figures: dict) -> str:
-    return formatted(key, figures[key]) if key in figures else "—"
-
-
-def markdown(summary: dict, corpus: str) -> str:
-    """``report/sweep_<sweep>.md``: a row per point (figures, speeds, wall time), the ceilings below."""
-    sweep = summary["sweep"]
-    head = [SETTING_LABEL[sweep], *[label for _, label in COLUMNS], "analysis fps", "render fps, default",
-            "wall (min)", "jobs"]
-    lines = [f"Sweep of {summary['setting']} on {corpus} (the thesis' choice: {summary['thesis_choice']}): "
-             f"the same {len(summary['heldout'])} held-out utterances at every point; speeds in frames/s on one "
-             "core; the wall time of computing the point on the machine's cores.", "",
-             "| " + " | ".join(head) + " |", "|---:" * len(head) + "|"]
-    for r in summary["points"]:
-        value = f"{r['value']} (the run)" if r["same_as_run"] else str(r["value"])
-        value += " ◆" if r["value"] == summary["thesis_choice"] else ""
-        cells = [value, *[_cell(k, r["figures"]) for k, _ in COLUMNS],
-                 *[("—" if r[k] is None else f"{r[k]:.1f}") for k in ("analysis_fps", "render_fps_default", "wall_min")],
-                 "—" if r["jobs"] is None else str(r["jobs"])]
-        lines.append("| " + " | ".join(cells) + " |")
-    lines += ["", "◆ the thesis' choice. Ceilings and floors (the same real clips at every point):", ""]
-    lines += [f"- {BY_KEY[k].label}, {REFERENCES[k]}: {formatted(k, v)}" for k, v in summary["references"].items()]
-    return "\n".join(lines) + "\n"
 
 
 #: The figure's panels: (title, [(summary key, line label)], [(reference key, label)]).
