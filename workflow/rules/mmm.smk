@@ -15,6 +15,8 @@ checkpoint extract_region:
         limits=corpus_limits,
         masks=rules.derive_masks.output.masks,
         crop=rules.choose_crop.output.crop,
+        # a training subset keeps the reference frame's utterance (its frame is the first prototype)
+        reference=[rules.choose_reference.output.reference] if config["mmm"]["training_utterances"] else [],
     output:
         region=directory(Region.pattern(RESULTS)),
     log:
