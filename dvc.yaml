@@ -2,7 +2,7 @@
 # A test fails while this file is stale.
 stages:
   corpus:
-    cmd: .venv/bin/snakemake corpus --cores all --rerun-triggers code input params software-env
+    cmd: $DVC_ROOT/.venv/bin/python -m speechmorph.workflow_tools.dvc_stage corpus
     deps:
     - Snakefile
     - workflow/Snakefile
@@ -54,7 +54,7 @@ stages:
     - results/synthetic/metrics/corpus.json:
         persist: true
   align:
-    cmd: .venv/bin/snakemake align --cores all --rerun-triggers code input params software-env
+    cmd: $DVC_ROOT/.venv/bin/python -m speechmorph.workflow_tools.dvc_stage align
     deps:
     - Snakefile
     - workflow/Snakefile
@@ -111,7 +111,7 @@ stages:
     - results/synthetic/metrics/align.json:
         persist: true
   masks:
-    cmd: .venv/bin/snakemake masks --cores all --rerun-triggers code input params software-env
+    cmd: $DVC_ROOT/.venv/bin/python -m speechmorph.workflow_tools.dvc_stage masks
     deps:
     - Snakefile
     - workflow/Snakefile
@@ -163,7 +163,7 @@ stages:
     - results/synthetic/metrics/masks.json:
         persist: true
   stabilize:
-    cmd: .venv/bin/snakemake stabilize --cores all --rerun-triggers code input params software-env
+    cmd: $DVC_ROOT/.venv/bin/python -m speechmorph.workflow_tools.dvc_stage stabilize
     deps:
     - Snakefile
     - workflow/Snakefile
@@ -219,7 +219,7 @@ stages:
     - results/synthetic/metrics/stabilize.json:
         persist: true
   mmm:
-    cmd: .venv/bin/snakemake mmm --cores all --rerun-triggers code input params software-env
+    cmd: $DVC_ROOT/.venv/bin/python -m speechmorph.workflow_tools.dvc_stage mmm
     deps:
     - Snakefile
     - workflow/Snakefile
@@ -307,7 +307,7 @@ stages:
     - results/synthetic/metrics/mmm.json:
         persist: true
   trajectory:
-    cmd: .venv/bin/snakemake trajectory --cores all --rerun-triggers code input params software-env
+    cmd: $DVC_ROOT/.venv/bin/python -m speechmorph.workflow_tools.dvc_stage trajectory
     deps:
     - Snakefile
     - workflow/Snakefile
@@ -394,7 +394,7 @@ stages:
         x: lambda
         y: alpha_trained
   render:
-    cmd: .venv/bin/snakemake render --cores all --rerun-triggers code input params software-env
+    cmd: $DVC_ROOT/.venv/bin/python -m speechmorph.workflow_tools.dvc_stage render
     deps:
     - Snakefile
     - workflow/Snakefile
@@ -509,7 +509,7 @@ stages:
     - results/synthetic/metrics/render.json:
         persist: true
   lipsync:
-    cmd: .venv/bin/snakemake lipsync --cores all --rerun-triggers code input params software-env
+    cmd: $DVC_ROOT/.venv/bin/python -m speechmorph.workflow_tools.dvc_stage lipsync
     deps:
     - Snakefile
     - workflow/Snakefile
@@ -568,7 +568,7 @@ stages:
     - results/synthetic/metrics/lipsync.json:
         persist: true
   turing:
-    cmd: .venv/bin/snakemake turing --cores all --rerun-triggers code input params software-env
+    cmd: $DVC_ROOT/.venv/bin/python -m speechmorph.workflow_tools.dvc_stage turing
     deps:
     - Snakefile
     - workflow/Snakefile
@@ -674,7 +674,7 @@ stages:
     - results/synthetic/metrics/turing.json:
         persist: true
   report:
-    cmd: .venv/bin/snakemake report --cores all --rerun-triggers code input params software-env
+    cmd: $DVC_ROOT/.venv/bin/python -m speechmorph.workflow_tools.dvc_stage report
     deps:
     - Snakefile
     - workflow/Snakefile

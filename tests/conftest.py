@@ -133,9 +133,12 @@ def merged(base: dict, overlay: dict) -> dict:
 
 
 def dvc(repo: Path, *args: str) -> str:
-    """Run DVC in ``repo``; its stdout (a failure fails the test)."""
-    proc = subprocess.run([str(Path(sys.executable).parent / "dvc"), *args], cwd=repo, capture_output=True,
-                          text=True, timeout=300)
+    """Run DVC in ``repo``, with the virtual environment first on PATH (a queued experiment's worker
+    starts `dvc`); its stdout (a failure fails the test)."""
+    bin_dir = Path(sys.executable).parent
+    env = {**os.environ, "PATH": f"{bin_dir}{os.pathsep}{os.environ.get('PATH', '')}"}
+    proc = subprocess.run([str(bin_dir / "dvc"), *args], cwd=repo, capture_output=True, text=True, timeout=600,
+                          env=env)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     return proc.stdout
 

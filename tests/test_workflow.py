@@ -177,6 +177,7 @@ def test_synthetic_corpus_end_to_end(repo, tmp_path, monkeypatch):
     _reruns_follow_the_keys_read(repo)
     _a_run_killed_during_the_mmm_analysis_resumes_to_the_same_outputs(repo)
     _a_dvc_experiment_applies_cleanly(repo)
+    _a_queued_dvc_experiment_reruns_only_the_stages_it_changes(repo)
     _corpus_limits_are_checked_whatever_results_exist(repo)
     _answers_survive_a_new_export(repo)
     _the_default_mouths_by_each_synthesis(repo)
@@ -217,6 +218,31 @@ def _a_dvc_experiment_applies_cleanly(repo: Path) -> None:
     dvc(repo, "exp", "apply", name)
     assert json.loads(dvc(repo, "status", "--json")) == {}
     assert yaml.safe_load((repo / "params.yaml").read_text())["render"]["noise_level"] == 0.5
+
+
+def _a_queued_dvc_experiment_reruns_only_the_stages_it_changes(repo: Path) -> None:
+    """`dvc exp run --queue -S prototypes.count=6`, then `--run-all`: the experiment runs in a copy of the
+    git-tracked files (.dvc/tmp/exps/), DVC restores the corpus, align, masks and stabilize outs and no job
+    of their rules runs; the MMM stage onward reruns, its jobs forced (Snakemake keeps no records there),
+    and the experiment's metrics have 6 prototypes. Before, each stage's Snakemake reran the upstream jobs
+    whose inputs DVC had restored after their outputs, and the queue could not find .venv."""
+    from speechmorph.workflow_tools.dvc_stage import parsed_workflow, stage_rules
+
+    _git(repo, "add", "-A")
+    _git(repo, "commit", "-qm", "the applied experiment")
+    dvc(repo, "exp", "run", "--queue", "-S", "prototypes.count=6", "-n", "six", "-C", "node_modules")
+    dvc(repo, "exp", "run", "--run-all", "-j", "1")
+    log = dvc(repo, "queue", "logs", "six")
+    for stage in ("corpus", "align", "masks", "stabilize"):
+        assert f"Stage '{stage}' didn't change, skipping" in log, log[-3000:]
+    with parsed_workflow(repo / "Snakefile") as workflow:
+        owned = stage_rules(workflow)
+    upstream = {r for stage in ("corpus", "align", "masks", "stabilize") for r in owned[stage]}
+    jobs = set(re.findall(r"^(?:local)?(?:rule|checkpoint) (\w+):", log, re.M))
+    assert "choose_prototypes" in jobs and "export_turing" in jobs and not jobs & upstream, jobs
+    shown = json.loads(dvc(repo, "exp", "show", "--json"))
+    six = next(e for base in shown for exp in base.get("experiments") or [] for e in exp["revs"] if e["name"] == "six")
+    assert six["data"]["metrics"]["results/ci/metrics/mmm.json"]["data"]["analysis"]["prototypes"] == 6
 
 
 def _corpus_limits_are_checked_whatever_results_exist(repo: Path) -> None:

@@ -1,7 +1,6 @@
 """Generate dvc.yaml from the Snakemake workflow: one DVC stage per pipeline stage.
 
-Each stage runs its Snakemake target (``snakemake <stage>``) with mtime left out
-of the rerun triggers (DVC restores files with new mtimes). Outs are marked
+Each stage runs its Snakemake target confined to the stage's rules (:mod:`.dvc_stage`). Outs are marked
 ``persist``: DVC leaves them in place when it reruns a stage, and Snakemake
 redoes only the jobs whose inputs, params or code changed. Its outs are the
 output folders of the stage's rules (the path up to the first wildcard; for the shard
@@ -29,11 +28,13 @@ from pathlib import Path
 import yaml
 
 from .code_digest import package_files
+from .dvc_stage import parsed_workflow
 
 HEADER = ("# Generated from the Snakemake workflow by `make dvc-yaml`; do not edit by hand.\n"
           "# A test fails while this file is stale.\n")
-SNAKEMAKE = ".venv/bin/snakemake"
-RERUN_TRIGGERS = "code input params software-env"
+#: A stage's command (DVC_ROOT: the repository, also for a queued experiment, which runs in a
+#: copy of the git-tracked files under .dvc/tmp/exps/ without the virtual environment).
+STAGE_COMMAND = "$DVC_ROOT/.venv/bin/python -m speechmorph.workflow_tools.dvc_stage"
 #: Workflow files every stage depends on.
 COMMON_DEPS = ["Snakefile", "workflow/Snakefile", "workflow/rules/common.smk", "src/speechmorph/params.schema.yaml"]
 #: The repository this tool writes dvc.yaml for: the checkout the package is installed from (editable).
@@ -43,17 +44,8 @@ REPO = Path(__file__).resolve().parents[3]
 def render_workflow(snakefile: Path = REPO / "Snakefile") -> str:
     """Parse the workflow with its params.yaml and render its dvc.yaml (paths relative to the
     Snakefile's folder, whose ``src/`` holds the package code the deps list)."""
-    from snakemake.api import SnakemakeApi
-    from snakemake.settings.types import OutputSettings, Quietness, ResourceSettings
-
-    cwd = os.getcwd()
-    try:
-        with SnakemakeApi(OutputSettings(quiet={Quietness.ALL})) as api:
-            wapi = api.workflow(resource_settings=ResourceSettings(cores=1), snakefile=snakefile,
-                                workdir=snakefile.parent)
-            return render(wapi._workflow, Path(snakefile).parent)
-    finally:
-        os.chdir(cwd)
+    with parsed_workflow(snakefile) as workflow:
+        return render(workflow, Path(snakefile).parent)
 
 
 def _out_root(path: str) -> str:
@@ -115,7 +107,7 @@ def stages(workflow, root: Path = REPO) -> dict:
         deps = (COMMON_DEPS + rule_files + scripts + stage_code([root / f for f in scripts], root) + decl["extra"]
                 + [o for s in decl["after"] for o in outs_of[s]])
         stage = {
-            "cmd": f"{SNAKEMAKE} {name} --cores all --rerun-triggers {RERUN_TRIGGERS}",
+            "cmd": f"{STAGE_COMMAND} {name}",
             "deps": deps,
             "params": decl["params"],
             "outs": [{o: {"persist": True}} for o in outs],
