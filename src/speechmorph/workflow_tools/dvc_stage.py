@@ -91,9 +91,10 @@ def main(argv: list[str] | None = None) -> int:
     with parsed_workflow(Path.cwd() / "Snakefile") as workflow:
         args = snakemake_args(argv[0], stage_rules(workflow), [r.name for r in workflow.rules], records)
         results = workflow.globals["RESULTS"]
-    if not records and "DVC_ROOT" in os.environ:
-        copied = copy_missing_measurements(Path(os.environ["DVC_ROOT"]), results)
-        print(f"dvc_stage {argv[0]}: {copied} timing and benchmark files taken from {os.environ['DVC_ROOT']}", file=sys.stderr)
+    root = Path(os.environ.get("DVC_ROOT", ".")).resolve()
+    if root != Path.cwd().resolve():                 # a queued experiment's copy
+        copied = copy_missing_measurements(root, results)
+        print(f"dvc_stage {argv[0]}: {copied} timing and benchmark files taken from {root}", file=sys.stderr)
     snakemake = Path(sys.executable).with_name("snakemake")
     print(f"dvc_stage {argv[0]}: {'' if records else 'no Snakemake records of these outputs: the stage forced; '}"
           f"snakemake {' '.join(args[:4])} ...", file=sys.stderr, flush=True)
