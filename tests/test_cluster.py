@@ -83,7 +83,7 @@ def test_the_corpus_stage_on_slurm_survives_a_cancelled_job_and_equals_a_local_r
                 cancelled = job
         time.sleep(0.5)
     log, _ = proc.communicate(timeout=900)
-    assert cancelled, "the ingest job was never seen running"
+    assert cancelled, f"the ingest job was never seen running:\n{log[-3000:]}"
     assert proc.returncode == 0, log[-4000:]
     states = {j["id"]: j["state"] for j in _jobs_since(first)}
     assert states[cancelled] == "CANCELLED" and len(states) >= 4

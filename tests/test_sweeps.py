@@ -145,4 +145,4 @@ def test_sweeps_reuse_the_run_and_measure_every_point_on_its_held_out_utterances
     plan = run(repo, "sweeps", "--dry-run", overlay=more).stdout
     assert re.findall(r"output: (\S+/point\.json)", plan) == ["results/sweep5/sweeps/prototypes/10/point.json"]
     bad = run(repo, "sweeps", "--dry-run", overlay=merged(overlay, {"sweeps": {"corpus_size": [5]}}), check=False)
-    assert bad.returncode != 0 and "sweeps.corpus_size: 5: invalid parameters for this corpus" in bad.stderr
+    assert bad.returncode != 0 and "sweeps.corpus_size: 5: invalid parameters for this corpus" in bad.stdout + bad.stderr

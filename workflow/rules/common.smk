@@ -295,11 +295,30 @@ def texture_of(method):
 
 def point_limits(wildcards):
     """No files: a corpus-size value the corpus cannot meet stops the sweep before any job, named."""
-    try:
-        params_schema.check_corpus_limits(with_setting(config, wildcards.sweep, wildcards.value), UTTERANCES)
-    except (ParamsError, ValueError) as err:
-        raise WorkflowError(f"sweeps.{wildcards.sweep}: {wildcards.value}: {err}")
+    check_point_limits(wildcards.sweep, wildcards.value)
     return []
+
+
+def sweep_limits(wildcards=None):
+    """No files: :func:`point_limits` for every value of every sweep (the summary's check, which
+    Snakemake reports; a point's own input function failing only drops the point from the plan)."""
+    for sweep in SWEEP_KEYS:
+        for value in config["sweeps"][sweep]:
+            check_point_limits(sweep, value)
+    return []
+
+
+def check_point_limits(sweep, value):
+    try:
+        params_schema.check_corpus_limits(with_setting(config, sweep, int(value)), UTTERANCES)
+    except (ParamsError, ValueError) as err:
+        raise WorkflowError(f"sweeps.{sweep}: {value}: {err}")
+
+
+def given_cores():
+    """The cores given to this Snakemake (--cores); 1 where none were (a cluster executor's run,
+    whose jobs each get their own)."""
+    return workflow._cores or 1
 
 
 def workflow_code():

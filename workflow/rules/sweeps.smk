@@ -35,7 +35,7 @@ rule sweep_point:
         value=r"\d+",
     conda:
         ENV
-    threads: workflow.cores
+    threads: given_cores()
     params:
         config=canonical({k: v for k, v in config.items() if k != "sweeps"}),  # another value: no other point reruns
         rules=POINT_RULES,
@@ -49,6 +49,7 @@ rule sweep_point:
 rule summarize_sweeps:
     input:
         **SWEEP_POINTS,
+        limits=sweep_limits,
     output:
         prototypes_md=report(
             f"{RESULTS}/report/sweep_prototypes.md", caption="../report/sweep_prototypes.rst", category="Sweeps"
