@@ -309,6 +309,7 @@ def sweep_limits(wildcards=None):
 
 
 def check_point_limits(sweep, value):
+    """Raise a WorkflowError naming ``sweeps.<sweep>: <value>`` if the corpus cannot meet the point."""
     try:
         params_schema.check_corpus_limits(with_setting(config, sweep, int(value)), UTTERANCES)
     except (ParamsError, ValueError) as err:
