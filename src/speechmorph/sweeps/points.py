@@ -59,7 +59,7 @@ def run_value(config: dict, sweep: str, box: dict) -> int:
     block, key = SWEEP_KEYS[sweep]
     value = config[block][key]
     if value is None and sweep == "corpus_size":
-        return box["utterances"] - len(box["holdout_utterances"])
+        return _split(box)["training_utterances"]
     return value
 
 
