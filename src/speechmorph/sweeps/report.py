@@ -93,6 +93,7 @@ def figure(summary: dict, path: Path, corpus: str) -> None:
             ax.axvline(summary["thesis_choice"], c="tab:red", lw=0.8, alpha=0.6, label="the thesis' choice")
         ax.set_title(title, fontsize=10)
         ax.set_xlabel(SETTING_LABEL[summary["sweep"]])
+        ax.set_xticks(x)                      # the swept values (integers), not fractions between them
         ax.legend(fontsize=7)
     fig.suptitle(f"{summary['setting']} sweep on {corpus}: the held-out utterances at every point")
     fig.tight_layout()
