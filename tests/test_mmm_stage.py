@@ -35,10 +35,11 @@ def test_training_subsets_are_seeded_nested_and_leave_the_held_out_set_alone():
     assert subsets[9] != {*sorted(set(ids) - held)[:9]}                                 # drawn, not the first ones
     with pytest.raises(ValueError, match="mmm.training_utterances: 28, but only 27 training utterances"):
         training_subset(ids, held, 28, seed=3)
-    # the reference frame's utterance is in every subset (its frame is the first prototype), still nested
-    kept = {n: training_subset(ids, held, n, seed=3, keep="u05") for n in (1, 4, 9)}
-    assert kept[1] == {"u05"} and kept[1] < kept[4] < kept[9] and len(kept[9]) == 9
-    assert training_subset(ids, held, 4, seed=3, keep="u09") == subsets[4]          # u09 is held out: no effect
+    # the reference frame's and the background's utterances are in every subset, still nested
+    kept = {n: training_subset(ids, held, n, seed=3, keep=["u05", "u17", "u05"]) for n in (1, 2, 4, 9)}
+    assert kept[1] == {"u05"} and kept[2] == {"u05", "u17"} and kept[2] < kept[4] < kept[9] and len(kept[9]) == 9
+    assert "u17" not in subsets[4] and "u17" in kept[4]
+    assert training_subset(ids, held, 4, seed=3, keep=["u09"]) == subsets[4]       # u09 is held out: no effect
 
 
 def test_shards_cover_every_frame_once_and_a_gap_is_an_error(tmp_path):

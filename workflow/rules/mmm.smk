@@ -32,6 +32,8 @@ checkpoint extract_region:
         mmm=canonical(config["mmm"]),
         ids=UTTERANCES,
         seed=config["seed"],
+        # a training subset also keeps the given background of the from-audio renders (its session)
+        background=config["render"]["background"] if config["mmm"]["training_utterances"] else None,
         code=code_digest("extract_region.py"),
     script:
         "../scripts/extract_region.py"

@@ -12,4 +12,4 @@ start_job(sm)
 held = holdout_ids(list(sm.params.ids), sm.params.mmm["holdout_every"])
 extract_region(sm.input.stable, sm.input.aligned, dict(np.load(sm.input.masks)), sm.output.region,
                margin=read_json(sm.input.crop)["margin_px"], cfg=sm.params.mmm, holdout=held,
-               seed=sm.params.seed, reference=read_json(sm.input.reference[0])["id"] if sm.input.reference else None)
+               seed=sm.params.seed, keep=[read_json(f)["id"] for f in sm.input.reference] + [sm.params.background])

@@ -46,16 +46,16 @@ CHUNK_FRAMES = 256
 
 
 def extract_region(stable_dirs: list[Path], aligned_dirs: list[Path], masks: dict, out_dir: Path, *, margin: int,
-                   cfg: dict, holdout: set[str], seed: int, reference: str | None = None) -> dict:
+                   cfg: dict, holdout: set[str], seed: int, keep: list[str] = ()) -> dict:
     """Cut every stabilized frame of the utterances that were aligned (the two lists pairwise) to the
     MMM region (``cfg`` = the ``mmm`` params block): an utterance skipped at alignment takes no
     part in any later stage, not even as a held-out one. With ``cfg["training_utterances"]`` set,
     only that seeded subset of the usable training utterances is cut (and the held-out ones); it
-    includes ``reference``, the reference frame's utterance."""
+    includes the training utterances of ``keep`` (see :func:`..split.training_subset`)."""
     box = region_box.box_for(masks, cfg, margin)
     aligned = [s for s, a in zip(stable_dirs, map(Alignment, aligned_dirs)) if a.ok]
     usable = [d.name for d in map(StabilizedUtterance, aligned) if d.ok]
-    kept = (holdout & set(usable)) | training_subset(usable, holdout, cfg["training_utterances"], seed, reference)
+    kept = (holdout & set(usable)) | training_subset(usable, holdout, cfg["training_utterances"], seed, keep)
     aligned = [s for s in aligned if StabilizedUtterance(s).name in kept]
     with atomic_dir(out_dir) as tmp:
         total = region.extract(aligned, box, holdout, out_dir=tmp)

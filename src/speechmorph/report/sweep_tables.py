@@ -34,6 +34,8 @@ COMPACT = (("mmm.mmm.psnr", "MMM PSNR (dB)"), ("render.default.ssim", "re-synthe
            ("lipsync.from_audio.default.lmd", "LMD, default"),
            ("mouth.from_audio.default.teeth_recall", "teeth recall, default"),
            ("turing.observer.thesis", "observer %, thesis"), ("turing.observer.default", "observer %, default"))
+
+
 def _cell(key: str, figures: dict) -> str:
     return formatted(key, figures[key]) if key in figures else "—"
 
