@@ -131,10 +131,11 @@ def test_sweeps_reuse_the_run_and_measure_every_point_on_its_held_out_utterances
         assert p["jobs"] > 0 and p["wall_min"] > 0 and "mmm.mmm.psnr" in p["figures"]
         assert "extract_region" in p["jobs_by_rule"]
         assert not [r for r in p["jobs_by_rule"] if r.startswith(LINKED)], p["jobs_by_rule"]
-    # the subsets are nested and the held-out utterance is in every one
+    # the subsets are nested; the held-out utterance and the run's background are in every one
     used = {n: set(l.split("\t")[1] for l in (out / "sweeps" / "corpus_size" / str(n) / "mmm" / "region" / "index.tsv")
                    .read_text().splitlines()[1:]) for n in (2, 3)}
-    assert used[2] < used[3] and "syn0002" in used[2] and len(used[3]) == 4
+    background = json.loads((out / "render" / "background.json").read_text())["id"]
+    assert used[2] < used[3] and {"syn0002", background} <= used[2] and len(used[3]) == 4
     assert (out / "sweeps" / "prototypes" / "6" / "stabilize").is_symlink()
     for sweep in ("prototypes", "corpus_size"):
         assert (out / "report" / f"sweep_{sweep}.png").stat().st_size > 20_000
