@@ -167,7 +167,7 @@ properties:
       region: {enum: [mouth, face], default: mouth, description: "mouth: the box around the mouth mask (the thesis: the MMM 'need only be performed on the region around the mouth'); face: around the head mask."}
       region_grow: {type: number, minimum: 0, default: 0.25, description: The box grows by this share of its size on every side.}
       holdout_every: {type: integer, minimum: 1, default: 10, description: "Every n-th utterance (sorted ids) is kept out of PCA, prototype selection and trajectory training, and used to measure reconstruction and rendering (at least one must be held out)."}
-      training_utterances: {type: [integer, "null"], minimum: 1, default: null, description: "null: every training utterance (those not held out) trains the MMM, the trajectory models and the texture; n: only a seeded subset of n of them (nested: with the same seed a smaller subset lies inside every larger one; the held-out set does not change). The corpus-size sweep sets it."}
+      training_utterances: {type: [integer, "null"], minimum: 1, default: null, description: "null: every training utterance (those not held out) trains the MMM, the trajectory models and the texture; n: only a seeded subset of n of them (nested: with the same seed a smaller subset lies inside every larger one; the held-out set does not change; it always holds the reference frame's utterance and a given render.background). The corpus-size sweep sets it."}
 
   pca:
     type: object
