@@ -7,6 +7,7 @@ import re
 import pytest
 
 from speechmorph import cli
+from speechmorph.errors import InputError
 from speechmorph.report import reference, summary
 from speechmorph.workflow_tools import config_docs
 
@@ -79,6 +80,30 @@ def test_fill_rewrites_only_the_generated_blocks(tmp_path):
     assert new.startswith("intro 1.5\n<!-- reference: x corpus -->\n*x: the run of commit abc1234 on m.*\n")
     assert "| utterances | 300 |\n\n<!-- /reference -->\nend\n" in new and "stale" not in new
     assert reference.fill(new, tmp_path) == new
+
+
+def test_sweeps_join_a_reference_only_after_a_run_that_reproduces_it(tmp_path):
+    """add_sweeps: the sweeps after a later run that reproduces the reference's figures join it
+    (their own commit in the sweep tables' caption, the sweep's wall time in the cost); after a
+    run whose figures moved they are refused, naming the figure."""
+    path, run = tmp_path / "x.json", tmp_path / "x"
+    path.write_text(json.dumps(_reference({"mmm.mmm.psnr": 33.80})))
+    (run / "metrics").mkdir(parents=True)
+    (run / "metrics" / "summary.json").write_text(json.dumps({"figures": {"mmm.mmm.psnr": 33.85}}))
+    with pytest.raises(InputError, match="sweeps.json: missing; run `snakemake sweeps`"):
+        reference.add_sweeps(run, "def5678", 600.0, path)
+    points = {"prototypes": {"sweep": "prototypes", "points": [], "heldout": [], "references": {}}}
+    (run / "metrics" / "sweeps.json").write_text(json.dumps({"sweeps": points}))
+    ref = reference.add_sweeps(run, "def5678", 600.0, path)
+    assert ref["sweeps"] == points and ref["sweeps_commit"] == "def5678" and ref["commit"] == "abc1234"
+    assert ref["cost"] == {"wall_min": 39.7, "jobs_summed_min": 65.5, "sweeps_wall_min": 10.0}
+    assert json.loads(path.read_text()) == ref
+    caption = reference.fill("<!-- reference: x sweep_prototypes -->\n<!-- /reference -->\n", tmp_path).splitlines()[1]
+    assert caption == ("*x: `snakemake sweeps` at commit def5678 on m, after a run whose figures equal those of "
+                       "commit abc1234.*")
+    (run / "metrics" / "summary.json").write_text(json.dumps({"figures": {"mmm.mmm.psnr": 34.5}}))
+    with pytest.raises(InputError, match=r"1 figures differ from .*x.json: mmm.mmm.psnr \(33.8 -> 34.5\)"):
+        reference.add_sweeps(run, "def5678", 600.0, path)
 
 
 def test_the_committed_tables_agree_with_the_references():

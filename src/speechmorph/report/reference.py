@@ -4,6 +4,8 @@ the README's and docs' tables generated from them, and a new run checked against
 A reference file: ``{"corpus", "commit", "machine", "command", "figures": {key: value},
 "cost": {name: value}}``; ``figures`` is a run's ``metrics/summary.json`` figures
 (:mod:`.summary`), ``cost`` what the run took (not compared: machines of one kind differ 2x).
+``sweeps`` and ``sweeps_commit``: the points of ``snakemake sweeps`` after the run (or after a
+later run whose figures all equal the reference's within tolerance, :func:`add_sweeps`).
 
 Generated tables sit in markdown between ``<!-- reference: <corpus> <group> [pivot] -->`` and
 ``<!-- /reference -->`` (group ``sweep_<sweep>``: the reference's ``sweeps``, from the run's
@@ -14,6 +16,7 @@ Command line::
 
     python -m speechmorph.report.reference write results/grid_s1 --commit C --machine M [--wall-s S]
         [--peak-rss-mb M] [--sweeps-wall-s S]
+    python -m speechmorph.report.reference add-sweeps results/grid_s1 --commit C [--sweeps-wall-s S]
     python -m speechmorph.report.reference fill [--check]      # README.md and docs/*.md
 """
 
@@ -137,6 +140,9 @@ def fill(text: str, folder: Path = REFERENCES) -> str:
     def block(m: re.Match) -> str:
         ref = load(m.group(2), folder)
         caption = f"*{ref['corpus']}: the run of commit {ref['commit']} on {ref['machine']}.*\n\n"
+        if m.group(3).startswith("sweep_") and ref.get("sweeps_commit", ref["commit"]) != ref["commit"]:
+            caption = (f"*{ref['corpus']}: `snakemake sweeps` at commit {ref['sweeps_commit']} on {ref['machine']}, "
+                       f"after a run whose figures equal those of commit {ref['commit']}.*\n\n")
         return m.group(1) + caption + table(ref, m.group(3), bool(m.group(4))) + "\n" + m.group(6)
     return BLOCK.sub(block, text)
 
@@ -152,8 +158,30 @@ def write(results: Path, commit: str, machine: str, command: str, wall_s: float 
                  "figures": run_figures(results), "cost": cost(results, wall_s, peak_rss_mb, sweeps_wall_s)}
     sweeps = Path(results) / "metrics" / "sweeps.json"
     if sweeps.is_file():                # `snakemake sweeps` after the run: the README's sweep tables
-        reference["sweeps"] = read_json(sweeps)["sweeps"]
+        reference["sweeps"], reference["sweeps_commit"] = read_json(sweeps)["sweeps"], commit
     write_json(out, reference)
+    return reference
+
+
+def add_sweeps(results: Path, commit: str, sweeps_wall_s: float | None, path: Path) -> dict:
+    """Add to the reference at ``path`` the sweeps of the run at ``results`` (its
+    ``metrics/sweeps.json``, made at ``commit``, in ``sweeps_wall_s``), when every figure of that
+    run equals the reference's within tolerance (InputError naming those that moved otherwise);
+    returns the reference. The run's own cost stays the reference's."""
+    reference, results = read(path), Path(results)
+    moved = [f"{r['key']} ({r['reference']} -> {r['run']})" for r in check(run_figures(results), reference)
+             if r["verdict"] != "ok"]
+    if moved:
+        raise InputError(results / "metrics" / "summary.json", f"{len(moved)} figures differ from {path}: "
+                         f"{', '.join(moved)}; write a new reference (`write`) instead")
+    sweeps = results / "metrics" / "sweeps.json"
+    if not sweeps.is_file():
+        raise InputError(sweeps, "missing; run `snakemake sweeps` after the run first")
+    reference["sweeps"], reference["sweeps_commit"] = read_json(sweeps)["sweeps"], commit
+    if sweeps_wall_s is not None:
+        spent = {**reference["cost"], "sweeps_wall_min": round(sweeps_wall_s / 60, 1)}
+        reference["cost"] = {k: spent[k] for k in COST_LABELS if k in spent}
+    write_json(path, reference)
     return reference
 
 
@@ -168,6 +196,10 @@ def main(argv: list[str] | None = None) -> int:
     w.add_argument("--wall-s", type=float)
     w.add_argument("--peak-rss-mb", type=float)
     w.add_argument("--sweeps-wall-s", type=float, help="the wall time of `snakemake sweeps` after the run")
+    a = sub.add_parser("add-sweeps", help="add the sweeps after a run that reproduces the reference's figures")
+    a.add_argument("results", type=Path)
+    a.add_argument("--commit", required=True, help="the commit `snakemake sweeps` ran at")
+    a.add_argument("--sweeps-wall-s", type=float, help="the wall time of `snakemake sweeps` after the run")
     f = sub.add_parser("fill", help="rewrite the generated tables of README.md and docs/*.md")
     f.add_argument("--check", action="store_true", help="only report the files whose tables are stale")
     args = parser.parse_args(argv)
@@ -176,6 +208,15 @@ def main(argv: list[str] | None = None) -> int:
         write(args.results, args.commit, args.machine, args.command, args.wall_s, args.peak_rss_mb, out,
               args.sweeps_wall_s)
         print(f"wrote {out}")
+        return 0
+    if args.action == "add-sweeps":
+        out = REFERENCES / f"{args.results.name}.json"
+        try:
+            add_sweeps(args.results, args.commit, args.sweeps_wall_s, out)
+        except InputError as err:
+            print(f"error: {err}", file=sys.stderr)
+            return 2
+        print(f"added the sweeps to {out}")
         return 0
     stale = []
     for path in documents():
