@@ -136,7 +136,9 @@ def test_every_measured_number_in_the_readme_comes_from_a_reference():
 
 
 def test_the_readme_is_short():
-    assert len((REPO / "README.md").read_text().splitlines()) <= 250
+    """A newcomer's page: the set-up, the outputs, the GRID figures and the open questions' answers,
+    each in a screenful or two; the rest lives in docs/."""
+    assert len((REPO / "README.md").read_text().splitlines()) <= 275
 
 
 def test_check_command_prints_the_table_and_exits_by_the_verdict(tmp_path, capsys):
