@@ -74,7 +74,17 @@ def cost(results: Path, wall_s: float | None, peak_rss_mb: float | None, sweeps_
         out["peak_rss_gb"] = round(peak_rss_mb / 1000, 2)
     if sweeps_wall_s is not None:
         out["sweeps_wall_min"] = round(sweeps_wall_s / 60, 1)
-    return {k: out[k] for k in COST_LABELS if k in out}
+    return _ordered(out)
+
+
+def _ordered(spent: dict) -> dict:
+    """A cost dict in :data:`COST_LABELS`' order (the tables' rows)."""
+    return {k: spent[k] for k in COST_LABELS if k in spent}
+
+
+def _sweeps_of(path: Path, commit: str) -> dict:
+    """A reference's ``sweeps`` and ``sweeps_commit`` from a run's ``metrics/sweeps.json``."""
+    return {"sweeps": read_json(path)["sweeps"], "sweeps_commit": commit}
 
 
 def check(figures: dict, reference: dict) -> list[dict]:
@@ -139,10 +149,11 @@ def fill(text: str, folder: Path = REFERENCES) -> str:
     """``text`` with every generated table rewritten from the references in ``folder``."""
     def block(m: re.Match) -> str:
         ref = load(m.group(2), folder)
-        caption = f"*{ref['corpus']}: the run of commit {ref['commit']} on {ref['machine']}.*\n\n"
         if m.group(3).startswith("sweep_") and ref.get("sweeps_commit", ref["commit"]) != ref["commit"]:
             caption = (f"*{ref['corpus']}: `snakemake sweeps` at commit {ref['sweeps_commit']} on {ref['machine']}, "
                        f"after a run whose figures equal those of commit {ref['commit']}.*\n\n")
+        else:
+            caption = f"*{ref['corpus']}: the run of commit {ref['commit']} on {ref['machine']}.*\n\n"
         return m.group(1) + caption + table(ref, m.group(3), bool(m.group(4))) + "\n" + m.group(6)
     return BLOCK.sub(block, text)
 
@@ -158,7 +169,7 @@ def write(results: Path, commit: str, machine: str, command: str, wall_s: float 
                  "figures": run_figures(results), "cost": cost(results, wall_s, peak_rss_mb, sweeps_wall_s)}
     sweeps = Path(results) / "metrics" / "sweeps.json"
     if sweeps.is_file():                # `snakemake sweeps` after the run: the README's sweep tables
-        reference["sweeps"], reference["sweeps_commit"] = read_json(sweeps)["sweeps"], commit
+        reference.update(_sweeps_of(sweeps, commit))
     write_json(out, reference)
     return reference
 
@@ -177,10 +188,9 @@ def add_sweeps(results: Path, commit: str, sweeps_wall_s: float | None, path: Pa
     sweeps = results / "metrics" / "sweeps.json"
     if not sweeps.is_file():
         raise InputError(sweeps, "missing; run `snakemake sweeps` after the run first")
-    reference["sweeps"], reference["sweeps_commit"] = read_json(sweeps)["sweeps"], commit
+    reference.update(_sweeps_of(sweeps, commit))
     if sweeps_wall_s is not None:
-        spent = {**reference["cost"], "sweeps_wall_min": round(sweeps_wall_s / 60, 1)}
-        reference["cost"] = {k: spent[k] for k in COST_LABELS if k in spent}
+        reference["cost"] = _ordered({**reference["cost"], "sweeps_wall_min": round(sweeps_wall_s / 60, 1)})
     write_json(path, reference)
     return reference
 
@@ -203,20 +213,18 @@ def main(argv: list[str] | None = None) -> int:
     f = sub.add_parser("fill", help="rewrite the generated tables of README.md and docs/*.md")
     f.add_argument("--check", action="store_true", help="only report the files whose tables are stale")
     args = parser.parse_args(argv)
-    if args.action == "write":
-        out = REFERENCES / f"{args.results.name}.json"
-        write(args.results, args.commit, args.machine, args.command, args.wall_s, args.peak_rss_mb, out,
-              args.sweeps_wall_s)
-        print(f"wrote {out}")
-        return 0
-    if args.action == "add-sweeps":
+    if args.action in ("write", "add-sweeps"):
         out = REFERENCES / f"{args.results.name}.json"
         try:
-            add_sweeps(args.results, args.commit, args.sweeps_wall_s, out)
+            if args.action == "write":
+                write(args.results, args.commit, args.machine, args.command, args.wall_s, args.peak_rss_mb, out,
+                      args.sweeps_wall_s)
+            else:
+                add_sweeps(args.results, args.commit, args.sweeps_wall_s, out)
         except InputError as err:
             print(f"error: {err}", file=sys.stderr)
             return 2
-        print(f"added the sweeps to {out}")
+        print(f"{'wrote' if args.action == 'write' else 'added the sweeps to'} {out}")
         return 0
     stale = []
     for path in documents():
