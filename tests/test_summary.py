@@ -101,6 +101,10 @@ def test_sweeps_join_a_reference_only_after_a_run_that_reproduces_it(tmp_path):
     caption = reference.fill("<!-- reference: x sweep_prototypes -->\n<!-- /reference -->\n", tmp_path).splitlines()[1]
     assert caption == ("*x: `snakemake sweeps` at commit def5678 on m, after a run whose figures equal those of "
                        "commit abc1234.*")
+    ref = reference.add_sweeps(run, "def5678", 600.0, path, machine="m2")
+    assert reference.caption(ref, "cost") == ("*x: the run of commit abc1234 on m; `snakemake sweeps` at commit def5678 "
+                                              "on m2, after a run whose figures equal those of commit abc1234.*\n\n")
+    assert reference.caption(ref, "corpus") == "*x: the run of commit abc1234 on m.*\n\n"
     (run / "metrics" / "summary.json").write_text(json.dumps({"figures": {"mmm.mmm.psnr": 34.5}}))
     with pytest.raises(InputError, match=r"1 figures differ from .*x.json: mmm.mmm.psnr \(33.8 -> 34.5\)"):
         reference.add_sweeps(run, "def5678", 600.0, path)

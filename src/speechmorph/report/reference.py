@@ -4,19 +4,20 @@ the README's and docs' tables generated from them, and a new run checked against
 A reference file: ``{"corpus", "commit", "machine", "command", "figures": {key: value},
 "cost": {name: value}}``; ``figures`` is a run's ``metrics/summary.json`` figures
 (:mod:`.summary`), ``cost`` what the run took (not compared: machines of one kind differ 2x).
-``sweeps`` and ``sweeps_commit``: the points of ``snakemake sweeps`` after the run (or after a
-later run whose figures all equal the reference's within tolerance, :func:`add_sweeps`).
+``sweeps``, ``sweeps_commit`` (and ``sweeps_machine``): the points of ``snakemake sweeps`` after
+the run (or after a later run whose figures all equal the reference's within tolerance, :func:`add_sweeps`).
 
 Generated tables sit in markdown between ``<!-- reference: <corpus> <group> [pivot] -->`` and
 ``<!-- /reference -->`` (group ``sweep_<sweep>``: the reference's ``sweeps``, from the run's
-``metrics/sweeps.json`` when ``snakemake sweeps`` ran after it); :func:`fill` rewrites them from the references. ``pivot`` prints the
-figures labelled ``row: column`` as a row per clip and a column per measure.
+``metrics/sweeps.json`` when ``snakemake sweeps`` ran after it); :func:`fill` rewrites them from the
+references, each under its :func:`caption`. ``pivot`` prints the figures labelled ``row: column`` as
+a row per clip and a column per measure.
 
 Command line::
 
     python -m speechmorph.report.reference write results/grid_s1 --commit C --machine M [--wall-s S]
         [--peak-rss-mb M] [--sweeps-wall-s S]
-    python -m speechmorph.report.reference add-sweeps results/grid_s1 --commit C [--sweeps-wall-s S]
+    python -m speechmorph.report.reference add-sweeps results/grid_s1 --commit C [--sweeps-wall-s S] [--machine M]
     python -m speechmorph.report.reference fill [--check]      # README.md and docs/*.md
 """
 
@@ -149,13 +150,23 @@ def fill(text: str, folder: Path = REFERENCES) -> str:
     """``text`` with every generated table rewritten from the references in ``folder``."""
     def block(m: re.Match) -> str:
         ref = load(m.group(2), folder)
-        if m.group(3).startswith("sweep_") and ref.get("sweeps_commit", ref["commit"]) != ref["commit"]:
-            caption = (f"*{ref['corpus']}: `snakemake sweeps` at commit {ref['sweeps_commit']} on {ref['machine']}, "
-                       f"after a run whose figures equal those of commit {ref['commit']}.*\n\n")
-        else:
-            caption = f"*{ref['corpus']}: the run of commit {ref['commit']} on {ref['machine']}.*\n\n"
-        return m.group(1) + caption + table(ref, m.group(3), bool(m.group(4))) + "\n" + m.group(6)
+        return m.group(1) + caption(ref, m.group(3)) + table(ref, m.group(3), bool(m.group(4))) + "\n" + m.group(6)
     return BLOCK.sub(block, text)
+
+
+def caption(reference: dict, group: str) -> str:
+    """The italic line above a generated table: the run it comes from, and for the sweeps' tables
+    (and a cost that includes their wall time) the later commit and machine they ran on, if other."""
+    text = f"the run of commit {reference['commit']} on {reference['machine']}"
+    later = reference.get("sweeps_commit", reference["commit"]) != reference["commit"]
+    sweeps = (f"`snakemake sweeps` at commit {reference.get('sweeps_commit')} on "
+              f"{reference.get('sweeps_machine', reference['machine'])}, after a run whose figures equal those of "
+              f"commit {reference['commit']}")
+    if later and group.startswith("sweep_"):
+        text = sweeps
+    elif later and group == "cost" and "sweeps_wall_min" in reference["cost"]:
+        text = f"{text}; {sweeps}"
+    return f"*{reference['corpus']}: {text}.*\n\n"
 
 
 def documents(repo: Path = REPO) -> list[Path]:
@@ -174,11 +185,11 @@ def write(results: Path, commit: str, machine: str, command: str, wall_s: float 
     return reference
 
 
-def add_sweeps(results: Path, commit: str, sweeps_wall_s: float | None, path: Path) -> dict:
+def add_sweeps(results: Path, commit: str, sweeps_wall_s: float | None, path: Path, machine: str | None = None) -> dict:
     """Add to the reference at ``path`` the sweeps of the run at ``results`` (its
-    ``metrics/sweeps.json``, made at ``commit``, in ``sweeps_wall_s``), when every figure of that
-    run equals the reference's within tolerance (InputError naming those that moved otherwise);
-    returns the reference. The run's own cost stays the reference's."""
+    ``metrics/sweeps.json``, made at ``commit`` on ``machine``, in ``sweeps_wall_s``), when every
+    figure of that run equals the reference's within tolerance (InputError naming those that moved
+    otherwise); returns the reference. The run's own cost stays the reference's."""
     reference, results = read(path), Path(results)
     moved = [f"{r['key']} ({r['reference']} -> {r['run']})" for r in check(run_figures(results), reference)
              if r["verdict"] != "ok"]
@@ -189,6 +200,9 @@ def add_sweeps(results: Path, commit: str, sweeps_wall_s: float | None, path: Pa
     if not sweeps.is_file():
         raise InputError(sweeps, "missing; run `snakemake sweeps` after the run first")
     reference.update(_sweeps_of(sweeps, commit))
+    reference.pop("sweeps_machine", None)
+    if machine is not None:
+        reference["sweeps_machine"] = machine
     if sweeps_wall_s is not None:
         reference["cost"] = _ordered({**reference["cost"], "sweeps_wall_min": round(sweeps_wall_s / 60, 1)})
     write_json(path, reference)
@@ -210,6 +224,7 @@ def main(argv: list[str] | None = None) -> int:
     a.add_argument("results", type=Path)
     a.add_argument("--commit", required=True, help="the commit `snakemake sweeps` ran at")
     a.add_argument("--sweeps-wall-s", type=float, help="the wall time of `snakemake sweeps` after the run")
+    a.add_argument("--machine", help="the machine `snakemake sweeps` ran on (default: the run's)")
     f = sub.add_parser("fill", help="rewrite the generated tables of README.md and docs/*.md")
     f.add_argument("--check", action="store_true", help="only report the files whose tables are stale")
     args = parser.parse_args(argv)
@@ -220,7 +235,7 @@ def main(argv: list[str] | None = None) -> int:
                 write(args.results, args.commit, args.machine, args.command, args.wall_s, args.peak_rss_mb, out,
                       args.sweeps_wall_s)
             else:
-                add_sweeps(args.results, args.commit, args.sweeps_wall_s, out)
+                add_sweeps(args.results, args.commit, args.sweeps_wall_s, out, args.machine)
         except InputError as err:
             print(f"error: {err}", file=sys.stderr)
             return 2

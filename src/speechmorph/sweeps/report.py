@@ -68,9 +68,14 @@ PANELS = (("MMM and re-synthesis PSNR (dB)", [("mmm.mmm.psnr", "MMM analysis-syn
                                                ("turing.observer.default", "default")], []))
 
 
+#: One colour per method in every panel ("re-synthesis, thesis" and "thesis" alike); others green.
+METHOD_COLORS = {"thesis": "tab:blue", "default": "tab:orange"}
+
+
 def figure(summary: dict, path: Path, corpus: str) -> None:
     """``report/sweep_<sweep>.png``: each panel a figure against the setting, the ceilings and floors
-    as horizontal lines (chance, 50 %, for the observer), the thesis' choice as a vertical one."""
+    as horizontal lines (chance, 50 %, for the observer), the thesis' choice as a vertical one; each
+    panel's legend below it, where it hides no point."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -78,11 +83,11 @@ def figure(summary: dict, path: Path, corpus: str) -> None:
 
     rows = summary["points"]
     x = [r["value"] for r in rows]
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7))
+    fig, axes = plt.subplots(2, 3, figsize=(13, 8.6))
     for ax, (title, lines, refs) in zip(axes.flat, PANELS):
         for key, label in lines:
             ys = [r["figures"].get(key, float("nan")) for r in rows]
-            ax.plot(x, ys, "o-", label=label)
+            ax.plot(x, ys, "o-", label=label, c=METHOD_COLORS.get(label.split(", ")[-1], "tab:green"))
         for key, label in refs:
             if key in summary["references"]:
                 ax.axhline(summary["references"][key], ls="--", c="grey" if "ceiling" in label else "k", lw=1,
@@ -94,7 +99,7 @@ def figure(summary: dict, path: Path, corpus: str) -> None:
         ax.set_title(title, fontsize=10)
         ax.set_xlabel(SETTING_LABEL[summary["sweep"]])
         ax.set_xticks(x)                      # the swept values (integers), not fractions between them
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, frameon=False)  # off the data
     fig.suptitle(f"{summary['setting']} sweep on {corpus}: the held-out utterances at every point")
     fig.tight_layout()
     fig.savefig(path, dpi=100)
