@@ -14,7 +14,11 @@ own alignment onto its own frames as the render stage does (colour matched, comp
 encoded) and measured against its real clip: by dlib landmarks the opening correlation and LMD
 (:mod:`speechmorph.lipsync.measures`), by :mod:`speechmorph.lipsync.appearance` teeth recall and
 precision, the teeth share, sharpness and frame-to-frame change as ratios to the real clip's,
-lip ΔE; and mouth-region PSNR / SSIM against the real (stabilized) region.
+lip ΔE; mouth-region PSNR / SSIM against the real (stabilized) region; and the objective observer
+of the Turing stage (its viewer features, 5 folds, the mean over ``turing.observer_fold_seeds``
+fold assignments) telling the renders from the real clips. Landmarks, appearance and observer are
+measured, as the stages measure them, on clips through the renders' H.264 encoder (the real ones
+too: the ceiling's clips).
 """
 
 from __future__ import annotations
@@ -29,6 +33,8 @@ import time  # noqa: E402
 from dataclasses import replace  # noqa: E402
 from pathlib import Path  # noqa: E402
 
+import tempfile  # noqa: E402
+
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -40,7 +46,9 @@ from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
 from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
 from speechmorph.render import texture  # noqa: E402
 from speechmorph.render.selection import SampleBank  # noqa: E402
+from speechmorph.render.encode import write_mp4  # noqa: E402
 from speechmorph.render.renderer import MouthModel, colour_matched, compare, composited, positive_beta  # noqa: E402
+from speechmorph.turing import analysis  # noqa: E402
 from speechmorph.trajectory import articulator, data  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
@@ -54,6 +62,10 @@ VARIANTS = {
     "samples (render.samples defaults)": ("samples", "lanczos", SAMPLES, LANCZOS, None),
     "samples, region bank, bilinear compositing": ("samples", "region", SAMPLES, cv2.INTER_LINEAR, None),
     "samples, oracle trajectory": ("oracle", "lanczos", SAMPLES, LANCZOS, None),
+    "samples, no warp smoothing": ("samples", "lanczos", replace(SAMPLES, warp_smoothing=0.0), LANCZOS, None),
+    "samples, warp smoothing 1.5": ("samples", "lanczos", replace(SAMPLES, warp_smoothing=1.5), LANCZOS, None),
+    "samples, warp smoothing 3": ("samples", "lanczos", replace(SAMPLES, warp_smoothing=3.0), LANCZOS, None),
+    "samples, warp smoothing 4": ("samples", "lanczos", replace(SAMPLES, warp_smoothing=4.0), LANCZOS, None),
     "samples, no window": ("samples", "lanczos", replace(SAMPLES, window=0), LANCZOS, None),
     "samples, window 3": ("samples", "lanczos", replace(SAMPLES, window=3), LANCZOS, None),
     "samples, query gain 1": ("samples", "lanczos", replace(SAMPLES, query_gain=1.0), LANCZOS, None),
@@ -61,10 +73,26 @@ VARIANTS = {
     "samples, query gain 2.5": ("samples", "lanczos", replace(SAMPLES, query_gain=2.5), LANCZOS, None),
     "samples, 2 candidates": ("samples", "lanczos", replace(SAMPLES, candidates=2), LANCZOS, None),
     "samples, 8 candidates, no window, query gain 1": ("samples", "lanczos",
-                                                        texture.TextureSettings(8, 1.0, 0, 1.0), LANCZOS, None),
+                                                        replace(SAMPLES, candidates=8, window=0, query_gain=1.0),
+                                                        LANCZOS, None),
+    "samples, compensation 2": ("samples", "lanczos", SAMPLES, LANCZOS, 2.0),
     "samples, compensation 1": ("samples", "lanczos", SAMPLES, LANCZOS, 1.0),
     "samples, compensation 0.5": ("samples", "lanczos", SAMPLES, LANCZOS, 0.5),
 }
+
+
+def encoded(frames: list[np.ndarray], fps: float) -> np.ndarray:
+    """``frames`` (H, W, 3) uint8 through the renders' H.264 encoder and back: (T, H, W, 3) uint8."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "clip.mp4"
+        write_mp4(path, frames, fps=fps, size=frames[0].shape[:2])
+        return media.read_frames(path)
+
+
+def viewed(frames: np.ndarray, landmarks: np.ndarray) -> tuple[dict, np.ndarray]:
+    """The mouth appearance and the observer's viewer features of an encoded clip."""
+    look = appearance.clip_measures(list(frames), landmarks)
+    return look, analysis.viewer_features(frames, landmarks, look)
 
 
 def lanczos_bank(r: Path, index: dict, ids: set[str], masks: dict, box: dict) -> np.ndarray:
@@ -85,6 +113,9 @@ def main() -> None:
     ap.add_argument("--split", choices=("validation", "heldout"), default="validation")
     ap.add_argument("--utterances", type=int, default=27)
     ap.add_argument("--variant", action="append", choices=list(VARIANTS))
+    ap.add_argument("--features", type=Path, default=None,
+                    help="also write the observer's viewer features of every clip to this .npz (keys <variant>|<uid>; "
+                         "the real clips' under real|<uid>)")
     args = ap.parse_args()
     cv2.setNumThreads(1)
     params = config.load([REPO / "params.yaml", *args.configfile], root=REPO)
@@ -122,20 +153,23 @@ def main() -> None:
     print(f"{args.split}: {len(test)} utterances, articulator on {len(fit)}; Lanczos bank of "
           f"{len(bank.rows)} frames in {time.perf_counter() - t0:.0f} s", flush=True)
     real_lm = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz") if args.split == "heldout" else {}
-    detector, frames = LandmarkDetector(), region.frames()
-    real_of = {}
+    detector, frames, fps = LandmarkDetector(), region.frames(), params["corpus"]["fps"]
+    real_of, real_seen = {}, {}
     for u in test:
         video = media.read_frames(IngestedUtterance.of(r, uid=u.id).frames)
         lm = real_lm.get(u.id)
         lm = detector.clip(video) if lm is None else lm
         real_of[u.id] = (video, np.load(Motion.of(r, uid=u.id).homographies), lm,
                          appearance.clip_measures(list(video), lm))
+        clip = encoded(list(video), fps)
+        real_seen[u.id] = viewed(clip, detector.clip(clip))[1]
     print(f"{'variant':48s} {'PSNR':>6s} {'SSIM':>6s} {'r':>6s} {'LMD':>5s} {'ampl.':>5s} {'recall':>6s} {'prec.':>6s} "
-          f"{'teeth':>6s} {'sharp':>6s} {'change':>6s} {'ΔE':>5s} {'fps':>5s}")
+          f"{'teeth':>6s} {'sharp':>6s} {'change':>6s} {'ΔE':>5s} {'obs.':>5s} {'fps':>5s}")
+    dumped = {f"real|{u}": f for u, f in real_seen.items()}
     for name in args.variant or VARIANTS:
         kind, which, settings, kernel, gv = VARIANTS[name]
         art = art_of(gv)
-        rows, lips, images, spent, count = [], [], [], 0.0, 0
+        rows, lips, images, seen, spent, count = [], [], [], {}, 0.0, 0
         for u in test:
             video, homs, lm, real_look = real_of[u.id]
             z = (art.space.normalised(art.space.coordinates(u.alpha, u.coeffs)) if kind == "oracle"
@@ -152,20 +186,29 @@ def main() -> None:
             shown = colour_matched(syn, video, homs, mouth)
             out = list(composited(shown, video, homs, mouth, kernel))
             spent, count = spent + time.perf_counter() - t1, count + len(out)
+            out = encoded(out, fps)
             got = detector.clip(out)
             canonical = measures.canonical_rigid(lm)
             lips.append(measures.compare(measures.normalise(lm, canonical),
                                          measures.normalise(measures.fit_length(got, len(lm)), canonical)))
-            rows.append(appearance.compare(real_look, appearance.clip_measures(out, got)))
+            look, seen[u.id] = viewed(out, got)
+            rows.append(appearance.compare(real_look, look))
             real = np.asarray(frames[np.flatnonzero(region.index()["utterance"] == u.id)], np.float32) / 255
             image = compare(real, shown, mouth.masks["mouth"])
             images.append((np.mean(image["psnr_db"]), np.mean(image["ssim"])))
         s = appearance.summary(rows)
+        observer = analysis.observe_features({u: (real_seen[u], seen[u]) for u in seen}, analysis.VIEWER_FEATURES,
+                                             folds=min(5, len(seen)), seed=params["seed"],
+                                             fold_seeds=params["turing"]["observer_fold_seeds"])
         print(f"{name:48s} {np.mean([i[0] for i in images]):6.2f} {np.mean([i[1] for i in images]):6.3f} "
               f"{np.nanmean([x['opening_r'] for x in lips]):6.3f} {np.nanmean([x['lmd'] for x in lips]):5.2f} "
               f"{np.nanmean([x['amplitude_ratio'] for x in lips]):5.2f} "
               f"{s['teeth_recall']:6.2f} {s['teeth_precision']:6.2f} {s['teeth_ratio']:6.2f} {s['sharpness_ratio']:6.2f} "
-              f"{s['change_ratio']:6.2f} {s['lip_delta_e']:5.1f} {count / spent:5.0f}", flush=True)
+              f"{s['change_ratio']:6.2f} {s['lip_delta_e']:5.1f} "
+              f"{100 * observer['accuracy_over_fold_seeds']['mean']:5.1f} {count / spent:5.0f}", flush=True)
+        dumped |= {f"{name}|{u}": f for u, f in seen.items()}
+        if args.features:
+            np.savez(args.features, names=np.array(analysis.VIEWER_FEATURES), **dumped)
 
 
 if __name__ == "__main__":

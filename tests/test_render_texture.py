@@ -34,6 +34,22 @@ def test_warp_to_shape_keeps_an_image_of_its_own_shape_and_moves_it_by_a_shift()
     assert np.allclose(back[:, 1:-1], image[:, 1:-1], atol=1e-5)
 
 
+def test_warp_smoothing_keeps_a_uniform_displacement_and_evens_out_a_torn_one():
+    image = smooth_image(24, 32)
+    zero = np.zeros((2, 24, 32), np.float32)
+    right = zero.copy()
+    right[0] = 1.0
+    assert np.allclose(texture.warp_to_shape(image, zero, right, smoothing=2.0),
+                       texture.warp_to_shape(image, zero, right), atol=1e-5)
+    torn = right.copy()                                     # the image's own shape: every other column 1.5 px further
+    torn[0, :, ::2] += 1.5
+    mean = zero.copy()
+    mean[0] = 1.75                                          # what those columns move on average
+    whole = texture.warp_to_shape(image, mean, zero)[4:-4, 4:-4]
+    assert np.abs(texture.warp_to_shape(image, torn, zero, smoothing=2.0)[4:-4, 4:-4] - whole).max() < 1e-3
+    assert np.abs(texture.warp_to_shape(image, torn, zero)[4:-4, 4:-4] - whole).mean() > 0.05
+
+
 def test_texture_regions_of_the_identity_pose_are_the_frames_box():
     frames = np.random.default_rng(1).integers(0, 256, (2, 30, 40, 3), dtype=np.uint8)
     box = {"x": 5, "y": 3, "width": 12, "height": 9, "margin_px": 2}

@@ -106,13 +106,19 @@ def reference_points(flow: np.ndarray, iterations: int = INVERSE_ITERATIONS) -> 
 
 
 def warp_to_shape(image: np.ndarray, own: np.ndarray, target: np.ndarray,
-                  points: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+                  points: tuple[np.ndarray, np.ndarray] | None = None, smoothing: float = 0.0) -> np.ndarray:
     """``image`` (h, w, 3) of shape ``own`` (its flow from the reference, (2, h, w)) resampled to
     the shape ``target`` (2, h, w) by one Lanczos-4 remap; ``points``: :func:`reference_points`
-    of ``target`` when computed already. (h, w, 3) float32."""
+    of ``target`` when computed already; ``smoothing`` > 0: the displacement (target pixel ->
+    source pixel) smoothed by a Gaussian of that standard deviation (px) first, so that what the
+    flows cannot follow (the teeth inside the opening lips) moves as a whole. (h, w, 3) float32."""
     px, py = points if points is not None else reference_points(target)
     sx = px + cv2.remap(own[0], px, py, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
     sy = py + cv2.remap(own[1], px, py, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    if smoothing > 0:
+        qx, qy = _grid(*sx.shape)
+        sx = qx + cv2.GaussianBlur(sx - qx, (0, 0), smoothing, borderType=cv2.BORDER_REPLICATE)
+        sy = qy + cv2.GaussianBlur(sy - qy, (0, 0), smoothing, borderType=cv2.BORDER_REPLICATE)
     return cv2.remap(np.asarray(image, np.float32), sx, sy, cv2.INTER_LANCZOS4, borderMode=cv2.BORDER_REPLICATE)
 
 
@@ -124,12 +130,14 @@ class TextureSettings:
     does not jump from frame to frame as the nearest frames change; ``query_gain``: the
     trajectory's deviations from the space's mean are scaled by it to find the candidates (a
     predicted trajectory is smoother than a real one: its nearest frames open less and show fewer
-    teeth). The ``render.samples`` params."""
+    teeth); ``warp_smoothing``: :func:`warp_to_shape`'s ``smoothing`` (px). The ``render.samples``
+    params."""
 
     candidates: int = 1
     session_weight: float = 1.0
     window: int = 2
     query_gain: float = 2.0
+    warp_smoothing: float = 2.0
 
 
 def nearest(bank: SampleBank, z: np.ndarray, session: np.ndarray, settings: TextureSettings) -> tuple[np.ndarray, np.ndarray]:
@@ -161,9 +169,10 @@ def textures(bank: SampleBank, frames: np.ndarray, mmm: MMM, z: np.ndarray, alph
         near = range(max(t - w, 0), min(t + w, len(z) - 1) + 1)
         chosen = np.concatenate([idx[s_] for s_ in near])
         weight = np.concatenate([weights[s_] / (1 + abs(s_ - t)) for s_ in near])
-        warped = [warp_to_shape(np.asarray(frames[bank.rows[j]], np.float32) / 255, mmm.synth_flow(bank.alpha[j]),
-                                target, points) for j in chosen]
-        out.append(weighted_median(np.stack(warped), weight))
+        warped = np.stack([warp_to_shape(np.asarray(frames[bank.rows[j]], np.float32) / 255,
+                                         mmm.synth_flow(bank.alpha[j]), target, points, settings.warp_smoothing)
+                           for j in chosen])
+        out.append(weighted_median(warped, weight))
     return np.clip(np.stack(out), 0, 1).astype(np.float32)
 
 
