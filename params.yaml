@@ -128,6 +128,7 @@ render:                     # chapter 8
     query_gain: 2.0         # the trajectory's deviations scaled by this to find them (a predicted one is too smooth)
     session_weight: 1.0     # times the squared distance between a frame's session mean and the footage's
     warp_smoothing: 2.0     # px: each frame's displacement to the trajectory's shape smoothed (keeps the teeth whole)
+    rigid_below: 0.5        # inside the opening lips (area squeezed below 0.5 onto the reference) the pixels stay put
   compositing: lanczos      # articulation.method default: the compositing warp's kernel (linear | lanczos); thesis: linear
   selection:                # render.synthesis selection: the Viterbi search's costs (whitened units of the space)
     candidates: 40          # nearest training frames considered per frame

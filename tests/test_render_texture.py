@@ -50,6 +50,20 @@ def test_warp_smoothing_keeps_a_uniform_displacement_and_evens_out_a_torn_one():
     assert np.abs(texture.warp_to_shape(image, torn, zero)[4:-4, 4:-4] - whole).mean() > 0.05
 
 
+def test_inside_an_opening_the_warp_keeps_the_pixels_in_place():
+    image = smooth_image(40, 24)
+    zero = np.zeros((2, 40, 24), np.float32)
+    opening = zero.copy()                                   # the lower lip 7.2 px down over rows 12-20: the
+    opening[1] = np.clip((np.arange(40) - 12) * 0.9, 0, 7.2)[:, None]   # target's rows 13-19 come from a thin strip
+    keep = texture.rigidity(texture.reference_points(opening), 0.8)
+    assert keep[:8].min() > 0.97 and keep[28:].min() > 0.97 and keep[14:19].max() < 0.5
+    gap = np.s_[14:22, 4:-4]
+    kept = texture.warp_to_shape(image, zero, opening, rigid_below=0.8)
+    smeared = texture.warp_to_shape(image, zero, opening)
+    assert np.abs(kept[gap] - image[gap]).mean() < 0.6 * np.abs(smeared[gap] - image[gap]).mean()
+    assert np.allclose(kept[:6], smeared[:6], atol=1e-4)    # far from it, the warp is the flows'
+
+
 def test_texture_regions_of_the_identity_pose_are_the_frames_box():
     frames = np.random.default_rng(1).integers(0, 256, (2, 30, 40, 3), dtype=np.uint8)
     box = {"x": 5, "y": 3, "width": 12, "height": 9, "margin_px": 2}

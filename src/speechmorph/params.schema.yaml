@@ -276,6 +276,7 @@ properties:
           query_gain: {type: number, exclusiveMinimum: 0, default: 2.0, description: "The trajectory's deviations from the space's mean are scaled by this to find the candidates (a predicted trajectory is smoother than a real one: its nearest frames open less and show fewer teeth)."}
           session_weight: {type: number, minimum: 0, default: 1.0, description: "Weight of the squared distance between a frame's session mean and the footage's."}
           warp_smoothing: {type: number, minimum: 0, default: 2.0, description: "Standard deviation (px) of a Gaussian that smooths each candidate's displacement to the target shape before it is resampled, so that what the flows cannot follow (the teeth inside the opening lips) moves as a whole instead of being torn; 0: none."}
+          rigid_below: {type: number, minimum: 0, default: 0.5, description: "Where the map from the target shape to the reference squeezes areas below this factor (inside the opening lips: the reference's nearly closed lips give them a thin strip, and the flows say nothing there), each candidate's displacement fades to zero, so its pixels keep their place (the upper teeth sit still in stabilized coordinates); 0: off."}
       compositing: {enum: [linear, lanczos], default: lanczos, description: "articulation.method default, the kernel of the compositing warp (bilinear keeps 0.62 of the lips' detail at a sub-pixel shift, Lanczos-4 0.98: FACTS). The thesis-exact path is always bilinear."}
       selection:
         type: object

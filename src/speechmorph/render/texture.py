@@ -45,6 +45,8 @@ log = logging.getLogger(__name__)
 
 #: Fixed-point iterations that invert the target flow.
 INVERSE_ITERATIONS = 3
+#: Feathering (Gaussian standard deviation, px) of :func:`rigidity`'s map.
+RIGID_FEATHER_PX = 2.0
 
 
 def texture_regions(frames, homographies: np.ndarray, masks: dict, box: dict) -> np.ndarray:
@@ -105,20 +107,41 @@ def reference_points(flow: np.ndarray, iterations: int = INVERSE_ITERATIONS) -> 
     return px, py
 
 
+def rigidity(points: tuple[np.ndarray, np.ndarray], below: float) -> np.ndarray:
+    """(h, w) float32 in [0, 1]: how much of its displacement each target pixel keeps, given its
+    reference ``points`` (:func:`reference_points`): |det| of the Jacobian d p / d q over ``below``,
+    clipped to 1 and feathered by a Gaussian of :data:`RIGID_FEATHER_PX`. Inside the opening lips the
+    map to the reference's nearly closed lips squeezes an area into a thin strip (|det| << 1): the
+    flows say nothing there, and the pixel keeps its place instead (the upper teeth sit still in
+    stabilized coordinates)."""
+    px, py = points
+    det = np.abs(np.gradient(px, axis=1) * np.gradient(py, axis=0) - np.gradient(px, axis=0) * np.gradient(py, axis=1))
+    keep = np.clip(det / below, 0, 1).astype(np.float32)
+    return cv2.GaussianBlur(keep, (0, 0), RIGID_FEATHER_PX)
+
+
 def warp_to_shape(image: np.ndarray, own: np.ndarray, target: np.ndarray,
-                  points: tuple[np.ndarray, np.ndarray] | None = None, smoothing: float = 0.0) -> np.ndarray:
+                  points: tuple[np.ndarray, np.ndarray] | None = None, smoothing: float = 0.0,
+                  rigid_below: float = 0.0) -> np.ndarray:
     """``image`` (h, w, 3) of shape ``own`` (its flow from the reference, (2, h, w)) resampled to
     the shape ``target`` (2, h, w) by one Lanczos-4 remap; ``points``: :func:`reference_points`
-    of ``target`` when computed already; ``smoothing`` > 0: the displacement (target pixel ->
-    source pixel) smoothed by a Gaussian of that standard deviation (px) first, so that what the
-    flows cannot follow (the teeth inside the opening lips) moves as a whole. (h, w, 3) float32."""
+    of ``target`` when computed already. What the flows cannot follow (the teeth inside the opening
+    lips) is kept whole: ``rigid_below`` > 0 scales the displacement (target pixel -> source pixel)
+    by :func:`rigidity`, and ``smoothing`` > 0 then smooths it by a Gaussian of that standard
+    deviation (px). (h, w, 3) float32."""
     px, py = points if points is not None else reference_points(target)
     sx = px + cv2.remap(own[0], px, py, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
     sy = py + cv2.remap(own[1], px, py, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-    if smoothing > 0:
+    if smoothing > 0 or rigid_below > 0:
         qx, qy = _grid(*sx.shape)
-        sx = qx + cv2.GaussianBlur(sx - qx, (0, 0), smoothing, borderType=cv2.BORDER_REPLICATE)
-        sy = qy + cv2.GaussianBlur(sy - qy, (0, 0), smoothing, borderType=cv2.BORDER_REPLICATE)
+        dx, dy = sx - qx, sy - qy
+        if rigid_below > 0:
+            keep = rigidity((px, py), rigid_below)
+            dx, dy = dx * keep, dy * keep
+        if smoothing > 0:
+            dx = cv2.GaussianBlur(dx, (0, 0), smoothing, borderType=cv2.BORDER_REPLICATE)
+            dy = cv2.GaussianBlur(dy, (0, 0), smoothing, borderType=cv2.BORDER_REPLICATE)
+        sx, sy = qx + dx, qy + dy
     return cv2.remap(np.asarray(image, np.float32), sx, sy, cv2.INTER_LANCZOS4, borderMode=cv2.BORDER_REPLICATE)
 
 
@@ -130,14 +153,15 @@ class TextureSettings:
     does not jump from frame to frame as the nearest frames change; ``query_gain``: the
     trajectory's deviations from the space's mean are scaled by it to find the candidates (a
     predicted trajectory is smoother than a real one: its nearest frames open less and show fewer
-    teeth); ``warp_smoothing``: :func:`warp_to_shape`'s ``smoothing`` (px). The ``render.samples``
-    params."""
+    teeth); ``warp_smoothing`` and ``rigid_below``: :func:`warp_to_shape`'s ``smoothing`` (px) and
+    ``rigid_below``. The ``render.samples`` params."""
 
     candidates: int = 1
     session_weight: float = 1.0
     window: int = 2
     query_gain: float = 2.0
     warp_smoothing: float = 2.0
+    rigid_below: float = 0.5
 
 
 def nearest(bank: SampleBank, z: np.ndarray, session: np.ndarray, settings: TextureSettings) -> tuple[np.ndarray, np.ndarray]:
@@ -170,7 +194,8 @@ def textures(bank: SampleBank, frames: np.ndarray, mmm: MMM, z: np.ndarray, alph
         chosen = np.concatenate([idx[s_] for s_ in near])
         weight = np.concatenate([weights[s_] / (1 + abs(s_ - t)) for s_ in near])
         warped = np.stack([warp_to_shape(np.asarray(frames[bank.rows[j]], np.float32) / 255,
-                                         mmm.synth_flow(bank.alpha[j]), target, points, settings.warp_smoothing)
+                                         mmm.synth_flow(bank.alpha[j]), target, points, settings.warp_smoothing,
+                                         settings.rigid_below)
                            for j in chosen])
         out.append(weighted_median(warped, weight))
     return np.clip(np.stack(out), 0, 1).astype(np.float32)
