@@ -29,11 +29,10 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMB
     os.environ.setdefault(_var, "1")
 
 import argparse  # noqa: E402
+import tempfile  # noqa: E402
 import time  # noqa: E402
 from dataclasses import replace  # noqa: E402
 from pathlib import Path  # noqa: E402
-
-import tempfile  # noqa: E402
 
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
@@ -45,8 +44,8 @@ from speechmorph.lipsync import appearance, measures  # noqa: E402
 from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
 from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
 from speechmorph.render import texture  # noqa: E402
-from speechmorph.render.selection import SampleBank  # noqa: E402
 from speechmorph.render.encode import write_mp4  # noqa: E402
+from speechmorph.render.selection import SampleBank  # noqa: E402
 from speechmorph.render.renderer import MouthModel, colour_matched, compare, composited, positive_beta  # noqa: E402
 from speechmorph.turing import analysis  # noqa: E402
 from speechmorph.trajectory import articulator, data  # noqa: E402
