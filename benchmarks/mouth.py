@@ -53,36 +53,39 @@ from speechmorph.trajectory import articulator, data  # noqa: E402
 REPO = Path(__file__).resolve().parents[1]
 LANCZOS = cv2.INTER_LANCZOS4
 SAMPLES = texture.TextureSettings()                 # the render.samples defaults
+
+
+def samples(compensation: float | None = None, **changes) -> tuple:
+    """A variant of the default's texture: the render.samples defaults with ``changes``."""
+    return "samples", "lanczos", replace(SAMPLES, **changes), LANCZOS, compensation
+
+
 #: name -> (mouths: mmm | samples | oracle (samples along the utterance's own analysed coordinates), texture bank:
 #: region | lanczos, the texture settings, the compositing kernel, articulation.global_variance (None: the run's))
 VARIANTS = {
     "MMM synthesis (the default before)": ("mmm", None, None, cv2.INTER_LINEAR, None),
     "MMM synthesis, Lanczos compositing": ("mmm", None, None, LANCZOS, None),
-    "samples (render.samples defaults)": ("samples", "lanczos", SAMPLES, LANCZOS, None),
+    "samples (render.samples defaults)": samples(),
     "samples, region bank, bilinear compositing": ("samples", "region", SAMPLES, cv2.INTER_LINEAR, None),
     "samples, oracle trajectory": ("oracle", "lanczos", SAMPLES, LANCZOS, None),
-    "samples, no warp smoothing": ("samples", "lanczos", replace(SAMPLES, warp_smoothing=0.0), LANCZOS, None),
-    "samples, warp smoothing 1.5": ("samples", "lanczos", replace(SAMPLES, warp_smoothing=1.5), LANCZOS, None),
-    "samples, warp smoothing 3": ("samples", "lanczos", replace(SAMPLES, warp_smoothing=3.0), LANCZOS, None),
-    "samples, warp smoothing 4": ("samples", "lanczos", replace(SAMPLES, warp_smoothing=4.0), LANCZOS, None),
-    "samples, no rigid opening": ("samples", "lanczos", replace(SAMPLES, rigid_below=0.0), LANCZOS, None),
-    "samples, rigid below 0.3": ("samples", "lanczos", replace(SAMPLES, rigid_below=0.3), LANCZOS, None),
-    "samples, rigid below 0.7": ("samples", "lanczos", replace(SAMPLES, rigid_below=0.7), LANCZOS, None),
-    "samples, no rigid opening, no warp smoothing": ("samples", "lanczos",
-                                                      replace(SAMPLES, rigid_below=0.0, warp_smoothing=0.0), LANCZOS,
-                                                      None),
-    "samples, no window": ("samples", "lanczos", replace(SAMPLES, window=0), LANCZOS, None),
-    "samples, window 3": ("samples", "lanczos", replace(SAMPLES, window=3), LANCZOS, None),
-    "samples, query gain 1": ("samples", "lanczos", replace(SAMPLES, query_gain=1.0), LANCZOS, None),
-    "samples, query gain 1.5": ("samples", "lanczos", replace(SAMPLES, query_gain=1.5), LANCZOS, None),
-    "samples, query gain 2.5": ("samples", "lanczos", replace(SAMPLES, query_gain=2.5), LANCZOS, None),
-    "samples, 2 candidates": ("samples", "lanczos", replace(SAMPLES, candidates=2), LANCZOS, None),
-    "samples, 8 candidates, no window, query gain 1": ("samples", "lanczos",
-                                                        replace(SAMPLES, candidates=8, window=0, query_gain=1.0),
-                                                        LANCZOS, None),
-    "samples, compensation 2": ("samples", "lanczos", SAMPLES, LANCZOS, 2.0),
-    "samples, compensation 1": ("samples", "lanczos", SAMPLES, LANCZOS, 1.0),
-    "samples, compensation 0.5": ("samples", "lanczos", SAMPLES, LANCZOS, 0.5),
+    "samples, no warp smoothing": samples(warp_smoothing=0.0),
+    "samples, warp smoothing 1.5": samples(warp_smoothing=1.5),
+    "samples, warp smoothing 3": samples(warp_smoothing=3.0),
+    "samples, warp smoothing 4": samples(warp_smoothing=4.0),
+    "samples, no rigid opening": samples(rigid_below=0.0),
+    "samples, rigid below 0.3": samples(rigid_below=0.3),
+    "samples, rigid below 0.7": samples(rigid_below=0.7),
+    "samples, no rigid opening, no warp smoothing": samples(rigid_below=0.0, warp_smoothing=0.0),
+    "samples, no window": samples(window=0),
+    "samples, window 3": samples(window=3),
+    "samples, query gain 1": samples(query_gain=1.0),
+    "samples, query gain 1.5": samples(query_gain=1.5),
+    "samples, query gain 2.5": samples(query_gain=2.5),
+    "samples, 2 candidates": samples(candidates=2),
+    "samples, 8 candidates, no window, query gain 1": samples(candidates=8, window=0, query_gain=1.0),
+    "samples, compensation 2": samples(2.0),
+    "samples, compensation 1": samples(1.0),
+    "samples, compensation 0.5": samples(0.5),
 }
 
 

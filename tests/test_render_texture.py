@@ -58,7 +58,7 @@ def test_inside_an_opening_the_warp_keeps_the_pixels_in_place():
     keep = texture.rigidity(texture.reference_points(opening), 0.8)
     assert keep[:8].min() > 0.97 and keep[28:].min() > 0.97 and keep[14:19].max() < 0.5
     gap = np.s_[14:22, 4:-4]
-    kept = texture.warp_to_shape(image, zero, opening, rigid_below=0.8)
+    kept = texture.warp_to_shape(image, zero, opening, keep=keep)
     smeared = texture.warp_to_shape(image, zero, opening)
     assert np.abs(kept[gap] - image[gap]).mean() < 0.6 * np.abs(smeared[gap] - image[gap]).mean()
     assert np.allclose(kept[:6], smeared[:6], atol=1e-4)    # far from it, the warp is the flows'

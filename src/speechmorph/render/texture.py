@@ -122,21 +122,20 @@ def rigidity(points: tuple[np.ndarray, np.ndarray], below: float) -> np.ndarray:
 
 def warp_to_shape(image: np.ndarray, own: np.ndarray, target: np.ndarray,
                   points: tuple[np.ndarray, np.ndarray] | None = None, smoothing: float = 0.0,
-                  rigid_below: float = 0.0) -> np.ndarray:
+                  keep: np.ndarray | None = None) -> np.ndarray:
     """``image`` (h, w, 3) of shape ``own`` (its flow from the reference, (2, h, w)) resampled to
     the shape ``target`` (2, h, w) by one Lanczos-4 remap; ``points``: :func:`reference_points`
     of ``target`` when computed already. What the flows cannot follow (the teeth inside the opening
-    lips) is kept whole: ``rigid_below`` > 0 scales the displacement (target pixel -> source pixel)
-    by :func:`rigidity`, and ``smoothing`` > 0 then smooths it by a Gaussian of that standard
-    deviation (px). (h, w, 3) float32."""
+    lips) is kept whole: ``keep`` (h, w), the target's :func:`rigidity`, scales the displacement
+    (target pixel -> source pixel), and ``smoothing`` > 0 then smooths it by a Gaussian of that
+    standard deviation (px). (h, w, 3) float32."""
     px, py = points if points is not None else reference_points(target)
     sx = px + cv2.remap(own[0], px, py, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
     sy = py + cv2.remap(own[1], px, py, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-    if smoothing > 0 or rigid_below > 0:
+    if smoothing > 0 or keep is not None:
         qx, qy = _grid(*sx.shape)
         dx, dy = sx - qx, sy - qy
-        if rigid_below > 0:
-            keep = rigidity((px, py), rigid_below)
+        if keep is not None:
             dx, dy = dx * keep, dy * keep
         if smoothing > 0:
             dx = cv2.GaussianBlur(dx, (0, 0), smoothing, borderType=cv2.BORDER_REPLICATE)
@@ -153,8 +152,8 @@ class TextureSettings:
     does not jump from frame to frame as the nearest frames change; ``query_gain``: the
     trajectory's deviations from the space's mean are scaled by it to find the candidates (a
     predicted trajectory is smoother than a real one: its nearest frames open less and show fewer
-    teeth); ``warp_smoothing`` and ``rigid_below``: :func:`warp_to_shape`'s ``smoothing`` (px) and
-    ``rigid_below``. The ``render.samples`` params."""
+    teeth); ``warp_smoothing``: :func:`warp_to_shape`'s ``smoothing`` (px); ``rigid_below`` > 0:
+    its ``keep`` is the target's :func:`rigidity` below that. The ``render.samples`` params."""
 
     candidates: int = 1
     session_weight: float = 1.0
@@ -190,12 +189,12 @@ def textures(bank: SampleBank, frames: np.ndarray, mmm: MMM, z: np.ndarray, alph
     for t in range(len(z)):
         target = mmm.synth_flow(alpha[t])
         points = reference_points(target)
+        keep = rigidity(points, settings.rigid_below) if settings.rigid_below > 0 else None
         near = range(max(t - w, 0), min(t + w, len(z) - 1) + 1)
         chosen = np.concatenate([idx[s_] for s_ in near])
         weight = np.concatenate([weights[s_] / (1 + abs(s_ - t)) for s_ in near])
         warped = np.stack([warp_to_shape(np.asarray(frames[bank.rows[j]], np.float32) / 255,
-                                         mmm.synth_flow(bank.alpha[j]), target, points, settings.warp_smoothing,
-                                         settings.rigid_below)
+                                         mmm.synth_flow(bank.alpha[j]), target, points, settings.warp_smoothing, keep)
                            for j in chosen])
         out.append(weighted_median(warped, weight))
     return np.clip(np.stack(out), 0, 1).astype(np.float32)
