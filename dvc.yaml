@@ -132,6 +132,7 @@ stages:
     - src/speechmorph/masks/reference.py
     - src/speechmorph/masks/stage.py
     - src/speechmorph/media.py
+    - src/speechmorph/parallel.py
     - src/speechmorph/report/__init__.py
     - src/speechmorph/report/masks_figure.py
     - src/speechmorph/stabilize/__init__.py
@@ -427,6 +428,7 @@ stages:
     - src/speechmorph/mmm/warping.py
     - src/speechmorph/region_box.py
     - src/speechmorph/render/__init__.py
+    - src/speechmorph/render/bank.py
     - src/speechmorph/render/composite.py
     - src/speechmorph/render/encode.py
     - src/speechmorph/render/evaluation.py
@@ -491,7 +493,7 @@ stages:
         persist: true
     - results/synthetic/report/figure_8-1_noise.png:
         persist: true
-    - results/synthetic/render/texture_bank.npy:
+    - results/synthetic/render/texture_bank:
         persist: true
     - results/synthetic/render/heldout:
         persist: true
@@ -542,7 +544,7 @@ stages:
     - src/speechmorph/workflow_tools/param_use.py
     - results/synthetic/render/noise.npz
     - results/synthetic/report/figure_8-1_noise.png
-    - results/synthetic/render/texture_bank.npy
+    - results/synthetic/render/texture_bank
     - results/synthetic/render/heldout
     - results/synthetic/render/heldout_table.md
     - results/synthetic/report/render_heldout_frames.png
@@ -604,6 +606,7 @@ stages:
     - src/speechmorph/mmm/warping.py
     - src/speechmorph/region_box.py
     - src/speechmorph/render/__init__.py
+    - src/speechmorph/render/bank.py
     - src/speechmorph/render/composite.py
     - src/speechmorph/render/encode.py
     - src/speechmorph/render/evaluation.py
@@ -642,7 +645,7 @@ stages:
     - package-lock.json
     - results/synthetic/render/noise.npz
     - results/synthetic/report/figure_8-1_noise.png
-    - results/synthetic/render/texture_bank.npy
+    - results/synthetic/render/texture_bank
     - results/synthetic/render/heldout
     - results/synthetic/render/heldout_table.md
     - results/synthetic/report/render_heldout_frames.png
@@ -733,7 +736,7 @@ stages:
     - results/synthetic/metrics/trajectory_sweep.csv
     - results/synthetic/render/noise.npz
     - results/synthetic/report/figure_8-1_noise.png
-    - results/synthetic/render/texture_bank.npy
+    - results/synthetic/render/texture_bank
     - results/synthetic/render/heldout
     - results/synthetic/render/heldout_table.md
     - results/synthetic/report/render_heldout_frames.png

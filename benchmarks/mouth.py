@@ -2,7 +2,7 @@
 (or on the held-out ones), one line per variant: landmark lip sync and mouth appearance.
 
     .venv/bin/python benchmarks/mouth.py --configfile configs/grid_s1.yaml [--split validation|heldout]
-        [--utterances 27] [--variant NAME ...]
+        [--utterances 27] [--variant NAME ...] [--onto own|background] [--background UID ...]
 
 Needs a finished run under ``--results`` (default ``results/<corpus.name>``). ``--split
 validation`` (the default, where settings are chosen): every 10th training utterance is a
@@ -11,10 +11,12 @@ run's optimum, and its sample bank and texture bank hold only their frames. ``--
 the articulator is fitted on every training utterance and the held-out utterances are measured
 (for the record, never to choose a setting). Each evaluated utterance is re-synthesised from its
 own alignment onto its own frames as the render stage does (colour matched, composited; not
-encoded) and measured against its real clip: by dlib landmarks the opening correlation and LMD
+encoded), or with ``--onto background`` onto the run's background utterance (``--background``:
+others, one line per background and variant), ping-ponged and in its session, as renders from audio
+are; and measured against its real clip: by dlib landmarks the opening correlation and LMD
 (:mod:`speechmorph.lipsync.measures`), by :mod:`speechmorph.lipsync.appearance` teeth recall and
 precision, the teeth share, sharpness and frame-to-frame change as ratios to the real clip's,
-lip ΔE; mouth-region PSNR / SSIM against the real (stabilized) region; and the objective observer
+lip ΔE; mouth-region PSNR / SSIM against the real (stabilized) region (on its own frames only); and the objective observer
 of the Turing stage (its viewer features, 5 folds, the mean over ``turing.observer_fold_seeds``
 fold assignments) telling the renders from the real clips. Landmarks, appearance and observer are
 measured, as the stages measure them, on clips through the renders' H.264 encoder (the real ones
@@ -38,13 +40,14 @@ import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
 from speechmorph import config, media  # noqa: E402
-from speechmorph.artifacts import (Alignment, Analysis, CorpusMasks, Flows, IngestedUtterance, Motion, Pca,  # noqa: E402
-                                   Region, SweepOptimum)
+from speechmorph.artifacts import (Alignment, Analysis, Background, CorpusMasks, Flows, IngestedUtterance,  # noqa: E402
+                                   Motion, Pca, Region, SweepOptimum)
 from speechmorph.lipsync import appearance, measures  # noqa: E402
 from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
 from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
 from speechmorph.render import texture  # noqa: E402
 from speechmorph.render.encode import write_mp4  # noqa: E402
+from speechmorph.render.novel import ping_pong  # noqa: E402
 from speechmorph.render.selection import SampleBank  # noqa: E402
 from speechmorph.render.renderer import MouthModel, colour_matched, compare, composited, positive_beta  # noqa: E402
 from speechmorph.turing import analysis  # noqa: E402
@@ -121,6 +124,9 @@ def main() -> None:
     ap.add_argument("--split", choices=("validation", "heldout"), default="validation")
     ap.add_argument("--utterances", type=int, default=27)
     ap.add_argument("--variant", action="append", choices=list(VARIANTS))
+    ap.add_argument("--onto", choices=("own", "background"), default="own",
+                    help="composite onto the utterance's own frames, or onto the background as renders from audio are")
+    ap.add_argument("--background", action="append", help="--onto background: this utterance (default: the run's)")
     ap.add_argument("--features", type=Path, default=None,
                     help="also write the observer's viewer features of every clip to this .npz (keys <variant>|<uid>; "
                          "the real clips' under real|<uid>)")
@@ -163,6 +169,7 @@ def main() -> None:
     real_lm = lipsync_stage.load(r / "lipsync" / "landmarks" / "real.npz") if args.split == "heldout" else {}
     detector, frames, fps = LandmarkDetector(), region.frames(), params["corpus"]["fps"]
     real_of, real_seen = {}, {}
+    backgrounds = (args.background or [Background.of(r).utterance()]) if args.onto == "background" else [None]
     for u in test:
         video = media.read_frames(IngestedUtterance.of(r, uid=u.id).frames)
         lm = real_lm.get(u.id)
@@ -174,22 +181,29 @@ def main() -> None:
     print(f"{'variant':48s} {'PSNR':>6s} {'SSIM':>6s} {'r':>6s} {'LMD':>5s} {'ampl.':>5s} {'recall':>6s} {'prec.':>6s} "
           f"{'teeth':>6s} {'sharp':>6s} {'change':>6s} {'ΔE':>5s} {'obs.':>5s} {'fps':>5s}")
     dumped = {f"real|{u}": f for u, f in real_seen.items()}
-    for name in args.variant or VARIANTS:
+    for onto, name in [(b, v) for b in backgrounds for v in args.variant or VARIANTS]:
         kind, which, settings, kernel, gv = VARIANTS[name]
+        if onto is not None:
+            onto_frames = (media.read_frames(IngestedUtterance.of(r, uid=onto).frames),
+                           np.load(Motion.of(r, uid=onto).homographies))
         art = art_of(gv)
         rows, lips, images, seen, spent, count = [], [], [], {}, 0.0, 0
         for u in test:
             video, homs, lm, real_look = real_of[u.id]
             z = (art.space.normalised(art.space.coordinates(u.alpha, u.coeffs)) if kind == "oracle"
                  else art.trajectory(u.phones))
-            alpha, beta = art.parameters_of(z, u.id)
+            footage = u.id if onto is None else onto
+            if onto is not None:
+                order = ping_pong(min(len(onto_frames[0]), len(onto_frames[1])), len(z))
+                video, homs = onto_frames[0][order], onto_frames[1][order]
+            alpha, beta = art.parameters_of(z, footage)
             t1 = time.perf_counter()
             if kind == "mmm":
                 syn = np.stack([mouth.mmm.synthesize(alpha[t], positive_beta(beta[t]), params["synthesis"]["top_k_beta"])
                                 for t in range(len(alpha))])
                 syn = mouth.noise.add_to_clip(syn, np.random.default_rng(0))
             else:
-                session = art.space.place(np.zeros((1, z.shape[1])), u.id)[0] / art.space.scale
+                session = art.space.place(np.zeros((1, z.shape[1])), footage)[0] / art.space.scale
                 syn = texture.textures(bank, banks[which], mouth.mmm, z, alpha, session, settings)
             shown = colour_matched(syn, video, homs, mouth)
             out = list(composited(shown, video, homs, mouth, kernel))
@@ -201,20 +215,24 @@ def main() -> None:
                                          measures.normalise(measures.fit_length(got, len(lm)), canonical)))
             look, seen[u.id] = viewed(out, got)
             rows.append(appearance.compare(real_look, look))
-            real = np.asarray(frames[np.flatnonzero(region.index()["utterance"] == u.id)], np.float32) / 255
-            image = compare(real, shown, mouth.masks["mouth"])
-            images.append((np.mean(image["psnr_db"]), np.mean(image["ssim"])))
+            if onto is None:
+                real = np.asarray(frames[np.flatnonzero(region.index()["utterance"] == u.id)], np.float32) / 255
+                image = compare(real, shown, mouth.masks["mouth"])
+                images.append((np.mean(image["psnr_db"]), np.mean(image["ssim"])))
+            else:
+                images.append((np.nan, np.nan))
         s = appearance.summary(rows)
         observer = analysis.observe_features({u: (real_seen[u], seen[u]) for u in seen}, analysis.VIEWER_FEATURES,
                                              folds=min(5, len(seen)), seed=params["seed"],
                                              fold_seeds=params["turing"]["observer_fold_seeds"])
-        print(f"{name:48s} {np.mean([i[0] for i in images]):6.2f} {np.mean([i[1] for i in images]):6.3f} "
+        label = name if onto is None else f"{name}, onto {onto}"
+        print(f"{label:48s} {np.mean([i[0] for i in images]):6.2f} {np.mean([i[1] for i in images]):6.3f} "
               f"{np.nanmean([x['opening_r'] for x in lips]):6.3f} {np.nanmean([x['lmd'] for x in lips]):5.2f} "
               f"{np.nanmean([x['amplitude_ratio'] for x in lips]):5.2f} "
               f"{s['teeth_recall']:6.2f} {s['teeth_precision']:6.2f} {s['teeth_ratio']:6.2f} {s['sharpness_ratio']:6.2f} "
               f"{s['change_ratio']:6.2f} {s['lip_delta_e']:5.1f} "
               f"{100 * observer['accuracy_over_fold_seeds']['mean']:5.1f} {count / spent:5.0f}", flush=True)
-        dumped |= {f"{name}|{u}": f for u, f in seen.items()}
+        dumped |= {f"{label}|{u}": f for u, f in seen.items()}
         if args.features:
             np.savez(args.features, names=np.array(analysis.VIEWER_FEATURES), **dumped)
 

@@ -25,7 +25,7 @@ def test_stage_file_names_are_defined_once(name):
 
 
 @pytest.mark.parametrize("name", ["models.npz", "articulator.npz", "noise.npz", "background.json", "optimum.json",
-                                  "texture_bank.npy", "correspondences.npy"])
+                                  "texture_bank", "bank.json", "correspondences.npy"])
 def test_downstream_outputs_are_named_once(name):
     """A string literal ending in the file's name (a path or the bare name) appears once, in artifacts.py."""
     hits = [f"{p.relative_to(REPO)}:{i}" for p in CODE for i, line in enumerate(p.read_text().splitlines(), 1)

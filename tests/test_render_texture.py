@@ -3,7 +3,9 @@
 import numpy as np
 import pytest
 
+from speechmorph.artifacts import TextureBank
 from speechmorph.mmm.model import MMM
+from speechmorph.render import bank as bank_files
 from speechmorph.render import texture
 from speechmorph.render.selection import SampleBank
 
@@ -109,3 +111,25 @@ def test_one_candidate_without_a_window_is_the_nearest_frame_itself():
     alone = texture.textures(bank, frames, mmm, np.array([[0.0], [0.1], [4.6], [0.1], [0.0]]), np.zeros((5, 2)),
                              np.zeros(1), texture.TextureSettings(candidates=1, window=0, query_gain=1.0))
     assert np.allclose(alone[2], frames[1] / 255, atol=1e-6)
+
+
+def test_the_texture_bank_on_disk_gives_back_exactly_the_rows_written(tmp_path):
+    rng = np.random.default_rng(3)
+    frames = rng.integers(0, 256, (7, 12, 16, 3), dtype=np.uint8)
+    rows = {"a": np.array([0, 1, 2]), "b": np.array([4, 6])}        # rows 3 and 5: held out, not in the bank
+    entries = {}
+    for uid, at in rows.items():
+        entries |= bank_files.write_utterance(tmp_path, uid, at, frames[at], 25.0)
+    bank_files.write_index(tmp_path, rows=7, height=12, width=16, utterances=entries)
+    got = bank_files.FrameBank(TextureBank(tmp_path))
+    assert got.shape == frames.shape and len(got) == 7
+    assert np.array_equal(got[np.array([6, 0, 2, 4])], frames[[6, 0, 2, 4]]) and np.array_equal(got[1], frames[1])
+    with pytest.raises(KeyError, match="rows \\[3\\] hold no training frame"):
+        got[np.array([2, 3])]
+    mmm = MMM(np.zeros((2, 12, 16, 3), np.float32), np.zeros((2, 2, 12, 16), np.float32))
+    sample_bank = SampleBank(np.array([[0.0], [5.0], [9.0]]), np.array([0, 4, 6]), np.zeros(3, int),
+                             np.zeros((1, 1)), ["u0"], np.zeros((3, 2)))
+    z = np.array([[4.5], [0.2], [8.0]])
+    settings = texture.TextureSettings(candidates=2, window=1, query_gain=1.0)
+    assert np.array_equal(texture.textures(sample_bank, got, mmm, z, np.zeros((3, 2)), np.zeros(1), settings),
+                          texture.textures(sample_bank, frames, mmm, z, np.zeros((3, 2)), np.zeros(1), settings))

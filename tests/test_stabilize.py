@@ -11,8 +11,8 @@ from speechmorph.media import iter_frames, read_frames
 from speechmorph.stabilize import homography, stage, warp
 from speechmorph.flow import FlowEstimator
 
-STAB = {"flow_backend": "dis", "correspondences": "dense", "metric_every": 5, "metric_phases": 1, "refine_iterations": 1,
-        "max_jump_share": 0.05}
+STAB = {"flow_backend": "dis", "correspondences": "dense", "tracking_flow_scale": 0, "metric_every": 5,
+        "metric_phases": 1, "refine_iterations": 1, "max_jump_share": 0.05}
 H_TRUE = np.array([[1.01, -0.02, 3.0], [0.015, 0.995, -2.0], [2e-5, -1e-5, 1.0]])
 
 
@@ -71,10 +71,10 @@ def test_flow_convention(backend):
     assert np.median(flow[inner][1]) == pytest.approx(1.0, abs=0.15)
 
 
-@pytest.mark.parametrize("kind", ["dense", "sparse"])
-def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path, kind):
+@pytest.mark.parametrize("kind, scale", [("dense", 0), ("dense", 1), ("sparse", 0)])
+def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path, kind, scale):
     c = synthetic_corpus
-    cfg = STAB | {"correspondences": kind}
+    cfg = STAB | {"correspondences": kind, "tracking_flow_scale": scale}
     face_truth = np.load(c["root"] / "truth" / "face.npz")
     ref_frame = 0
     ref_pose = np.load(c["truth"][0])["homographies"][ref_frame]
@@ -91,7 +91,8 @@ def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path, kind):
     est = np.load(tmp_path / "motion" / "homographies.npy")
     true = np.load(c["truth"][3])["homographies"] @ np.linalg.inv(ref_pose)
     err = np.array([homography.corner_error(a, b, (h, w)).mean() for a, b in zip(est, true)])
-    assert err.mean() < 0.25 and err.max() < 1.0          # default corpus: dense mean 0.17, max 0.57; sparse 0.20, 0.46
+    # measured (mean / max px): dense 0.12 / 0.22, its tracking flow at half resolution 0.17 / 0.35, sparse 0.12 / 0.24
+    assert err.mean() < 0.25 and err.max() < 1.0
     assert record["max_head_shift_px"] > 0.5                # there was motion to recover
     box = {"x": 10, "y": 30, "width": 40, "height": 24, "margin_px": 4}
     out = stage.stabilize_utterance(ingest, tmp_path / "motion", masks, cfg=cfg, out_dir=tmp_path / "stable",

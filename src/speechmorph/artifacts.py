@@ -193,14 +193,17 @@ class Region(Artifact):
 
 class TextureBank(Artifact):
     """The default method's texture bank (render stage; :mod:`speechmorph.render.texture`): the
-    region of every training frame resampled once from the camera frame with Lanczos-4, (S,
-    height, width, 3) uint8 in the region's row order (zeros at the held-out and blank frames)."""
+    region of every training frame resampled once from the camera frame with Lanczos-4. A folder:
+    ``<uid>.mkv`` per training utterance, its frames' regions in row order, lossless (FFV1), and
+    ``bank.json``; read it with :class:`speechmorph.render.bank.FrameBank`."""
 
-    PATTERN = "render/texture_bank.npy"
+    PATTERN = "render/texture_bank"
+    index_path = _file("bank.json", "rows (the region's row count), height, width, and utterances: "
+                                    "{uid: [region row of each frame of <uid>.mkv]}")
 
-    def frames(self) -> np.ndarray:
-        """The bank, memory-mapped (S, height, width, 3) uint8."""
-        return np.load(self.path, mmap_mode="r")
+    def video(self, uid: str) -> Path:
+        """The regions of utterance ``uid``'s training frames, (n, height, width, 3) uint8 RGB."""
+        return self.path / f"{uid}.mkv"
 
 
 class Pca(Artifact):

@@ -32,15 +32,16 @@ def match_brightness(grey: np.ndarray, reference: np.ndarray, region: np.ndarray
 
 
 class FlowEstimator:
-    """Reusable flow estimator for one backend (the DIS object is built once)."""
+    """Reusable flow estimator for one backend (the DIS object is built once); ``finest_scale``:
+    DIS's finest pyramid level (0: refined to full resolution; 1: half resolution, upsampled)."""
 
-    def __init__(self, backend: str = "dis"):
+    def __init__(self, backend: str = "dis", finest_scale: int = 0):
         if backend not in BACKENDS:
             raise ValueError(f"unknown flow backend {backend!r}; expected one of {BACKENDS}")
         self.backend = backend
         if backend == "dis":
             self.dis = cv2.DISOpticalFlow_create(cv2.DISOPTICAL_FLOW_PRESET_MEDIUM)
-            self.dis.setFinestScale(0)
+            self.dis.setFinestScale(finest_scale)
 
     def __call__(self, reference: np.ndarray, image: np.ndarray) -> np.ndarray:
         """Flow from ``reference`` to ``image``, both (H, W) uint8 grey; (2, H, W) float32."""

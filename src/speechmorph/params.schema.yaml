@@ -155,6 +155,7 @@ properties:
       metric_every: {type: integer, minimum: 1, default: 5, description: Residual head motion is measured on every n-th frame of the corpus.}
       metric_phases: {type: integer, minimum: 1, default: 3, description: "Each utterance measures one share in k of those frames: every (n k)-th frame, from a phase in [0, k) set by the CRC-32 of its id (1: every n-th frame of every utterance)."}
       correspondences: {enum: [dense, sparse], default: dense, description: "How the tracker finds its grid points in a frame. dense: the dense optical flow (flow_backend) of the window around them (the thesis' way); sparse: pyramidal Lucas-Kanade at the points alone (about 2x faster tracking, a little less accurate)."}
+      tracking_flow_scale: {type: integer, minimum: 0, maximum: 3, default: 1, description: "With flow_backend dis, the finest pyramid level of the tracking flow (correspondences dense): 0 full resolution, 1 half (about 1.9x faster head tracking on GRID, the same residual). The registration to the reference and the residual measure use full-resolution flow."}
       refine_iterations: {type: integer, minimum: 1, default: 1, description: "Flow + residual homography passes per frame, each starting from the last pose (the first from the previous frame's)."}
       max_jump_share: {type: number, exclusiveMinimum: 0, default: 0.05, description: "A fit moving the head box by more than this share of the smaller frame side from the previous frame is implausible: the tracker retries from the identity, then keeps the previous pose."}
 

@@ -43,7 +43,7 @@ checkpoint derive_masks:
         benchmark_of("derive_masks")
     conda:
         ENV
-    threads: 1
+    threads: 2
     resources:
         mem_mb=800,
     params:

@@ -65,7 +65,7 @@ rule extract_texture_bank:
         motion=expand(Motion.pattern(RESULTS), uid=UTTERANCES),
         masks=rules.derive_masks.output.masks,
     output:
-        bank=TextureBank.pattern(RESULTS),
+        bank=directory(TextureBank.pattern(RESULTS)),
     log:
         f"{RESULTS}/logs/render/extract_texture_bank.log",
     benchmark:

@@ -104,33 +104,44 @@ class MotionEnergy:
 
     def __init__(self, reference: np.ndarray, head: np.ndarray, step: int = 2):
         from ..flow import FlowEstimator, to_grey
+        from ..parallel import PerThread
 
         self._grey = to_grey
         self.ref = to_grey(reference)
         self.head = head
-        self.flow = FlowEstimator("dis")
         self.step = step
         self.sums = {k: np.zeros(head.shape, np.float64) for k in ("speech", "rest", "all")}
         self.counts = {k: 0 for k in self.sums}
         self.utterances = 0
+        self.flow = PerThread(lambda: FlowEstimator("dis"))       # one per thread: DIS keeps state
 
     def _aligned(self, frame: np.ndarray) -> np.ndarray:
         from ..stabilize import homography, warp
 
         grey = self._grey(frame)
-        h, _ = homography.fit(*homography.correspondences(self.flow(self.ref, grey), self.head))
+        h, _ = homography.fit(*homography.correspondences(self.flow.get()(self.ref, grey), self.head))
         return warp.to_reference(grey, h).astype(np.float32)
 
-    def add_utterance(self, frames, speaking: list[bool]) -> None:
-        """``frames``: the (H, W, 3) uint8 frames of one utterance; ``speaking``: per frame, not silence."""
+    def deviations(self, frames, speaking: list[bool]) -> tuple[np.ndarray, list[bool]]:
+        """Of one utterance (``frames``: its (H, W, 3) uint8 frames; ``speaking``: per frame, not
+        silence), every ``step``-th frame's absolute deviation from the utterance's temporal median,
+        aligned to the reference, (n, H, W) float32, and whether it is speech (n,). Safe to call from
+        several threads at once."""
         keep = [(f, speaking[i]) for i, f in enumerate(frames) if i % self.step == 0 and i < len(speaking)]
         aligned = np.stack([self._aligned(f) for f, _ in keep])
-        dev = np.abs(aligned - np.median(aligned, axis=0))
-        for d, talking in zip(dev, (t for _, t in keep)):
-            for key in ("speech" if talking else "rest", "all"):
+        return np.abs(aligned - np.median(aligned, axis=0)), [t for _, t in keep]
+
+    def add(self, dev: np.ndarray, talking: list[bool]) -> None:
+        """One utterance's :meth:`deviations` added to the sums."""
+        for d, t in zip(dev, talking):
+            for key in ("speech" if t else "rest", "all"):
                 self.sums[key] += d
                 self.counts[key] += 1
         self.utterances += 1
+
+    def add_utterance(self, frames, speaking: list[bool]) -> None:
+        """``frames``: the (H, W, 3) uint8 frames of one utterance; ``speaking``: per frame, not silence."""
+        self.add(*self.deviations(frames, speaking))
 
     def average(self, key: str) -> np.ndarray:
         return (self.sums[key] / max(self.counts[key], 1)).astype(np.float32)

@@ -20,6 +20,7 @@ from ..atomic import write_npz
 from ..errors import InputError
 from ..media import frame_at, iter_frames
 from ..logs import Progress
+from ..parallel import ordered_map
 from . import auto
 
 log = logging.getLogger(__name__)
@@ -36,20 +37,27 @@ def load_image_mask(path: str | Path, shape: tuple[int, int]) -> np.ndarray:
     return img > 127
 
 
-def derive(reference: np.ndarray, utterances: list[tuple[Path, Path]], max_utterances: int) -> dict[str, np.ndarray]:
+def derive(reference: np.ndarray, utterances: list[tuple[Path, Path]], max_utterances: int,
+           threads: int = 1) -> dict[str, np.ndarray]:
     """Automatic masks on ``reference`` from the motion of up to ``max_utterances`` utterances (evenly spread).
 
-    ``utterances``: (video, frame_phones.tsv) per usable utterance.
+    ``utterances``: (video, frame_phones.tsv) per usable utterance; ``threads`` of them are
+    aligned at once (:func:`speechmorph.parallel.ordered_map`; the sums are taken in the
+    utterances' order, so the masks do not depend on it).
     """
     background = auto.background_mask(reference)
     head = auto.head_mask(background)
     energy = auto.MotionEnergy(reference, head)
     pick = np.unique(np.round(np.linspace(0, len(utterances) - 1, min(max_utterances, len(utterances)))))
     progress = Progress(log, "motion energy, utterances", len(pick))
-    for i in pick.astype(int):
+
+    def deviations(i: int) -> tuple[np.ndarray, list[bool]]:
         frames, phones = utterances[i]
         labels = [r.split("\t")[2] != SILENCE for r in Path(phones).read_text().splitlines()[1:]]
-        energy.add_utterance(iter_frames(frames), labels)
+        return energy.deviations(iter_frames(frames), labels)
+
+    for dev, talking in ordered_map(deviations, pick.astype(int), threads):
+        energy.add(dev, talking)
         progress.step()
     mouth = auto.mouth_mask(energy, head)
     eyes = auto.eye_mask(energy, head, mouth)
@@ -82,10 +90,11 @@ def read_reference(path: str | Path) -> dict:
 
 
 def masks_of_corpus(reference: dict, ingest_dirs: list[Path], align_dirs: list[Path], *, cfg: dict,
-                    truth: SyntheticTruth | None, out: Path) -> dict:
+                    truth: SyntheticTruth | None, out: Path, threads: int = 1) -> dict:
     """Masks on the reference frame (``reference.json``) of the corpus, written to ``out`` (see
     :func:`save`); returns the metrics (areas; IoU with the truth of the synthetic corpus).
-    ``cfg``: the ``masks`` params block; the folders pairwise, in the same order."""
+    ``cfg``: the ``masks`` params block; the folders pairwise, in the same order; ``threads``: as
+    :func:`derive`'s."""
     ingests = {d.name: d for d in map(IngestedUtterance, ingest_dirs)}
     aligned = {d.name: d for d in map(Alignment, align_dirs)}
     frame = frame_at(ingests[reference["id"]].frames, reference["frame"])
@@ -93,7 +102,7 @@ def masks_of_corpus(reference: dict, ingest_dirs: list[Path], align_dirs: list[P
     if cfg["source"] == "files":
         masks = {k: load_image_mask(cfg["files"][k], frame.shape[:2]) for k in NAMES}
     else:
-        masks = derive(frame, usable, cfg["utterances"])
+        masks = derive(frame, usable, cfg["utterances"], threads)
     save(out, masks, frame, feather_px=cfg["feather_px"])
     metrics = {"source": cfg["source"], "area_px": {k: int(v.sum()) for k, v in masks.items()}}
     if truth is not None:

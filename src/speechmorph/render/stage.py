@@ -20,6 +20,7 @@ from ..align.stage import load_aligner
 from ..trajectory import articulator
 from ..trajectory.data import read_frame_phones
 from . import selection, texture
+from .bank import FrameBank
 from .encode import write_mp4
 from .evaluation import markdown, summarize
 from .novel import phones_from_audio, phones_of, ping_pong
@@ -62,7 +63,7 @@ class Renderer:
                 self.selector = selection.Selector(bank, mouth_region.frames(), self.mouth.mmm,
                                                    selection.Costs(**(selection_costs or {})))
             else:
-                self.texturer = texture.Texturer(bank, TextureBank(texture_bank).frames(), self.mouth.mmm,
+                self.texturer = texture.Texturer(bank, FrameBank(TextureBank(texture_bank)), self.mouth.mmm,
                                                  texture.TextureSettings(**(samples or {})))
 
     @classmethod

@@ -33,11 +33,12 @@ import numpy as np
 
 from .. import media
 from ..artifacts import IngestedUtterance, Motion, Region
-from ..atomic import atomic_file
+from ..atomic import atomic_dir
 from ..logs import Progress
 from ..mmm.model import MMM
 from ..region_box import cut_reference
 from ..stabilize.warp import paste
+from .bank import write_index, write_utterance
 from .median import weighted_median
 from .selection import SampleBank
 
@@ -64,28 +65,28 @@ def texture_regions(frames, homographies: np.ndarray, masks: dict, box: dict) ->
 
 
 def write_bank(region_dir: Path, ingest_dirs: list[Path], motion_dirs: list[Path], masks: dict, out: Path) -> int:
-    """Write the texture bank (:class:`speechmorph.artifacts.TextureBank`) of the region ``region_dir``
-    from the utterances' camera frames and head motion (folders by utterance, pairwise; ``masks``:
-    the corpus masks); returns the number of training frames it holds."""
+    """Write the texture bank (:class:`speechmorph.artifacts.TextureBank`, :mod:`.bank`) of the region
+    ``region_dir`` from the utterances' camera frames and head motion (folders by utterance, pairwise;
+    ``masks``: the corpus masks); returns the number of training frames it holds."""
     region = Region(region_dir)
     index, box = region.index(), region.box()
     wanted = index["valid"] & ~index["holdout"]
     folders = {Path(i).name: (Path(i), Path(m)) for i, m in zip(ingest_dirs, motion_dirs)}
     uids = list(dict.fromkeys(index["utterance"][wanted].tolist()))
     progress = Progress(log, "texture bank: utterances resampled", len(uids))
-    with atomic_file(out) as tmp:
-        bank = np.lib.format.open_memmap(tmp, mode="w+", dtype=np.uint8,
-                                         shape=(len(wanted), box["height"], box["width"], 3))
+    entries = {}
+    with atomic_dir(out) as tmp:
         for uid in uids:
             rows = np.flatnonzero(wanted & (index["utterance"] == uid))
             ingest, motion = folders[uid]
-            frames = media.read_frames(IngestedUtterance(ingest).frames)
+            utterance = IngestedUtterance(ingest)
+            frames = media.read_frames(utterance.frames)
             homs = np.load(Motion(motion).homographies)
             at = index["frame"][rows]
-            bank[rows] = texture_regions(frames[at], homs[at], masks, box)
+            regions = texture_regions(frames[at], homs[at], masks, box)
+            entries |= write_utterance(tmp, uid, rows, regions, utterance.record["fps"])
             progress.step()
-        bank.flush()
-        del bank
+        write_index(tmp, rows=len(wanted), height=box["height"], width=box["width"], utterances=entries)
     return int(wanted.sum())
 
 
@@ -183,8 +184,11 @@ def nearest(bank: SampleBank, z: np.ndarray, session: np.ndarray, settings: Text
 def textures(bank: SampleBank, frames: np.ndarray, mmm: MMM, z: np.ndarray, alpha: np.ndarray, session: np.ndarray,
              settings: TextureSettings = TextureSettings()) -> np.ndarray:
     """The mouths (T, h, w, 3) float32 in [0, 1] of a trajectory ``z`` (T, d) with shapes ``alpha``
-    (T, N), from the texture bank ``frames`` (S, h, w, 3) uint8, rows as the region's (module text)."""
+    (T, N), from the texture bank ``frames`` ((S, h, w, 3) uint8, rows as the region's: an array or a
+    :class:`.bank.FrameBank`, whose rows it reads once) (module text)."""
     idx, weights = nearest(bank, z, session, settings)
+    used = np.unique(bank.rows[idx])
+    pixels = dict(zip(used.tolist(), frames[used]))
     out, w = [], settings.window
     for t in range(len(z)):
         target = mmm.synth_flow(alpha[t])
@@ -193,7 +197,7 @@ def textures(bank: SampleBank, frames: np.ndarray, mmm: MMM, z: np.ndarray, alph
         near = range(max(t - w, 0), min(t + w, len(z) - 1) + 1)
         chosen = np.concatenate([idx[s_] for s_ in near])
         weight = np.concatenate([weights[s_] / (1 + abs(s_ - t)) for s_ in near])
-        warped = np.stack([warp_to_shape(np.asarray(frames[bank.rows[j]], np.float32) / 255,
+        warped = np.stack([warp_to_shape(np.asarray(pixels[bank.rows[j]], np.float32) / 255,
                                          mmm.synth_flow(bank.alpha[j]), target, points, settings.warp_smoothing, keep)
                            for j in chosen])
         out.append(weighted_median(warped, weight))

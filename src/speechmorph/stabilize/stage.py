@@ -101,8 +101,9 @@ def estimate_motion(ingest_dir: Path, masks: dict, *, cfg: dict, out_dir: Path) 
     The utterance's first non-blank frame is registered to the reference by its face core
     (:mod:`.register`; a similarity, robust across recording sessions), refined by flow against
     the reference when that fit is plausible (same session); that frame, warped onto the
-    reference, is then the image every frame is tracked against (:mod:`.track`). ``cfg`` is the
-    ``stabilize`` params block.
+    reference, is then the image every frame is tracked against (:mod:`.track`), by a flow whose
+    finest level is ``tracking_flow_scale`` (the registration's flow and the residual measure's are
+    full resolution). ``cfg`` is the ``stabilize`` params block.
     """
     ingest = IngestedUtterance(ingest_dir)
     if not ingest.ok:
@@ -122,7 +123,8 @@ def estimate_motion(ingest_dir: Path, masks: dict, *, cfg: dict, out_dir: Path) 
     kind = cfg["correspondences"]
     start = HeadTracker(matcher(kind, est, ref, region), box, iterations, jump, start=similarity)(first)
     own_ref = warp.to_reference(first, start.h)
-    tracker = HeadTracker(matcher(kind, est, own_ref, region), box, iterations, jump, start=start.h)
+    tracking = FlowEstimator(cfg["flow_backend"], finest_scale=cfg["tracking_flow_scale"])
+    tracker = HeadTracker(matcher(kind, tracking, own_ref, region), box, iterations, jump, start=start.h)
     first_region = cv2.warpPerspective(region.astype(np.uint8), start.h, region.shape[::-1]).astype(bool)
     first_window = Window.around(first_region)
     poses, before, within = [], [], []
