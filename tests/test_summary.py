@@ -82,6 +82,15 @@ def test_fill_rewrites_only_the_generated_blocks(tmp_path):
     assert reference.fill(new, tmp_path) == new
 
 
+def test_the_disk_a_run_takes_counts_its_files_once_and_no_linked_file(tmp_path):
+    (tmp_path / "run" / "a" / "b").mkdir(parents=True)
+    (tmp_path / "run" / "a" / "b" / "x.bin").write_bytes(b"1" * 1000)
+    (tmp_path / "run" / "y.bin").write_bytes(b"2" * 234)
+    (tmp_path / "big.bin").write_bytes(b"3" * 5000)
+    (tmp_path / "run" / "link.bin").symlink_to(tmp_path / "big.bin")
+    assert reference.disk_bytes(tmp_path / "run") == 1234
+
+
 def test_sweeps_join_a_reference_only_after_a_run_that_reproduces_it(tmp_path):
     """add_sweeps: the sweeps after a later run that reproduces the reference's figures join it
     (their own commit in the sweep tables' caption, the sweep's wall time in the cost); after a

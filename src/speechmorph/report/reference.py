@@ -42,6 +42,7 @@ BLOCK = re.compile(r"(<!-- reference: (\S+) (\S+)( pivot)? -->\n)(.*?)(<!-- /ref
 #: A run's cost, as the reference lists it: name -> (label, digits).
 COST_LABELS = {"wall_min": ("`snakemake all`, every job run, wall (min)", 1),
                "peak_rss_gb": ("peak resident memory of the run (GB)", 2),
+               "disk_gb": ("the run's results on disk, `du -sb` (GB)", 2),
                "jobs_summed_min": ("the jobs' time summed, as on one core (min)", 1),
                "render_fps_default": ("rendering, default: frames/s on one core", 1),
                "render_fps_thesis": ("rendering, thesis-exact: frames/s on one core", 1),
@@ -60,12 +61,13 @@ def run_figures(results: Path) -> dict:
 
 def cost(results: Path, wall_s: float | None, peak_rss_mb: float | None, sweeps_wall_s: float | None = None) -> dict:
     """What the run at ``results`` took: its jobs' summed time and per-frame speeds (benchmark and
-    timing files), and the wall time and peak memory measured around it (and around `snakemake
-    sweeps` after it) when given."""
+    timing files), its files' size (GB of 10^9 bytes, as ``du -sb``), and the wall time and peak
+    memory measured around it (and around `snakemake sweeps` after it) when given."""
     results = Path(results)
     costs = rule_costs(sorted(results.glob("benchmarks/*/*.tsv")))
     rates = speeds(sorted(results.glob("timing/*/*.json")))
-    out = {"jobs_summed_min": round(sum(r["summed_s"] for r in costs) / 60, 1)}
+    out = {"jobs_summed_min": round(sum(r["summed_s"] for r in costs) / 60, 1),
+           "disk_gb": round(disk_bytes(results) / 1e9, 2)}
     for name, key in (("render_fps_default", "rendering, default method"), ("render_fps_thesis", "rendering, thesis method"),
                       ("analysis_fps", "MMM analysis")):
         out[name] = next(round(v, 1) for k, v in rates.items() if k.startswith(key))
@@ -76,6 +78,11 @@ def cost(results: Path, wall_s: float | None, peak_rss_mb: float | None, sweeps_
     if sweeps_wall_s is not None:
         out["sweeps_wall_min"] = round(sweeps_wall_s / 60, 1)
     return _ordered(out)
+
+
+def disk_bytes(folder: Path) -> int:
+    """The apparent size of the files under ``folder`` (bytes; symbolic links not followed)."""
+    return sum(p.lstat().st_size for p in Path(folder).rglob("*") if p.is_file() and not p.is_symlink())
 
 
 def _ordered(spent: dict) -> dict:
