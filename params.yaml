@@ -48,7 +48,7 @@ stabilize:                  # 5.2
                             # thesis' dense flow) | sparse (Lucas-Kanade at the points alone: 2x faster, a little
                             # worse on GRID; README "Preprocessing")
   tracking_flow_scale: 1    # dense tracking, dis: the flow's finest pyramid level (0: full resolution; 1: half, the
-                            # head motion job 1.9x faster, the same residual on GRID: docs/preprocessing.md)
+                            # head motion jobs 2x faster, residual 0.27 px against 0.26 on GRID: docs/preprocessing.md)
   crop_margin_px: null      # null: chosen from the largest measured corner motion
   metric_every: 5           # residual motion measured on every n-th frame of the corpus,
   metric_phases: 3          # each utterance measuring a 1/k share of them (every (n k)-th frame from a phase set

@@ -42,7 +42,7 @@ BLOCK = re.compile(r"(<!-- reference: (\S+) (\S+)( pivot)? -->\n)(.*?)(<!-- /ref
 #: A run's cost, as the reference lists it: name -> (label, digits).
 COST_LABELS = {"wall_min": ("`snakemake all`, every job run, wall (min)", 1),
                "peak_rss_gb": ("peak resident memory of the run (GB)", 2),
-               "disk_gb": ("the run's results on disk, `du -sb` (GB)", 2),
+               "disk_gb": ("the run's results on disk: the size of its files (GB)", 2),
                "jobs_summed_min": ("the jobs' time summed, as on one core (min)", 1),
                "render_fps_default": ("rendering, default: frames/s on one core", 1),
                "render_fps_thesis": ("rendering, thesis-exact: frames/s on one core", 1),
