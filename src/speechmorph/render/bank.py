@@ -1,8 +1,7 @@
 """The default method's texture bank on disk (:class:`speechmorph.artifacts.TextureBank`): each
 training utterance's Lanczos regions (:func:`.texture.texture_regions`) as one lossless video
-(FFV1, :func:`speechmorph.media.write_video`, every frame a keyframe; a third of the raw array's
-size), and
-:class:`FrameBank`, which reads rows of it back as an array's rows are read."""
+(FFV1, :func:`speechmorph.media.write_video`, every frame a keyframe; on GRID 177 MB against 501 MB
+as one uint8 array), and :class:`FrameBank`, which reads rows of it as an array's rows are read."""
 
 from __future__ import annotations
 

@@ -61,7 +61,7 @@ def run_figures(results: Path) -> dict:
 
 def cost(results: Path, wall_s: float | None, peak_rss_mb: float | None, sweeps_wall_s: float | None = None) -> dict:
     """What the run at ``results`` took: its jobs' summed time and per-frame speeds (benchmark and
-    timing files), its files' size (GB of 10^9 bytes, as ``du -sb``), and the wall time and peak
+    timing files), the size of its files (GB of 10^9 bytes), and the wall time and peak
     memory measured around it (and around `snakemake sweeps` after it) when given."""
     results = Path(results)
     costs = rule_costs(sorted(results.glob("benchmarks/*/*.tsv")))
