@@ -16,9 +16,9 @@ others, one line per background and variant), ping-ponged and in its session, as
 are; and measured against its real clip: by dlib landmarks the opening correlation and LMD
 (:mod:`speechmorph.lipsync.measures`), by :mod:`speechmorph.lipsync.appearance` teeth recall and
 precision, the teeth share, sharpness and frame-to-frame change as ratios to the real clip's,
-lip ΔE; mouth-region PSNR / SSIM against the real (stabilized) region (on its own frames only); and the objective observer
-of the Turing stage (its viewer features, 5 folds, the mean over ``turing.observer_fold_seeds``
-fold assignments) telling the renders from the real clips. Landmarks, appearance and observer are
+lip ΔE; mouth-region PSNR / SSIM against the real (stabilized) region (onto its own frames only);
+and the objective observer of the Turing stage (its viewer features, 5 folds, the mean over
+``turing.observer_fold_seeds`` fold assignments) telling the renders from the real clips. Landmarks, appearance and observer are
 measured, as the stages measure them, on clips through the renders' H.264 encoder (the real ones
 too: the ceiling's clips).
 """

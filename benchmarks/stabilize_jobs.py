@@ -89,7 +89,8 @@ def main() -> None:
     masks = CorpusMasks.of(r).arrays()
     box = box_for(masks, {k: params["mmm"][k] for k in ("region", "region_grow")},
                   read_json(r / "stabilize" / "crop.json")["margin_px"])
-    ingests = [p for p in sorted((r / "corpus" / "utterances").iterdir()) if IngestedUtterance(p).ok][:: args.step][: args.clips]
+    usable = [p for p in sorted((r / "corpus" / "utterances").iterdir()) if IngestedUtterance(p).ok]
+    ingests = usable[:: args.step][: args.clips]
     clips = Clips(ingests, masks, box, sum(IngestedUtterance(p).record["frames"] for p in ingests))
     cfg = params["stabilize"]
     variants = {"metric_phases 1": dict(cfg, metric_phases=1), f"metric_phases {cfg['metric_phases']}": cfg,
