@@ -18,9 +18,9 @@ are; and measured against its real clip: by dlib landmarks the opening correlati
 precision, the teeth share, sharpness and frame-to-frame change as ratios to the real clip's,
 lip ΔE; mouth-region PSNR / SSIM against the real (stabilized) region (onto its own frames only);
 and the objective observer of the Turing stage (its viewer features, 5 folds, the mean over
-``turing.observer_fold_seeds`` fold assignments) telling the renders from the real clips. Landmarks, appearance and observer are
-measured, as the stages measure them, on clips through the renders' H.264 encoder (the real ones
-too: the ceiling's clips).
+``turing.observer_fold_seeds`` fold assignments) telling the renders from the real clips.
+Landmarks, appearance and observer are measured, as the stages measure them, on clips through the
+renders' H.264 encoder (the real ones too: the ceiling's clips).
 """
 
 from __future__ import annotations
@@ -170,6 +170,8 @@ def main() -> None:
     detector, frames, fps = LandmarkDetector(), region.frames(), params["corpus"]["fps"]
     real_of, real_seen = {}, {}
     backgrounds = (args.background or [Background.of(r).utterance()]) if args.onto == "background" else [None]
+    footage_of = {b: (media.read_frames(IngestedUtterance.of(r, uid=b).frames),
+                      np.load(Motion.of(r, uid=b).homographies)) for b in backgrounds if b is not None}
     for u in test:
         video = media.read_frames(IngestedUtterance.of(r, uid=u.id).frames)
         lm = real_lm.get(u.id)
@@ -183,9 +185,6 @@ def main() -> None:
     dumped = {f"real|{u}": f for u, f in real_seen.items()}
     for onto, name in [(b, v) for b in backgrounds for v in args.variant or VARIANTS]:
         kind, which, settings, kernel, gv = VARIANTS[name]
-        if onto is not None:
-            onto_frames = (media.read_frames(IngestedUtterance.of(r, uid=onto).frames),
-                           np.load(Motion.of(r, uid=onto).homographies))
         art = art_of(gv)
         rows, lips, images, seen, spent, count = [], [], [], {}, 0.0, 0
         for u in test:
@@ -194,8 +193,9 @@ def main() -> None:
                  else art.trajectory(u.phones))
             footage = u.id if onto is None else onto
             if onto is not None:
-                order = ping_pong(min(len(onto_frames[0]), len(onto_frames[1])), len(z))
-                video, homs = onto_frames[0][order], onto_frames[1][order]
+                frames_of, homs_of = footage_of[onto]
+                order = ping_pong(min(len(frames_of), len(homs_of)), len(z))
+                video, homs = frames_of[order], homs_of[order]
             alpha, beta = art.parameters_of(z, footage)
             t1 = time.perf_counter()
             if kind == "mmm":

@@ -187,8 +187,9 @@ def textures(bank: SampleBank, frames: np.ndarray, mmm: MMM, z: np.ndarray, alph
     (T, N), from the texture bank ``frames`` ((S, h, w, 3) uint8, rows as the region's: an array or a
     :class:`.bank.FrameBank`, whose rows it reads once) (module text)."""
     idx, weights = nearest(bank, z, session, settings)
-    used = np.unique(bank.rows[idx])
-    pixels = dict(zip(used.tolist(), frames[used]))
+    used = np.unique(idx)                       # each candidate's pixels and shape, once per clip
+    source = {j: (np.asarray(image, np.float32) / 255, mmm.synth_flow(bank.alpha[j]))
+              for j, image in zip(used.tolist(), frames[bank.rows[used]])}
     out, w = [], settings.window
     for t in range(len(z)):
         target = mmm.synth_flow(alpha[t])
@@ -197,9 +198,7 @@ def textures(bank: SampleBank, frames: np.ndarray, mmm: MMM, z: np.ndarray, alph
         near = range(max(t - w, 0), min(t + w, len(z) - 1) + 1)
         chosen = np.concatenate([idx[s_] for s_ in near])
         weight = np.concatenate([weights[s_] / (1 + abs(s_ - t)) for s_ in near])
-        warped = np.stack([warp_to_shape(np.asarray(pixels[bank.rows[j]], np.float32) / 255,
-                                         mmm.synth_flow(bank.alpha[j]), target, points, settings.warp_smoothing, keep)
-                           for j in chosen])
+        warped = np.stack([warp_to_shape(*source[j], target, points, settings.warp_smoothing, keep) for j in chosen])
         out.append(weighted_median(warped, weight))
     return np.clip(np.stack(out), 0, 1).astype(np.float32)
 
