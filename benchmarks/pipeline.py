@@ -13,7 +13,8 @@ all its jobs (``wait4``'s rusage of the process tree); peak resident memory of t
 single process (MB); what the stage added under ``results/<corpus>`` (MB, allocated
 blocks). ``--synthetic N`` runs the synthetic corpus with N utterances
 (``results/synthetic_N``). The stages run one after another, so the summed wall time is
-at least that of one ``snakemake all``, which may overlap stages.
+at least that of one ``snakemake all``, which may overlap stages. Like ``make all``, every run
+writes bytecode (``PYTHONDONTWRITEBYTECODE`` unset), so a job does not recompile its imports.
 
 ``--compare COMMIT`` instead runs ``snakemake all`` from empty results twice, one after the
 other on this machine: in a git worktree of COMMIT (the baseline), then in one of HEAD (this
@@ -89,6 +90,9 @@ def main() -> None:
     ap.add_argument("--compare", metavar="COMMIT", help="run COMMIT and HEAD from empty results, one after the other")
     ap.add_argument("--keep", action="store_true", help="with --compare: keep the worktrees and their results")
     args = ap.parse_args()
+    # As `make all` runs it (Makefile): every rule job is a fresh Python process, and without
+    # cached bytecode each one would recompile every module it imports.
+    os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
     if args.compare:
         print(compare(args.compare, args.configfile, args.cores, keep=args.keep))
         return

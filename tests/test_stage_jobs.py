@@ -35,21 +35,20 @@ def test_clip_paths_of_files_or_a_folder(tmp_path):
         (tmp_path / name).write_bytes(b"")
     assert clip_paths([tmp_path]) == {"u1": tmp_path / "u1.mp4", "u2": tmp_path / "u2.mp4"}
     assert clip_paths([tmp_path / "u2.mp4"]) == {"u2": tmp_path / "u2.mp4"}
+    assert clip_paths(str(tmp_path)) == clip_paths([tmp_path])
 
 
 def test_evaluate_heldout_summarises_each_method(tmp_path):
-    comparisons, timings = [], []
+    folders, timings = [], []
     for method, level in (("thesis", 20.0), ("default", 30.0)):
-        for uid in ("a", "b"):
-            path = tmp_path / method / f"{uid}.npz"
-            path.parent.mkdir(exist_ok=True)
-            np.savez(path, id=uid, psnr_db=np.full(4, level + (uid == "b")), ssim=np.full(4, 0.5), lip_correlation=0.9,
-                     frames=4)
-            comparisons.append(path)
-            timings.append(tmp_path / "timing" / f"{method}_{uid}.json")
-            timing.write(timings[-1], {"frames": 4, "seconds": 0.5 if method == "default" else 0.25})
-    videos = [tmp_path / "default" / "b.mp4", tmp_path / "default" / "a.mp4"]
-    result = evaluate_heldout(comparisons, videos, timings, method="default", metrics=tmp_path / "m.json",
+        folders.append(tmp_path / method)
+        folders[-1].mkdir()
+        for uid in ("b", "a"):
+            np.savez(folders[-1] / f"{uid}.npz", id=uid, psnr_db=np.full(4, level + (uid == "b")), ssim=np.full(4, 0.5),
+                     lip_correlation=0.9, frames=4)
+        timings.append(tmp_path / "timing" / f"{method}.json")
+        timing.write(timings[-1], {"frames": 8, "seconds": 1.0 if method == "default" else 0.5})
+    result = evaluate_heldout(folders, timings, method="default", metrics=tmp_path / "m.json",
                               table=tmp_path / "t.md", timing_out=tmp_path / "speed.json")
     metrics = json.loads((tmp_path / "m.json").read_text())
     assert metrics["method"] == "default" and metrics["psnr_db_mean"] == 30.5
@@ -57,9 +56,10 @@ def test_evaluate_heldout_summarises_each_method(tmp_path):
     speed = json.loads((tmp_path / "speed.json").read_text())
     assert speed["render_frames_per_s_one_core"] == {"default": 8, "thesis": 16}
     assert result["video"] == tmp_path / "default" / "a.mp4" and "| thesis | a |" in (tmp_path / "t.md").read_text()
+    (tmp_path / "none").mkdir()
     with pytest.raises(ValueError, match="no held-out utterance"):
-        evaluate_heldout([], [], [], method="default", metrics=tmp_path / "m2.json", table=tmp_path / "t2.md",
-                         timing_out=tmp_path / "s2.json")
+        evaluate_heldout([tmp_path / "none"], [], method="default", metrics=tmp_path / "m2.json",
+                         table=tmp_path / "t2.md", timing_out=tmp_path / "s2.json")
 
 
 def test_speeds_read_the_timing_files(tmp_path):

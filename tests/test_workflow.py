@@ -289,7 +289,7 @@ def _the_default_mouths_by_each_synthesis(repo: Path) -> None:
     heldout = repo / "results" / "ci" / "render" / "heldout"
     samples, thesis = np.load(heldout / "default" / "syn0002.npz"), heldout / "thesis" / "syn0002.npz"
     thesis_written = thesis.stat().st_mtime_ns
-    targets = str((heldout / "default" / "syn0002.npz").relative_to(repo)), str(thesis.relative_to(repo))
+    targets = str((heldout / "default").relative_to(repo)), str((heldout / "thesis").relative_to(repo))
     regions = {"samples": samples["synthetic_regions"]}
     for synthesis in ("mmm", "selection"):
         run(repo, *targets, overlay={"render": {"synthesis": synthesis}})

@@ -6,10 +6,7 @@
 LIPSYNC_DIR = f"{RESULTS}/lipsync"
 #: Clip set name -> a function of no argument giving its videos.
 LIPSYNC_SETS = {
-    **{
-        f"heldout_{m}": (lambda m=m: expand(rules.render_heldout.output.video, method=[m], uid=rendered_ids()))
-        for m in METHODS
-    },
+    **{f"heldout_{m}": (lambda m=m: [heldout_renders(m)]) for m in METHODS},
     **{f"from_audio_{m}": (lambda m=m: expand(rules.render_from_audio.output.renders, method=[m])) for m in METHODS},
 }
 
@@ -92,8 +89,8 @@ rule plot_mouth_detail:
         landmarks=rules.lipsync_real_landmarks.output.landmarks,
         appearance=rules.lipsync_real_landmarks.output.appearance,
         utterances=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=rendered_ids()),
-        thesis=lambda wc: expand(rules.render_heldout.output.video, method=["thesis"], uid=rendered_ids()),
-        default=lambda wc: expand(rules.render_heldout.output.video, method=["default"], uid=rendered_ids()),
+        thesis=heldout_renders("thesis"),
+        default=heldout_renders("default"),
     output:
         figure=report(f"{RESULTS}/report/mouth_detail.png", caption="../report/mouth_detail.rst", category="Rendering"),
     log:

@@ -81,11 +81,13 @@ rule extract_texture_bank:
         "../scripts/extract_texture_bank.py"
 
 
+# One job per method renders every held-out utterance of the error table (a job's start-up, its
+# imports and models, costs about what one utterance's render does).
 rule render_heldout:
     input:
-        utterance=IngestedUtterance.pattern(RESULTS),
-        motion=Motion.pattern(RESULTS),
-        aligned=Alignment.pattern(RESULTS),
+        utterances=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=rendered_ids()),
+        motion=lambda wc: expand(Motion.pattern(RESULTS), uid=rendered_ids()),
+        aligned=lambda wc: expand(Alignment.pattern(RESULTS), uid=rendered_ids()),
         region=rules.extract_region.output.region,
         flows=rules.compute_flows.output.flows,
         articulator=lambda wc: ARTICULATORS[wc.method],
@@ -93,13 +95,12 @@ rule render_heldout:
         analysis=rules.merge_analysis.output.analysis,
         texture=texture_of(None),
     output:
-        video=f"{RENDER_DIR}/heldout/{{method}}/{{uid}}.mp4",
-        comparison=f"{RENDER_DIR}/heldout/{{method}}/{{uid}}.npz",
-        timing=timing_of("render_heldout", "method", "uid"),
+        renders=directory(f"{RENDER_DIR}/heldout/{{method}}"),
+        timing=timing_of("render_heldout", "method"),
     log:
-        f"{RESULTS}/logs/render/heldout/{{method}}/{{uid}}.log",
+        f"{RESULTS}/logs/render/heldout_{{method}}.log",
     benchmark:
-        benchmark_of("render_heldout", "method", "uid")
+        benchmark_of("render_heldout", "method")
     wildcard_constraints:
         method="|".join(METHODS),
     conda:
@@ -109,6 +110,7 @@ rule render_heldout:
         mem_mb=800,
     params:
         **synthesis_of(None),
+        ids=rendered_ids,
         top_k=config["synthesis"]["top_k_beta"],
         seed=config["seed"],
         code=code_digest("render_heldout.py"),
@@ -116,11 +118,15 @@ rule render_heldout:
         "../scripts/render_heldout.py"
 
 
+def heldout_renders(method):
+    """The folder of rule render_heldout's renders of ``method``: ``<uid>.mp4`` and ``<uid>.npz``."""
+    return rules.render_heldout.output.renders.format(method=method)
+
+
 rule evaluate_renders:
     input:
-        comparisons=lambda wc: expand(rules.render_heldout.output.comparison, method=METHODS, uid=rendered_ids()),
-        videos=lambda wc: expand(rules.render_heldout.output.video, method=[METHOD], uid=rendered_ids()),
-        timings=lambda wc: expand(rules.render_heldout.output.timing, method=METHODS, uid=rendered_ids()),
+        renders=expand(rules.render_heldout.output.renders, method=METHODS),
+        timings=expand(rules.render_heldout.output.timing, method=METHODS),
     output:
         metrics=f"{RESULTS}/metrics/render.json",
         table=f"{RENDER_DIR}/heldout_table.md",
@@ -303,8 +309,8 @@ rule render_from_audio:
 rule side_by_side:
     input:
         utterance=IngestedUtterance.pattern(RESULTS),
-        thesis=f"{RENDER_DIR}/heldout/thesis/{{uid}}.mp4",
-        default=f"{RENDER_DIR}/heldout/default/{{uid}}.mp4",
+        thesis=heldout_renders("thesis"),
+        default=heldout_renders("default"),
     output:
         video=f"{RESULTS}/report/side_by_side_{{uid}}.mp4",
     log:

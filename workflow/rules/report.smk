@@ -62,8 +62,7 @@ rule timing_table:
     input:
         timings=TIMING_FILES,
         metrics=[f"{RESULTS}/metrics/{stage}.json" for stage in ("stabilize", "mmm", "render", "trajectory", "turing")],
-        benchmarks=lambda wc: BENCHMARK_FILES
-        + expand(benchmark_of("render_heldout", "method", "uid"), method=METHODS, uid=rendered_ids()),
+        benchmarks=BENCHMARK_FILES + expand(benchmark_of("render_heldout", "method"), method=METHODS),
     output:
         table=report(f"{RESULTS}/timing/table_timing.md", caption="../report/table_timing.rst", category="Timing"),
     log:

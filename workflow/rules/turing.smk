@@ -35,10 +35,9 @@ rule encode_real_clip:
 rule export_turing:
     input:
         real=lambda wc: expand(rules.encode_real_clip.output.video, uid=turing_ids()),
-        synthetic=lambda wc: expand(rules.render_heldout.output.video, method=[METHOD], uid=turing_ids()),
-        thesis=lambda wc: expand(rules.render_heldout.output.video, method=["thesis"], uid=turing_ids()),
+        synthetic=heldout_renders(METHOD),
+        thesis=heldout_renders("thesis"),
         practice_real=lambda wc: expand(rules.encode_real_clip.output.video, uid=practice_ids()),
-        practice_synthetic=lambda wc: expand(rules.render_heldout.output.video, method=[METHOD], uid=practice_ids()),
         media_check=lambda wc: expand(rules.encode_real_clip.output.video, uid=background_uid()),
         utterances=lambda wc: expand(
             IngestedUtterance.pattern(RESULTS), uid=[*turing_ids(), *practice_ids(), background_uid()]
@@ -68,10 +67,7 @@ rule export_turing:
 # (render.heldout_utterances), with the landmarks and mouth appearance of the lip-sync stage.
 rule analyze_turing:
     input:
-        **{
-            m: (lambda wc, m=m: expand(rules.render_heldout.output.video, method=[m], uid=rendered_ids()))
-            for m in METHODS
-        },
+        **{m: heldout_renders(m) for m in METHODS},
         **{f"{m}_landmarks": f"{LIPSYNC_DIR}/landmarks/heldout_{m}.npz" for m in METHODS},
         **{f"{m}_appearance": f"{LIPSYNC_DIR}/appearance/heldout_{m}.npz" for m in METHODS},
         export=rules.export_turing.output.export,

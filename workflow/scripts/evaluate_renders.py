@@ -8,6 +8,6 @@ from speechmorph.report.render_figures import plot_heldout
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
 o = sm.output
-result = evaluate_heldout(sm.input.comparisons, sm.input.videos, sm.input.timings, method=sm.params.method,
-                          metrics=o.metrics, table=o.table, timing_out=o.timing)
+result = evaluate_heldout(sm.input.renders, sm.input.timings, method=sm.params.method, metrics=o.metrics,
+                          table=o.table, timing_out=o.timing)
 plot_heldout(result, sm.params.method, frames_out=o.frames, compositing_out=o.compositing, corpus_name=sm.params.corpus_name)

@@ -1,15 +1,15 @@
-"""Rule render_heldout: a held-out utterance rendered by one articulation method from its own
-alignment onto its own real frames (re-synthesis), compared with the real video in the MMM region."""
+"""Rule render_heldout: the held-out utterances rendered by one articulation method from their own
+alignment onto their own real frames (re-synthesis), each compared with the real video in the MMM region."""
 
 from speechmorph import timing
 from speechmorph.logs import start_job
-from speechmorph.render.stage import Renderer, render_heldout
+from speechmorph.render.stage import Renderer, render_heldout_set
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
-log = start_job(sm)
+start_job(sm)
 i, p = sm.input, sm.params
 renderer = Renderer.from_rule(i, p, sm.wildcards.method, fps=None)
-result = render_heldout(renderer, i.utterance, i.aligned, i.motion, i.region, video=sm.output.video,
-                        comparison=sm.output.comparison)
-log.info("%s (%s): %s", sm.wildcards.uid, sm.wildcards.method, result)
-timing.write(sm.output.timing, {"frames": result["frames"], "seconds": round(result["seconds"], 3)})
+results = render_heldout_set(renderer, list(p.ids), i.utterances, i.aligned, i.motion, i.region,
+                             out_dir=sm.output.renders)
+timing.write(sm.output.timing, {"frames": sum(r["frames"] for r in results.values()),
+                                "seconds": round(sum(r["seconds"] for r in results.values()), 3)})

@@ -114,9 +114,10 @@ def table(real: dict, sets: dict[str, dict[str, dict]], max_lag: int) -> tuple[d
     return rows, summaries
 
 
-def clip_paths(videos: list[Path]) -> dict[str, Path]:
-    """uid -> video of a clip set given as mp4 files, or as one folder of them (renders from audio)."""
-    videos = [Path(p) for p in videos]
+def clip_paths(videos: list[Path] | Path) -> dict[str, Path]:
+    """uid -> video of a clip set given as mp4 files, or as one folder of them (the renders from
+    audio and the held-out ones), alone or in a list."""
+    videos = [Path(videos)] if isinstance(videos, (str, Path)) else [Path(p) for p in videos]
     if len(videos) == 1 and videos[0].is_dir():
         videos = sorted(videos[0].glob("*.mp4"))
     return {p.stem: p for p in videos}

@@ -135,6 +135,21 @@ def render_heldout(renderer: Renderer, ingest_dir: Path, aligned_dir: Path, moti
             "ssim": float(np.mean(cmp["ssim"])), "lip_correlation": cmp["lip_opening_correlation"]}
 
 
+def render_heldout_set(renderer: Renderer, ids: list[str], ingest_dirs: list[Path], aligned_dirs: list[Path],
+                       motion_dirs: list[Path], region_dir: Path, *, out_dir: Path) -> dict[str, dict]:
+    """:func:`render_heldout` of each utterance of ``ids`` (the three folder lists in its order)
+    into ``out_dir`` (``<id>.mp4``, ``<id>.npz``; written whole or not at all); returns each one's figures."""
+    results = {}
+    progress = Progress(log, f"held-out renders ({renderer.method})", len(ids))
+    with atomic_dir(out_dir) as tmp:
+        for uid, ingest, aligned, motion in zip(ids, ingest_dirs, aligned_dirs, motion_dirs, strict=True):
+            results[uid] = render_heldout(renderer, ingest, aligned, motion, region_dir, video=tmp / f"{uid}.mp4",
+                                          comparison=tmp / f"{uid}.npz")
+            log.info("%s (%s): %s", uid, renderer.method, results[uid])
+            progress.step()
+    return results
+
+
 def render_from_audio(renderer: Renderer, ingest_dirs: list[Path], background_dir: Path, background_motion: Path, *,
                       out_dir: Path, dictionary_extra: str | None) -> dict:
     """Every utterance of ``ingest_dirs`` rendered from its audio and transcript alone (force-aligned
@@ -175,16 +190,17 @@ def encode_real_clip(ingest_dir: Path, out: Path) -> int:
                      audio_rate=rate)
 
 
-def evaluate_heldout(comparisons: list[Path], videos: list[Path], timings: list[Path], *, method: str, metrics: Path,
-                     table: Path, timing_out: Path) -> dict:
-    """The held-out table of every method (the comparisons' folder name) and ``metrics/render.json``
-    (the chosen ``method``'s figures); the render speed of each method from the render jobs' timing
-    files ``timings`` (``<method>_<uid>.json``, frames and seconds) to ``timing_out``; returns
-    {"summaries", "parts", "video"}: the chosen method's comparisons and the video of its first for
-    the figures."""
+def evaluate_heldout(folders: list[Path], timings: list[Path], *, method: str, metrics: Path, table: Path,
+                     timing_out: Path) -> dict:
+    """The held-out table of every method (the render folders ``folders``, each named by its method,
+    of :func:`render_heldout_set`) and ``metrics/render.json`` (the chosen ``method``'s figures);
+    the render speed of each method from the render jobs' timing files ``timings`` (``<method>.json``,
+    frames and seconds) to ``timing_out``; returns {"summaries", "parts", "video"}: the chosen
+    method's comparisons and the video of its first for the figures."""
     by_method = {}
-    for path in map(Path, comparisons):
-        by_method.setdefault(path.parent.name, []).append(np.load(path))
+    for folder in map(Path, folders):
+        for path in sorted(folder.glob("*.npz")):
+            by_method.setdefault(folder.name, []).append(np.load(path))
     if not by_method:
         raise ValueError("render: no held-out utterance to evaluate (the corpus has fewer utterances than "
                          "mmm.holdout_every; set it smaller)")
@@ -200,5 +216,5 @@ def evaluate_heldout(comparisons: list[Path], videos: list[Path], timings: list[
                                                                for m, (f, t) in sorted(spent.items())},
                               "method": method})
     parts = by_method[method]
-    video = next(p for p in map(Path, videos) if p.stem == str(parts[0]["id"]))
+    video = next(Path(f) for f in folders if Path(f).name == method) / f"{parts[0]['id']}.mp4"
     return {"summaries": summaries, "parts": parts, "video": video}

@@ -23,14 +23,16 @@ from .trials import TURING_PARADIGMS, attention_checks_for
 
 
 def export_job(i, p, out: Path) -> dict:
-    """Rule export_turing: the export of the test clips (``i.real``, ``i.synthetic``, ``i.thesis``
-    of ``p.uids``), the practice clips (of ``p.practice_uids``) and the media check clip, with the
-    transcripts of the ingested utterances ``i.utterances``."""
+    """Rule export_turing: the export of the test clips (``i.real`` of ``p.uids``, and theirs in the
+    held-out render folders ``i.synthetic``, ``i.thesis``), the practice clips (of ``p.practice_uids``)
+    and the media check clip, with the transcripts of the ingested utterances ``i.utterances``."""
+    synthetic, thesis = Path(i.synthetic), Path(i.thesis)
     clips, practice = {}, {}
-    for uid, real, synthetic, thesis in zip(p.uids, i.real, i.synthetic, i.thesis):
-        clips.update({(uid, "real"): Path(real), (uid, "synthetic"): Path(synthetic), (uid, "thesis"): Path(thesis)})
-    for uid, real, synthetic in zip(p.practice_uids, i.practice_real, i.practice_synthetic):
-        practice.update({(uid, "real"): Path(real), (uid, "synthetic"): Path(synthetic)})
+    for uid, real in zip(p.uids, i.real):
+        clips.update({(uid, "real"): Path(real), (uid, "synthetic"): synthetic / f"{uid}.mp4",
+                      (uid, "thesis"): thesis / f"{uid}.mp4"})
+    for uid, real in zip(p.practice_uids, i.practice_real):
+        practice.update({(uid, "real"): Path(real), (uid, "synthetic"): synthetic / f"{uid}.mp4"})
     said = {r["id"]: r["transcript"] for r in (IngestedUtterance(d).record for d in i.utterances)}
     fmt = lipreading.response_format([said[u] for u in p.uids], p.lipreading["response"])
     return export(clips, Path(i.node_modules).parent, subjects=p.subjects, seed=p.seed, out_dir=Path(out),
