@@ -147,6 +147,11 @@ def practice_ids(wildcards=None) -> list[str]:
     return rendered_ids()[m : m + config["turing"]["experiment"]["practice"]]
 
 
+def heldout_renders(method):
+    """The folder of the held-out renders of ``method`` (render_heldout's output), <uid>.mp4 and <uid>.npz."""
+    return rules.render_heldout.output.renders.format(method=method)
+
+
 def code_digest(script):
     """Digest of the package code a rule script runs (its speechmorph imports, transitively).
 

@@ -118,11 +118,6 @@ rule render_heldout:
         "../scripts/render_heldout.py"
 
 
-def heldout_renders(method):
-    """The folder of rule render_heldout's renders of ``method``: ``<uid>.mp4`` and ``<uid>.npz``."""
-    return rules.render_heldout.output.renders.format(method=method)
-
-
 rule evaluate_renders:
     input:
         renders=expand(rules.render_heldout.output.renders, method=METHODS),
