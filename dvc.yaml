@@ -319,7 +319,7 @@ stages:
     - workflow/scripts/summarize_sweep.py
     - workflow/scripts/train_trajectory_models.py
     - workflow/scripts/trajectory_baselines.py
-    - workflow/scripts/trajectory_sweep_point.py
+    - workflow/scripts/trajectory_sweep_order.py
     - src/speechmorph/__init__.py
     - src/speechmorph/artifacts.py
     - src/speechmorph/atomic.py

@@ -139,3 +139,27 @@ def test_temporal_noise_reduces_to_the_thesis_noise_and_recovers_known_statistic
     real = [truth.add_sequence(c, rng) for c in clean]
     scale, rho = noise.fit_temporal(model, real, clean, mouth)
     assert scale == pytest.approx(0.5, rel=0.05) and rho == pytest.approx(0.8, abs=0.03)
+
+
+@pytest.mark.parametrize("model", ["window", "context"])
+def test_the_sweep_s_shared_fold_articulators_give_what_fresh_ones_do(model):
+    """evaluate_shape_setting with ``fitted`` kept across (λ, order) gives exactly the errors of
+    fits made anew; the window model's fold articulators are fitted once for every setting, the
+    context model's (which λ and order change) once per setting."""
+    from speechmorph.trajectory import crossval
+
+    rng = np.random.default_rng(4)
+    flows = _flows(rng)
+    utts = _utterances(rng, flows)
+    cfg = {"shape_dims": 2, "appearance_dims": 1, "session_normalise": True, "model": model, "states": 2,
+           "min_frames": 5, "global_variance": 1.0, "beta_neighbours": 3, "beta_smooth_frames": 0.0,
+           "window_frames": 2, "window_ridge": 1e-3}
+    folds = [{"u0", "u1", "u2"}, {"u3", "u4", "u5"}]
+    fitted = {}
+    for lam, order in ((10.0, 2), (1000.0, 1)):
+        kept = crossval.evaluate_shape_setting(utts, folds, flows, cfg=cfg, lam=lam, order=order, learning_rate=1e-5,
+                                               iterations=2, fitted=fitted)
+        fresh = crossval.evaluate_shape_setting(utts, folds, flows, cfg=cfg, lam=lam, order=order, learning_rate=1e-5,
+                                                iterations=2)
+        assert kept == fresh
+    assert len(fitted) == (2 if model == "window" else 4)

@@ -201,7 +201,7 @@ def _reruns_follow_the_keys_read(repo: Path) -> None:
     assert planned(repo) == {}
     params.write_text(text)
     lam = planned(repo, "--config", "trajectory={lambda: 5.0}")
-    assert "train_trajectory_models" in lam and "trajectory_sweep_point" not in lam, lam
+    assert "train_trajectory_models" in lam and "trajectory_sweep_order" not in lam, lam
     noise = planned(repo, "--config", "render={noise_level: 0.7}")
     assert "render_heldout" in noise and "fit_noise" not in noise, noise
 
@@ -417,7 +417,7 @@ def test_skipped_utterances_are_in_no_later_set(repo, tmp_path):
     """corpus.on_error: skip with a one-frame clip and a cut one: both are left out at ingest, listed
     once in validation.md, and in none of the later stages' sets: the hold-out (syn9001 is every
     3rd), the sweep's folds, the renders, the Turing export. At 8766ae5 both were ingested as ok,
-    the one-frame clip was held out, and trajectory_sweep_point failed on its frame_phones.tsv."""
+    the one-frame clip was held out, and the sweep failed on its frame_phones.tsv."""
     _folder_corpus_with_bad_clips(tmp_path / "clips")
     overlay = yaml.safe_load((repo / "configs" / "ci.yaml").read_text())
     overlay["corpus"] = {"name": "bad", "kind": "folder", "path": str(tmp_path / "clips"), "on_error": "skip"}

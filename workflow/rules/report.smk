@@ -40,9 +40,7 @@ BENCHMARK_FILES = [
 ]
 BENCHMARK_FILES += [f for step in SHARDED_STEPS for f in expand(benchmark_of(step, "shard"), shard=UTTERANCE_SHARDS)]
 BENCHMARK_FILES += expand(benchmark_of("analyze_shard", "shard"), shard=SHARDS)
-BENCHMARK_FILES += expand(
-    benchmark_of("trajectory_sweep_point", "lam", "order"), lam=SWEEP_LAMBDAS, order=TRAJ["sweep"]["orders"]
-)
+BENCHMARK_FILES += expand(benchmark_of("trajectory_sweep_order", "order"), order=TRAJ["sweep"]["orders"])
 BENCHMARK_FILES += expand(benchmark_of("render_from_audio", "method"), method=METHODS)
 BENCHMARK_FILES += expand(benchmark_of("lipsync_landmarks", "clips"), clips=list(LIPSYNC_SETS))
 

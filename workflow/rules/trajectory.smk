@@ -1,6 +1,6 @@
 # Trajectory stage (thesis chapter 7): per-phone Gaussians of the analysed alpha and beta,
 # the regularised synthesis 7.6, gradient-descent training, a cross-validated
-# lambda x smoothness-order sweep (one job per grid point) with baselines, the final models
+# lambda x smoothness-order sweep (one job per order, every lambda) with baselines, the final models
 # and figures 7-1, 7-2.
 
 TRAJ = config["trajectory"]
@@ -22,20 +22,21 @@ TRAJ_INPUTS = dict(
 )
 
 
-rule trajectory_sweep_point:
+# One job per order: its lambdas share the job's start-up, the data read and (articulation.model
+# window) the default articulator of each fold, which lambda and order do not change.
+rule trajectory_sweep_order:
     input:
         **TRAJ_INPUTS,
         flows=rules.compute_flows.output.flows,
         pca=rules.fit_pca.output.pca,
     output:
-        point=SWEEP_POINT,
-        timing=timing_of("trajectory_sweep_point", "lam", "order"),
+        points=expand(SWEEP_POINT, lam=SWEEP_LAMBDAS, allow_missing=True),
+        timing=timing_of("trajectory_sweep_order", "order"),
     log:
-        f"{RESULTS}/logs/trajectory/sweep_{{lam}}_{{order}}.log",
+        f"{RESULTS}/logs/trajectory/sweep_order_{{order}}.log",
     benchmark:
-        benchmark_of("trajectory_sweep_point", "lam", "order")
+        benchmark_of("trajectory_sweep_order", "order")
     wildcard_constraints:
-        lam=r"[0-9.e+-]+",
         order=r"\d+",
     conda:
         ENV
@@ -43,12 +44,13 @@ rule trajectory_sweep_point:
     resources:
         mem_mb=800,
     params:
+        lambdas=SWEEP_LAMBDAS,
         trajectory=pick(TRAJ, *TRAINING_KEYS, "sweep.folds"),
         articulation=ARTICULATOR,
         seed=config["seed"],
-        code=code_digest("trajectory_sweep_point.py"),
+        code=code_digest("trajectory_sweep_order.py"),
     script:
-        "../scripts/trajectory_sweep_point.py"
+        "../scripts/trajectory_sweep_order.py"
 
 
 rule trajectory_baselines:
@@ -150,7 +152,7 @@ rule trajectory:
 dvc_stage(
     "trajectory",
     rules=[
-        "trajectory_sweep_point",
+        "trajectory_sweep_order",
         "trajectory_baselines",
         "summarize_sweep",
         "train_trajectory_models",

@@ -136,18 +136,25 @@ SHAPE_METHODS = ("constant", "phones", "untrained", "trained", "trained_gv")
 
 
 def evaluate_shape_setting(utts: list[Utterance], test_sets: list[set[str]], flows: np.ndarray, *, cfg: dict,
-                           lam: float, order: int, learning_rate: float, iterations: int) -> dict:
+                           lam: float, order: int, learning_rate: float, iterations: int,
+                           fitted: dict | None = None) -> dict:
     """The default method's cross-validation in its own space (:mod:`.joint`, session-normalised,
     whitened units): per fold the space and the models are fitted on the training part;
     squared errors of the constant trajectory (the utterance's own mean: z = 0), plain-phone
     Gaussians (``phones``, trained), the context models untrained and trained, and trained with
-    the global-variance compensation (``trained_gv``)."""
+    the global-variance compensation (``trained_gv``). ``fitted``: a dict kept across calls on the
+    same folds, where each fold's articulator is kept and reused for another (λ, order) when it does
+    not depend on them (``articulation.model`` window)."""
     folds = []
     progress = Progress(log, f"default models at λ={lam:g}, order {order}: folds", len(test_sets))
+    fitted = {} if fitted is None else fitted
     for k, test in enumerate(test_sets):
         train_u, test_u = split(utts, test)
-        art = articulator.fit(train_u, flows, cfg=cfg, lam=lam, order=order, learning_rate=learning_rate,
-                              iterations=iterations)
+        key = (k,) if cfg["model"] == "window" else (k, lam, order)
+        if key not in fitted:
+            fitted[key] = articulator.fit(train_u, flows, cfg=cfg, lam=lam, order=order, learning_rate=learning_rate,
+                                          iterations=iterations)
+        art = fitted[key]
         space = art.space
         z_of = {u.id: space.normalised(space.coordinates(u.alpha, u.coeffs)) for u in train_u + test_u}
         plain_pairs = [(u.phones, z_of[u.id]) for u in train_u]

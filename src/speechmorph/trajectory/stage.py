@@ -26,19 +26,25 @@ def training_split(region: Path, analysis: Path, aligned: list[Path], *, pca: Pa
     return data.split_usable(data.load(region, analysis, aligned, pca_dir=pca))
 
 
-def sweep_point(region: Path, analysis: Path, aligned: list[Path], pca: Path, flows: Path, *, lam: float, order: int,
-                cfg: dict, articulation_cfg: dict, seed: int) -> dict:
-    """Every cross-validation fold of one (λ, order): the thesis' models and the default's
-    (``cfg``: the ``trajectory`` params, ``articulation_cfg`` the ``articulation`` params)."""
+def sweep_order(region: Path, analysis: Path, aligned: list[Path], pca: Path, flows: Path, *, lams: list[float],
+                order: int, cfg: dict, articulation_cfg: dict, seed: int) -> list[dict]:
+    """Every cross-validation fold of the thesis' models and the default's at each λ of ``lams``
+    and one smoothness ``order`` (``cfg``: the ``trajectory`` params, ``articulation_cfg`` the
+    ``articulation`` params); the data are read once, and a fold's default articulator is fitted
+    once when it does not depend on (λ, order). One result per λ, each with its ``seconds``."""
     train, _, bad = training_split(region, analysis, aligned, pca=pca)
     folds = data.folds([u.id for u in train], cfg["sweep"]["folds"], seed)
-    t0 = time.perf_counter()
-    result = crossval.evaluate_setting(train, folds, lam=lam, order=order, learning_rate=cfg["learning_rate"],
-                                       iterations=cfg["iterations"])
-    result["shape"] = crossval.evaluate_shape_setting(train, folds, Flows(flows).arrays()["flows"],
-                                                      cfg=articulation_cfg, lam=lam, order=order,
-                                                      learning_rate=cfg["learning_rate"], iterations=cfg["iterations"])
-    return result | {"seconds": round(time.perf_counter() - t0, 2), "utterances": len(train), "left_out_blank": bad}
+    prototype_flows, fitted, results = Flows(flows).arrays()["flows"], {}, []
+    for lam in lams:
+        t0 = time.perf_counter()
+        result = crossval.evaluate_setting(train, folds, lam=lam, order=order, learning_rate=cfg["learning_rate"],
+                                           iterations=cfg["iterations"])
+        result["shape"] = crossval.evaluate_shape_setting(train, folds, prototype_flows, cfg=articulation_cfg, lam=lam,
+                                                          order=order, learning_rate=cfg["learning_rate"],
+                                                          iterations=cfg["iterations"], fitted=fitted)
+        results.append(result | {"seconds": round(time.perf_counter() - t0, 2), "utterances": len(train),
+                                 "left_out_blank": bad})
+    return results
 
 
 def baselines(region: Path, analysis: Path, aligned: list[Path], *, folds: int, seed: int) -> dict:
