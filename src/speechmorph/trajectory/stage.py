@@ -27,11 +27,12 @@ def training_split(region: Path, analysis: Path, aligned: list[Path], *, pca: Pa
 
 
 def sweep_order(region: Path, analysis: Path, aligned: list[Path], pca: Path, flows: Path, *, lams: list[float],
-                order: int, cfg: dict, articulation_cfg: dict, seed: int) -> list[dict]:
+                order: int, cfg: dict, articulation_cfg: dict, seed: int, points: list[Path]) -> list[dict]:
     """Every cross-validation fold of the thesis' models and the default's at each λ of ``lams``
     and one smoothness ``order`` (``cfg``: the ``trajectory`` params, ``articulation_cfg`` the
-    ``articulation`` params); the data are read once, and a fold's default articulator is fitted
-    once when it does not depend on (λ, order). One result per λ, each with its ``seconds``."""
+    ``articulation`` params), each λ's written to its file of ``points`` (without its times); the
+    data are read once, and a fold's default articulator is fitted once when it does not depend on
+    (λ, order). Returns one result per λ, each with its ``seconds``."""
     train, _, bad = training_split(region, analysis, aligned, pca=pca)
     folds = data.folds([u.id for u in train], cfg["sweep"]["folds"], seed)
     prototype_flows, fitted, results = Flows(flows).arrays()["flows"], {}, []
@@ -44,6 +45,8 @@ def sweep_order(region: Path, analysis: Path, aligned: list[Path], pca: Path, fl
                                                           iterations=cfg["iterations"], fitted=fitted)
         results.append(result | {"seconds": round(time.perf_counter() - t0, 2), "utterances": len(train),
                                  "left_out_blank": bad})
+        write_json(points[len(results) - 1], untimed(results[-1]))
+        log.info("lambda %g order %d: %d folds in %.1f s", lam, order, len(folds), results[-1]["seconds"])
     return results
 
 
