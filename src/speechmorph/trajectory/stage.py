@@ -36,7 +36,7 @@ def sweep_order(region: Path, analysis: Path, aligned: list[Path], pca: Path, fl
     train, _, bad = training_split(region, analysis, aligned, pca=pca)
     folds = data.folds([u.id for u in train], cfg["sweep"]["folds"], seed)
     prototype_flows, fitted, results = Flows(flows).arrays()["flows"], {}, []
-    for lam in lams:
+    for lam, point in zip(lams, points, strict=True):
         t0 = time.perf_counter()
         result = crossval.evaluate_setting(train, folds, lam=lam, order=order, learning_rate=cfg["learning_rate"],
                                            iterations=cfg["iterations"])
@@ -45,7 +45,7 @@ def sweep_order(region: Path, analysis: Path, aligned: list[Path], pca: Path, fl
                                                           iterations=cfg["iterations"], fitted=fitted)
         results.append(result | {"seconds": round(time.perf_counter() - t0, 2), "utterances": len(train),
                                  "left_out_blank": bad})
-        write_json(points[len(results) - 1], untimed(results[-1]))
+        write_json(point, untimed(results[-1]))
         log.info("lambda %g order %d: %d folds in %.1f s", lam, order, len(folds), results[-1]["seconds"])
     return results
 
