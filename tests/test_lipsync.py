@@ -21,18 +21,29 @@ def jaw_sweep():
     shift[:, 0, 2] = np.linspace(-3, 3, t)                        # the head drifts sideways
     frames = [f for f, _ in generate.render_frames(face, params, np.zeros(t), shift, noise_sigma=0.008,
                                                     rng=np.random.default_rng(0))]
-    return jaw, LandmarkDetector().clip(frames)
+    return jaw, LandmarkDetector().clip(frames), frames
 
 
 def test_landmark_opening_follows_the_true_jaw(jaw_sweep):
-    jaw, landmarks = jaw_sweep
+    jaw, landmarks, _ = jaw_sweep
     assert not np.isnan(landmarks).any()                          # a face in every frame
     opening = measures.opening(measures.normalise(landmarks, measures.canonical_rigid(landmarks)))
     assert np.corrcoef(jaw, opening)[0, 1] >= 0.9
 
 
+def test_the_face_detected_on_every_third_frame_gives_the_points_of_every_frame(jaw_sweep):
+    """Between detections the box follows the head (here drifting 6 px): the points stay within a
+    small fraction of a pixel of those of a detection on every frame."""
+    from speechmorph.lipsync.landmarks import LandmarkDetector
+
+    _, landmarks, frames = jaw_sweep
+    every_frame = LandmarkDetector().clip(frames, every=1)
+    shift = np.linalg.norm(landmarks - every_frame, axis=2)
+    assert shift.mean() < 0.25 and not np.array_equal(landmarks, every_frame)
+
+
 def test_a_clip_against_itself_is_the_ceiling_and_a_frozen_mouth_the_floor(jaw_sweep):
-    _, landmarks = jaw_sweep
+    _, landmarks, _ = jaw_sweep
     ref = measures.normalise(landmarks, measures.canonical_rigid(landmarks))
     same = measures.compare(ref, ref)
     assert same["opening_r"] == pytest.approx(1) and same["lmd"] == 0 and same["amplitude_ratio"] == 1
@@ -43,7 +54,7 @@ def test_a_clip_against_itself_is_the_ceiling_and_a_frozen_mouth_the_floor(jaw_s
 
 
 def test_a_late_copy_is_found_at_its_lag_and_a_missing_face_is_counted(jaw_sweep):
-    _, landmarks = jaw_sweep
+    _, landmarks, _ = jaw_sweep
     ref = measures.normalise(landmarks, measures.canonical_rigid(landmarks))
     late = np.concatenate([ref[:2], ref[:-2]])                    # the same motion two frames late
     late[5] = np.nan
@@ -53,7 +64,7 @@ def test_a_late_copy_is_found_at_its_lag_and_a_missing_face_is_counted(jaw_sweep
 
 
 def test_normalisation_removes_a_similarity_of_the_whole_face(jaw_sweep):
-    _, landmarks = jaw_sweep
+    _, landmarks, _ = jaw_sweep
     angle, scale, shift = 0.2, 1.3, np.array([15.0, -8.0])
     rot = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
     moved = scale * landmarks @ rot.T + shift

@@ -5,6 +5,11 @@ The detector is dlib's HOG frontal-face detector; the shape predictor is the 68-
 package (found on disk without importing that package, whose ``__init__`` needs
 ``pkg_resources``). Nothing is downloaded.
 
+The face detector takes about nine tenths of the time; it runs on every :data:`DETECT_EVERY`-th
+frame of a clip, and the 68-point fit on every frame (on GRID's held-out renders and their real
+clips, every 3rd against every frame: opening r 0.834 against 0.833, LMD 1.941 against 1.942,
+amplitude 1.017 against 1.012; about 6.5 against 13 ms a frame).
+
 Points follow the iBUG 300-W convention, 0-based: jaw 0-16, brows 17-26, nose 27-35, eyes
 36-47, outer lips 48-59, inner lips 60-67. Coordinates are pixels, x right, y down.
 """
@@ -17,6 +22,8 @@ from pathlib import Path
 import numpy as np
 
 POINTS = 68
+#: A clip's face is detected on every this-many-th frame (:meth:`LandmarkDetector.clip`).
+DETECT_EVERY = 3
 MODEL_FILE = "shape_predictor_68_face_landmarks.dat"
 
 
@@ -58,11 +65,11 @@ class LandmarkDetector:
         face = self.face(image)
         return None if face is None else self.points(image, face)
 
-    def clip(self, frames, every: int = 1) -> np.ndarray:
+    def clip(self, frames, every: int = DETECT_EVERY) -> np.ndarray:
         """Landmarks (T, 68, 2) of an iterable of frames; NaN where no face was found. The face is
-        detected on every ``every``-th frame (1: every frame, as the lip-sync measures are taken);
-        in between the last box is moved with the nose and eye points (the 68-point fit takes about
-        a tenth of the detector's time)."""
+        detected on every ``every``-th frame (1: every frame) and on any frame after one where no
+        face was found; in between the last box is moved with the nose and eye points (the 68-point
+        fit takes about a tenth of the detector's time)."""
         import dlib
 
         out, box, anchor = [], None, None
