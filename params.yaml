@@ -137,7 +137,7 @@ render:                     # chapter 8
     jump_cost: 2.0          # for not continuing with the next frame of the same utterance
     join_weight: 1.0        # times the squared distance between the frame that would have followed and the one taken
     session_weight: 1.0     # times the squared distance between a frame's session mean and the footage's
-  heldout_utterances: 10    # held-out utterances re-synthesised onto their own frames and compared
+  heldout_utterances: 10    # held-out utterances re-synthesised onto their own frames and compared (at least turing.utterances)
   background: null          # utterance whose frames (played back and forth) new renders are composited onto; null: the first training utterance
   side_by_side: 3           # held-out utterances shown as report/side_by_side_<id>.mp4 (real | thesis | default)
   inputs: null              # folder of <name>.TextGrid (phones tier) [+ <name>.wav], or <name>.wav + <name>.txt, to render

@@ -5,11 +5,12 @@ at several corpus sizes side by side, a table and a figure.
     .venv/bin/python benchmarks/pipeline.py --synthetic 300 --json results/scaling/synthetic_300.json
     .venv/bin/python benchmarks/scaling.py results/scaling/synthetic_*.json [--figure results/scaling/scaling.png]
 
-Per run: frames, total wall time, CPU, peak RSS (the largest process of any stage), disk, each
-also per 1,000 frames, and the peak RSS of the per-utterance stages (corpus, align, stabilize:
+Per run: frames, total wall time, CPU, peak RSS (the largest process of any stage), disk, wall,
+CPU and disk also per 1,000 frames, and the peak RSS of the per-utterance stages (corpus, align, stabilize:
 their jobs hold one utterance at a time, so it should not grow with the corpus). The last
-line gives, for wall time and peak RSS, the cost per frame of the largest run over that of the
-smallest (1.00: linear in frames).
+line gives, for wall time, CPU and disk, the cost per frame of the largest run over that of the
+smallest (1.00: linear in frames), and the ratio of their peak RSS. The figure draws the same
+per 1,000 frames against the frames (log axis).
 """
 
 from __future__ import annotations
@@ -33,12 +34,12 @@ def summary(run: dict) -> dict:
 
 def table(rows: list[dict]) -> str:
     lines = ["| corpus | frames | wall (s) | CPU (s) | peak RSS (MB) | disk (MB) | wall per 1k frames (s) "
-             "| disk per 1k frames (MB) | per-utterance stages' peak RSS (MB) |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "| CPU per 1k frames (s) | disk per 1k frames (MB) | per-utterance stages' peak RSS (MB) |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         k = r["frames"] / 1000
         lines.append(f"| {r['corpus']} | {r['frames']} | {r['wall_s']:.0f} | {r['cpu_s']:.0f} | {r['peak_mb']:.0f} "
-                     f"| {r['disk_mb']:.0f} | {r['wall_s'] / k:.1f} | {r['disk_mb'] / k:.1f} "
+                     f"| {r['disk_mb']:.0f} | {r['wall_s'] / k:.1f} | {r['cpu_s'] / k:.1f} | {r['disk_mb'] / k:.1f} "
                      f"| {r['per_utterance_peak_mb']:.0f} |")
     if len(rows) > 1:
         small, large = rows[0], rows[-1]
@@ -59,15 +60,20 @@ def figure(rows: list[dict], path: Path) -> None:
     import matplotlib.pyplot as plt
 
     frames = [r["frames"] for r in rows]
+    per_k = {key: [1000 * r[key] / r["frames"] for r in rows] for key in ("wall_s", "cpu_s", "disk_mb")}
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.6))
-    for ax, key, label in zip(axes, ("wall_s", "peak_mb", "disk_mb"), ("wall time (s)", "peak RSS (MB)", "disk (MB)")):
-        ax.plot(frames, [r[key] for r in rows], "o-", label="whole pipeline")
-        if key == "wall_s":      # the line through the origin and the smallest run: linear growth
-            ax.plot([0, frames[-1]], [0, rows[0][key] / frames[0] * frames[-1]], ":", color="grey", label="linear")
-        if key == "peak_mb":
-            ax.plot(frames, [r["per_utterance_peak_mb"] for r in rows], "s--", label="per-utterance stages")
+    axes[0].plot(frames, per_k["wall_s"], "o-", label="wall")
+    axes[0].plot(frames, per_k["cpu_s"], "s-", label="CPU (summed over processes)")
+    axes[0].set_ylabel("seconds per 1,000 frames")
+    axes[1].plot(frames, [r["peak_mb"] for r in rows], "o-", label="whole pipeline (largest process)")
+    axes[1].plot(frames, [r["per_utterance_peak_mb"] for r in rows], "s--", label="per-utterance stages")
+    axes[1].axhline(2000, color="grey", ls=":", label="2 GB")
+    axes[1].set_ylabel("peak RSS (MB)")
+    axes[2].plot(frames, per_k["disk_mb"], "o-", label="results")
+    axes[2].set_ylabel("disk (MB per 1,000 frames)")
+    for ax in axes:
         ax.set_xlabel("frames")
-        ax.set_ylabel(label)
+        ax.set_xscale("log")
         ax.set_ylim(bottom=0)
         ax.legend(fontsize=8)
     fig.suptitle("pipeline cost against corpus size (benchmarks/pipeline.py, 2 cores)")

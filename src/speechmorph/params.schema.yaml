@@ -290,7 +290,7 @@ properties:
           join_weight: {type: number, minimum: 0, default: 1.0, description: "Weight of the squared distance between the frame that would have followed and the frame taken."}
           session_weight: {type: number, minimum: 0, default: 1.0, description: "Weight of the squared distance between a frame's session mean and the footage's."}
       side_by_side: {type: integer, minimum: 0, default: 3, description: "Held-out utterances written as report/side_by_side_<id>.mp4 (real | thesis-exact | default, with audio)."}
-      heldout_utterances: {type: integer, minimum: 1, default: 10, description: "Held-out utterances (the first, sorted) re-synthesised from their alignment onto their own frames and compared with the real video."}
+      heldout_utterances: {type: integer, minimum: 1, default: 10, description: "Held-out utterances (the first, sorted) re-synthesised from their alignment onto their own frames and compared with the real video; at least turing.utterances (the Turing test's clips are among them)."}
       background: {type: [string, "null"], default: null, description: "The utterance whose real frames (played forwards then backwards as long as needed) new renders are composited onto; null: the first training utterance."}
       inputs: {type: [string, "null"], default: null, description: "A folder of inputs to render: <name>.TextGrid with a phones tier (and <name>.wav for sound), or <name>.wav with <name>.txt (aligned by pocketsphinx)."}
       say:

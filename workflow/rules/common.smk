@@ -126,8 +126,9 @@ def heldout_ids(wildcards=None) -> list[str]:
 
 
 def rendered_ids(wildcards=None) -> list[str]:
-    """The held-out utterances re-synthesised for the error table (the first render.heldout_utterances)."""
-    return heldout_ids()[: config["render"]["heldout_utterances"]]
+    """The held-out utterances re-synthesised (the error table, lip sync, the observer): the first
+    render.heldout_utterances, or turing.utterances if more, since the Turing test's clips are among them."""
+    return heldout_ids()[: max(config["render"]["heldout_utterances"], config["turing"]["utterances"])]
 
 
 def side_by_side_ids(wildcards=None) -> list[str]:
