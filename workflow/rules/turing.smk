@@ -64,7 +64,7 @@ rule export_turing:
 
 
 # Table 10.1, and the objective observer on the encoded clips of every held-out utterance rendered
-# (render.heldout_utterances), with the landmarks and mouth appearance of the lip-sync stage.
+# (rendered_ids()), with the landmarks and mouth appearance of the lip-sync stage.
 rule analyze_turing:
     input:
         **{m: heldout_renders(m) for m in METHODS},
