@@ -21,5 +21,5 @@ def test_totals_and_growth_per_frame():
     assert small == {"corpus": "a", "frames": 1000, "wall_s": 100.0, "cpu_s": 200.0, "peak_mb": 900, "disk_mb": 20.0,
                      "per_utterance_peak_mb": 150}
     text = scaling.table([small, large])
-    assert "| b | 3000 | 330 | 660 | 1800 | 60 | 110.0 | 20.0 | 150 |" in text
+    assert "| b | 3000 | 330 | 660 | 1800 | 60 | 110.0 | 220.0 | 20.0 | 150 |" in text
     assert "per frame, wall x1.10, CPU x1.10, disk x1.00; peak RSS x2.00, per-utterance stages' peak RSS x1.00" in text
