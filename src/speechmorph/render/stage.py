@@ -110,12 +110,12 @@ def render_input(renderer: Renderer, sources: list[Path], *, name: str, backgrou
     return renderer.onto_utterance(phones, background_dir, background_motion, video, audio=audio)
 
 
-def render_heldout(renderer: Renderer, ingest_dir: Path, aligned_dir: Path, motion_dir: Path, region_dir: Path, *,
-                   video: Path, comparison: Path) -> dict:
+def render_heldout(renderer: Renderer, ingest_dir: Path, aligned_dir: Path, motion_dir: Path, region: Region,
+                   index: dict, *, video: Path, comparison: Path) -> dict:
     """A held-out utterance re-synthesised from its own alignment onto its own frames, written to
-    ``video``, and compared with the real frames in the MMM region (``comparison``, .npz)."""
-    ingest, region = IngestedUtterance(ingest_dir), Region(region_dir)
-    index = region.index()
+    ``video``, and compared with the real frames in the MMM ``region`` (its ``index()``: ``index``)
+    (``comparison``, .npz)."""
+    ingest = IngestedUtterance(ingest_dir)
     rows = np.flatnonzero(index["utterance"] == ingest.name)
     if not rows.size:
         raise ValueError(f"{ingest.path}: utterance {ingest.name} was not stabilized (skipped), it cannot be rendered")
@@ -139,11 +139,12 @@ def render_heldout_set(renderer: Renderer, ids: list[str], ingest_dirs: list[Pat
                        motion_dirs: list[Path], region_dir: Path, *, out_dir: Path) -> dict[str, dict]:
     """:func:`render_heldout` of each utterance of ``ids`` (the three folder lists in its order)
     into ``out_dir`` (``<id>.mp4``, ``<id>.npz``; written whole or not at all); returns each one's figures."""
-    results = {}
+    results, region = {}, Region(region_dir)
+    index = region.index()                                  # read once: 0.08 s on GRID
     progress = Progress(log, f"held-out renders ({renderer.method})", len(ids))
     with atomic_dir(out_dir) as tmp:
         for uid, ingest, aligned, motion in zip(ids, ingest_dirs, aligned_dirs, motion_dirs, strict=True):
-            results[uid] = render_heldout(renderer, ingest, aligned, motion, region_dir, video=tmp / f"{uid}.mp4",
+            results[uid] = render_heldout(renderer, ingest, aligned, motion, region, index, video=tmp / f"{uid}.mp4",
                                           comparison=tmp / f"{uid}.npz")
             log.info("%s (%s): %s", uid, renderer.method, results[uid])
             progress.step()
