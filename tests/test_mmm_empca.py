@@ -25,6 +25,19 @@ def test_em_pca_spans_the_exact_principal_subspace():
     assert np.allclose(pca.components @ pca.components.T, np.eye(6), atol=1e-5)
 
 
+@pytest.mark.parametrize("shape", [(40, 300), (300, 40)])
+def test_exact_pca_equals_the_svd_of_the_centred_rows(shape):
+    """Both ways of :func:`empca.exact` (Gram matrix when rows are fewer than columns, covariance
+    otherwise) against numpy's SVD: the same components up to sign and the same variances."""
+    rows = np.random.default_rng(4).standard_normal(shape) * np.linspace(3, 1, shape[1])
+    pca = empca.exact(rows, 5)
+    centred = rows - rows.mean(0)
+    _, s, vt = np.linalg.svd(centred, full_matrices=False)
+    assert np.allclose(np.abs((pca.components * vt[:5]).sum(1)), 1, atol=1e-5)
+    assert np.allclose(pca.variances, s[:5] ** 2 / shape[0], rtol=1e-6)
+    assert np.allclose(pca.mean, rows.mean(0), atol=1e-6)
+
+
 def test_em_pca_does_not_depend_on_the_chunk_size():
     data = _low_rank_images(seed=1)
     a = empca.fit(empca.chunks_of(data, 50), components=4, iterations=10, seed=3)

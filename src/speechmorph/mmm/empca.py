@@ -92,13 +92,22 @@ def fit(chunks: Chunks, *, components: int, iterations: int, seed: int) -> PCA:
 
 
 def exact(rows: np.ndarray, components: int, *, overwrite: bool = False) -> PCA:
-    """Classical PCA of (S, d) rows by SVD (for validation on a subset); ``overwrite``: a float64
-    ``rows`` is centred in place instead of in a copy."""
+    """Classical PCA of (S, d) rows (for validation on a subset), from the eigenvectors of the
+    smaller of the Gram matrix (S, S) and the covariance (d, d): the SVD's components (up to sign)
+    without its (S, d) work arrays. ``overwrite``: a float64 ``rows`` is centred in place instead
+    of in a copy."""
     rows = np.asarray(rows, np.float64) if overwrite else np.array(rows, np.float64)
     mean = rows.mean(0)
     rows -= mean
-    _, s, vt = np.linalg.svd(rows, full_matrices=False)
-    return PCA(mean.astype(np.float32), vt[:components].astype(np.float32), s[:components] ** 2 / len(rows))
+    small = rows @ rows.T if len(rows) <= rows.shape[1] else rows.T @ rows
+    values, vectors = np.linalg.eigh(small)
+    top = np.argsort(values)[::-1][:components]
+    values = np.clip(values[top], 0, None)
+    if len(rows) <= rows.shape[1]:                     # rows = U S Vᵀ: V's columns are rowsᵀ U / s
+        comps = (vectors[:, top].T @ rows) / np.sqrt(np.maximum(values, 1e-300))[:, None]
+    else:
+        comps = vectors[:, top].T
+    return PCA(mean.astype(np.float32), comps.astype(np.float32), values / len(rows))
 
 
 def principal_angles_deg(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -61,6 +61,21 @@ def _splat(image, flow, acc, weight):
                 continue
             x0, y0 = int(np.floor(x)), int(np.floor(y))
             fx, fy = x - x0, y - y0
+            if x0 >= 0 and y0 >= 0 and x0 + 1 < w and y0 + 1 < h:
+                # all four neighbours inside: the same sums (a zero weight adds nothing), no tests
+                w00, w01 = (1.0 - fx) * (1.0 - fy), fx * (1.0 - fy)
+                w10, w11 = (1.0 - fx) * fy, fx * fy
+                weight[y0, x0] += w00
+                weight[y0, x0 + 1] += w01
+                weight[y0 + 1, x0] += w10
+                weight[y0 + 1, x0 + 1] += w11
+                for k in range(c):
+                    v = image[j, i, k]
+                    acc[y0, x0, k] += w00 * v
+                    acc[y0, x0 + 1, k] += w01 * v
+                    acc[y0 + 1, x0, k] += w10 * v
+                    acc[y0 + 1, x0 + 1, k] += w11 * v
+                continue
             for dy in range(2):
                 yy = y0 + dy
                 wy = fy if dy else 1.0 - fy
