@@ -58,6 +58,7 @@ def figure(rows: list[dict], path: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
     frames = [r["frames"] for r in rows]
     per_k = {key: [1000 * r[key] / r["frames"] for r in rows] for key in ("wall_s", "cpu_s", "disk_mb")}
@@ -74,6 +75,8 @@ def figure(rows: list[dict], path: Path) -> None:
     for ax in axes:
         ax.set_xlabel("frames")
         ax.set_xscale("log")
+        ax.set_xticks(frames, [f"{f:,}" for f in frames])    # the corpora's own sizes, no minor labels
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_ylim(bottom=0)
         ax.legend(fontsize=8)
     fig.suptitle("pipeline cost against corpus size (benchmarks/pipeline.py, 2 cores)")
