@@ -244,6 +244,7 @@ stages:
     - src/speechmorph/logs.py
     - src/speechmorph/media.py
     - src/speechmorph/mmm/__init__.py
+    - src/speechmorph/mmm/candidates.py
     - src/speechmorph/mmm/concatenate.py
     - src/speechmorph/mmm/empca.py
     - src/speechmorph/mmm/evaluation.py

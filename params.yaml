@@ -77,6 +77,8 @@ flows:                      # 6.2.3
 analysis:                   # 6.4
   shards: 4                 # parallel analysis jobs
   beta_solver: active_set   # active_set | cvxpy (CLARABEL, the reference)
+  candidates: null          # null: the QP over all N prototypes (thesis); k: over the previous frame's support
+                            # and the k of largest alpha (fewer warps per frame; mmm/candidates.py)
   evaluate_every: 3         # reconstruction measured on every n-th held-out frame
   solver_check_frames: 50   # frames where the default QP solver is compared with cvxpy
 

@@ -2,6 +2,7 @@
 
 import numpy as np
 
+from speechmorph.mmm.candidates import Candidates
 from speechmorph.mmm.model import MMM, top_k
 
 
@@ -60,3 +61,42 @@ def test_warped_prototypes_are_hole_free():
     warped = m.warped_prototypes(np.array([0, 0, 1.0]))
     assert warped.shape == m.images.shape and np.isfinite(warped).all()
     assert np.abs(warped[0][:, 4:-4] - m.images[2][:, 4:-4]).max() < 1e-4
+
+
+def _six():
+    shifts = [0, 2, -3, 1, -1, 3]
+    return MMM(np.stack([_pattern(shift=s) for s in shifts]), np.stack([_shift_flow(s) for s in shifts]))
+
+
+def test_candidate_analysis_solves_the_full_qp_at_an_utterance_start_and_a_subset_after():
+    """analysis.candidates: an utterance's first frame uses every prototype; the next frame only the
+    previous support and the k of largest α (β 0 elsewhere), and where that subset holds the full
+    solution's support it finds the same β; a new utterance starts over."""
+    m = _six()
+    among = Candidates(m.count, 1)
+    frames = [(_pattern(shift=s), _shift_flow(s)) for s in (0.5, 0.6)]
+    full = [m.analyze(img, corr)[1] for img, corr in frames]
+    among.next_frame("u1")
+    assert among(np.zeros(m.count)) is None
+    first = m.analyze(*frames[0], among=among)[1]
+    assert np.allclose(first, full[0], atol=1e-9)
+    among.next_frame("u1")
+    alpha = m.alpha(frames[1][1])
+    rows = among(alpha)
+    assert set(rows) == set(np.flatnonzero(full[0] > 1e-9)) | {int(np.argmax(alpha))} and len(rows) < m.count
+    second = m.analyze(*frames[1], among=among)[1]
+    assert np.all(second[np.setdiff1d(np.arange(m.count), rows)] == 0) and np.isclose(second.sum(), 1)
+    assert set(np.flatnonzero(full[1] > 1e-9)) <= set(rows)          # the support is kept: the same β
+    assert np.allclose(second, full[1], atol=1e-6)
+    among.next_frame("u2")
+    assert among(alpha) is None
+
+
+def test_no_candidates_is_the_full_qp():
+    m = _six()
+    img, corr = _pattern(shift=0.5), _shift_flow(0.5)
+    among = Candidates(m.count, m.count)
+    among.next_frame("u1")
+    m.analyze(img, corr, among=among)
+    assert among(m.alpha(corr)) is None
+    assert np.array_equal(m.analyze(img, corr, among=among)[1], m.analyze(img, corr)[1])

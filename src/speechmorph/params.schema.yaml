@@ -205,6 +205,7 @@ properties:
     properties:
       shards: {type: integer, minimum: 1, default: 4, description: The corpus frames are analysed in this many parallel jobs.}
       beta_solver: {enum: [active_set, cvxpy], default: active_set, description: "QP 6.11: active_set (exact, fast) or cvxpy with CLARABEL (the reference)."}
+      candidates: {type: [integer, "null"], minimum: 1, default: null, description: "null: every corpus frame's QP 6.11 runs over all N prototypes warped to its shape (the thesis); k: over the previous frame's β support (same utterance) and the k prototypes of largest α only, the other β 0: fewer warps per frame (speechmorph/mmm/candidates.py)."}
       evaluate_every: {type: integer, minimum: 1, default: 3, description: Reconstruction is measured on every n-th frame of the held-out utterances.}
       solver_check_frames: {type: integer, minimum: 0, default: 50, description: Frames on which the default QP solver is compared with cvxpy.}
 

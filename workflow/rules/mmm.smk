@@ -129,6 +129,7 @@ rule analyze_shard:
     params:
         shards=config["analysis"]["shards"],
         solver=config["analysis"]["beta_solver"],
+        candidates=config["analysis"]["candidates"],
         code=code_digest("analyze_shard.py"),
     script:
         "../scripts/analyze_shard.py"

@@ -6,5 +6,6 @@ from speechmorph.mmm.stage import analyze_shard
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
 info = analyze_shard(sm.input.region, sm.input.flows, sm.input.correspondences, sm.output.shard,
-                     shard=int(sm.wildcards.shard), shards=sm.params.shards, solver=sm.params.solver)
+                     shard=int(sm.wildcards.shard), shards=sm.params.shards, solver=sm.params.solver,
+                     candidates=sm.params.candidates)
 log.info("shard %s: %s", sm.wildcards.shard, info)

@@ -69,22 +69,33 @@ class MMM:
             self._pinv = np.linalg.pinv(self.flows.reshape(self.count, -1).astype(np.float64).T)
         return self._pinv @ np.asarray(correspondence, np.float64).ravel()
 
-    def warped_prototypes(self, alpha: np.ndarray) -> np.ndarray:
-        """The N prototypes warped to the shape α and hole-filled (6.10); (N, H, W, 3) float32."""
-        return warp_prototypes(self.images, self.flows, self.synth_flow(alpha), fill=True)[0]
+    def warped_prototypes(self, alpha: np.ndarray, rows: np.ndarray | None = None) -> np.ndarray:
+        """The N prototypes (or those of ``rows`` (M,)) warped to the shape α and hole-filled
+        (6.10); (N or M, H, W, 3) float32."""
+        images, flows = (self.images, self.flows) if rows is None else (self.images[rows], self.flows[rows])
+        return warp_prototypes(images, flows, self.synth_flow(alpha), fill=True)[0]
 
     def beta(self, image: np.ndarray, warped: np.ndarray, solver: str = "active_set") -> np.ndarray:
-        """β (N,) of the QP 6.11 for ``image`` (H, W, 3) against ``warped`` (N, H, W, 3)."""
-        a = warped.reshape(self.count, -1)
+        """β (M,) of the QP 6.11 for ``image`` (H, W, 3) against ``warped`` (M, H, W, 3)."""
+        a = warped.reshape(len(warped), -1)
         gram = (a @ a.T).astype(np.float64)
         c = (a @ np.asarray(image, np.float32).ravel()).astype(np.float64)
         return qp.solve(gram, c, solver)
 
-    def analyze(self, image: np.ndarray, correspondence: np.ndarray,
-                solver: str = "active_set") -> tuple[np.ndarray, np.ndarray]:
-        """(α, β) of ``image`` (H, W, 3) float32 with its correspondence (2, H, W) from I_1."""
+    def analyze(self, image: np.ndarray, correspondence: np.ndarray, solver: str = "active_set",
+                among=None) -> tuple[np.ndarray, np.ndarray]:
+        """(α, β) of ``image`` (H, W, 3) float32 with its correspondence (2, H, W) from I_1;
+        ``among`` (:class:`.candidates.Candidates`, optional): the QP over its rows only."""
         alpha = self.alpha(correspondence)
-        return alpha, self.beta(image, self.warped_prototypes(alpha), solver)
+        rows = None if among is None else among(alpha)
+        beta = np.zeros(self.count)
+        if rows is None:
+            beta = self.beta(image, self.warped_prototypes(alpha), solver)
+        else:
+            beta[rows] = self.beta(image, self.warped_prototypes(alpha, rows), solver)
+        if among is not None:
+            among.solved(beta)
+        return alpha, beta
 
 
 def load_model(flows_dir: Path, direct: bool = False) -> MMM:

@@ -38,6 +38,7 @@ from .. import region_box
 from ..logs import Progress
 from ..npy_rows import NpyRows
 from . import empca, flows, graph, prototypes, region
+from .candidates import Candidates
 from .model import load_model
 
 log = logging.getLogger(__name__)
@@ -203,20 +204,25 @@ def shard_rows(total: int, shards: int, shard: int) -> np.ndarray:
 
 
 def analyze_shard(region_dir: Path, flows_dir: Path, correspondences: Path, out: Path, *, shard: int, shards: int,
-                  solver: str) -> dict:
-    """α, β of one block of frames; ``out`` is an .npz (``rows``, ``alpha``, ``beta``, ``seconds``)."""
-    frames = Region(region_dir).frames()
-    corr = Correspondences(correspondences).array()
+                  solver: str, candidates: int | None = None) -> dict:
+    """α, β of one block of frames; ``out`` is an .npz (``rows``, ``alpha``, ``beta``, ``seconds``).
+    ``candidates``: ``analysis.candidates`` (:mod:`.candidates`; None: the thesis' full QP)."""
+    utterances = Region(region_dir).index()["utterance"]
     model = load_model(flows_dir)
-    rows = shard_rows(len(frames), shards, shard)
-    alpha = np.zeros((len(rows), model.count))
-    beta = np.zeros((len(rows), model.count))
-    progress = Progress(log, f"analysis shard {shard + 1}/{shards}", len(rows))
-    t0 = time.perf_counter()
-    for n, r in enumerate(rows):
-        alpha[n], beta[n] = model.analyze(np.asarray(frames[r], np.float32) / 255, np.asarray(corr[r]), solver)
-        progress.step()
-    seconds = time.perf_counter() - t0
+    among = None if candidates is None else Candidates(model.count, candidates)
+    with (NpyRows.open(Region(region_dir).frames_path) as frames,          # read row by row: RSS stays bounded
+          NpyRows.open(Correspondences(correspondences).path) as corr):
+        rows = shard_rows(len(frames), shards, shard)
+        alpha = np.zeros((len(rows), model.count))
+        beta = np.zeros((len(rows), model.count))
+        progress = Progress(log, f"analysis shard {shard + 1}/{shards}", len(rows))
+        t0 = time.perf_counter()
+        for n, r in enumerate(rows):
+            if among is not None:
+                among.next_frame(utterances[r])
+            alpha[n], beta[n] = model.analyze(frames[r].astype(np.float32) / 255, corr[r], solver, among)
+            progress.step()
+        seconds = time.perf_counter() - t0
     write_npz(out, rows=rows, alpha=alpha, beta=beta, seconds=seconds)
     return {"frames": int(len(rows)), "seconds": round(seconds, 2)}
 
