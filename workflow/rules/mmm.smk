@@ -39,6 +39,8 @@ checkpoint extract_region:
         "../scripts/extract_region.py"
 
 
+# priority 10 (here and in trajectory.smk): the jobs on the run's critical path start before
+# those that can wait (the real clips' encodings, the texture bank, the figures).
 rule fit_pca:
     input:
         region=rules.extract_region.output.region,
@@ -49,6 +51,7 @@ rule fit_pca:
         f"{RESULTS}/logs/mmm/fit_pca.log",
     benchmark:
         benchmark_of("fit_pca")
+    priority: 10
     conda:
         ENV
     threads: 1
@@ -73,6 +76,7 @@ rule choose_prototypes:
         f"{RESULTS}/logs/mmm/choose_prototypes.log",
     benchmark:
         benchmark_of("choose_prototypes")
+    priority: 10
     conda:
         ENV
     params:
@@ -96,6 +100,7 @@ rule compute_flows:
         f"{RESULTS}/logs/mmm/compute_flows.log",
     benchmark:
         benchmark_of("compute_flows")
+    priority: 10
     conda:
         ENV
     threads: 2  # edge flows in two threads (speechmorph/parallel.py)

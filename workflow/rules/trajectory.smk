@@ -38,6 +38,7 @@ rule trajectory_sweep_order:
         benchmark_of("trajectory_sweep_order", "order")
     wildcard_constraints:
         order=r"\d+",
+    priority: 10
     conda:
         ENV
     threads: 1
@@ -80,6 +81,7 @@ rule summarize_sweep:
         optimum=SweepOptimum.pattern(RESULTS),
     log:
         f"{RESULTS}/logs/trajectory/summarize_sweep.log",
+    priority: 10
     conda:
         ENV
     params:
@@ -107,6 +109,7 @@ rule train_trajectory_models:
         f"{RESULTS}/logs/trajectory/train_trajectory_models.log",
     benchmark:
         benchmark_of("train_trajectory_models")
+    priority: 10
     conda:
         ENV
     threads: 1
