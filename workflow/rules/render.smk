@@ -70,6 +70,7 @@ rule extract_texture_bank:
         f"{RESULTS}/logs/render/extract_texture_bank.log",
     benchmark:
         benchmark_of("extract_texture_bank")
+    priority: 5  # beside fit_pca, so that it does not hold a core when compute_flows (2 threads) is ready
     conda:
         ENV
     threads: 1
