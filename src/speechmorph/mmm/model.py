@@ -88,10 +88,10 @@ class MMM:
         ``among`` (:class:`.candidates.Candidates`, optional): the QP over its rows only."""
         alpha = self.alpha(correspondence)
         rows = None if among is None else among(alpha)
-        beta = np.zeros(self.count)
         if rows is None:
             beta = self.beta(image, self.warped_prototypes(alpha), solver)
         else:
+            beta = np.zeros(self.count)
             beta[rows] = self.beta(image, self.warped_prototypes(alpha, rows), solver)
         if among is not None:
             among.solved(beta)
