@@ -99,11 +99,11 @@ def exact(rows: np.ndarray, components: int, *, overwrite: bool = False) -> PCA:
     rows = np.asarray(rows, np.float64) if overwrite else np.array(rows, np.float64)
     mean = rows.mean(0)
     rows -= mean
-    small = rows @ rows.T if len(rows) <= rows.shape[1] else rows.T @ rows
-    values, vectors = np.linalg.eigh(small)
+    by_gram = len(rows) <= rows.shape[1]
+    values, vectors = np.linalg.eigh(rows @ rows.T if by_gram else rows.T @ rows)
     top = np.argsort(values)[::-1][:components]
     values = np.clip(values[top], 0, None)
-    if len(rows) <= rows.shape[1]:                     # rows = U S Vᵀ: V's columns are rowsᵀ U / s
+    if by_gram:                                        # rows = U S Vᵀ: V's columns are rowsᵀ U / s
         comps = (vectors[:, top].T @ rows) / np.sqrt(np.maximum(values, 1e-300))[:, None]
     else:
         comps = vectors[:, top].T

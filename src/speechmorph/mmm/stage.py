@@ -207,10 +207,11 @@ def analyze_shard(region_dir: Path, flows_dir: Path, correspondences: Path, out:
                   solver: str, candidates: int | None = None) -> dict:
     """α, β of one block of frames; ``out`` is an .npz (``rows``, ``alpha``, ``beta``, ``seconds``).
     ``candidates``: ``analysis.candidates`` (:mod:`.candidates`; None: the thesis' full QP)."""
-    utterances = Region(region_dir).index()["utterance"]
+    region = Region(region_dir)
+    utterances = region.index()["utterance"]
     model = load_model(flows_dir)
     among = None if candidates is None else Candidates(model.count, candidates)
-    with (NpyRows.open(Region(region_dir).frames_path) as frames,          # read row by row: RSS stays bounded
+    with (NpyRows.open(region.frames_path) as frames,          # read row by row: RSS stays bounded
           NpyRows.open(Correspondences(correspondences).path) as corr):
         rows = shard_rows(len(frames), shards, shard)
         alpha = np.zeros((len(rows), model.count))
