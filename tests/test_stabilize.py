@@ -156,9 +156,34 @@ def test_registration_recovers_a_zoom_and_shift_under_other_lighting(synthetic_c
     truth = np.vstack([sim, [0, 0, 1]])
     moved = cv2.warpAffine(ref, sim, (w, h), borderMode=cv2.BORDER_REPLICATE)
     moved = np.clip(moved.astype(np.float32) * 0.7 + 20, 0, 255).astype(np.uint8)
-    est, score = Registrar(ref, masks["eyes"], masks["mouth"])(moved)
+    registrar = Registrar(ref, masks["eyes"], masks["mouth"])
+    est, score = registrar(moved)
     assert score > 0.9
     assert homography.corner_error(est, truth, (h, w)).max() < 1.5
+    # the windowed search picks what the whole frame's does (up to the response's float sums)
+    whole, whole_score = registrar(moved, whole_frame=True)
+    assert homography.corner_error(est, whole, (h, w)).max() < 1e-2
+    assert abs(score - whole_score) < 1e-4
+
+
+def test_registration_finds_a_face_far_from_where_the_reference_has_it(synthetic_corpus):
+    """A head moved by 40 px (beyond the full-resolution window's pad) is found by the
+    half-resolution pass; the frames padded so that the face stays inside."""
+    from speechmorph.stabilize.register import WINDOW_PAD_PX, Registrar
+
+    masks, neutral = _truth_masks(synthetic_corpus)
+    ref = (np.clip(neutral, 0, 1) * 255).astype(np.uint8) if neutral.dtype != np.uint8 else neutral
+    ref = cv2.copyMakeBorder(cv2.cvtColor(ref, cv2.COLOR_RGB2GRAY), 50, 50, 50, 50, cv2.BORDER_REPLICATE)
+    masks = {k: np.pad(v, 50) for k, v in masks.items()}
+    h, w = ref.shape
+    registrar = Registrar(ref, masks["eyes"], masks["mouth"])
+    for dx, dy in ((-40, 12), (36, -30)):
+        assert max(abs(dx), abs(dy)) > WINDOW_PAD_PX
+        shift = np.float64([[1, 0, dx], [0, 1, dy]])
+        moved = cv2.warpAffine(ref, shift, (w, h), borderMode=cv2.BORDER_REPLICATE)
+        est, score = registrar(moved)
+        assert score > 0.99
+        assert homography.corner_error(est, np.vstack([shift, [0, 0, 1]]), (h, w)).max() < 0.1
 
 
 @pytest.mark.parametrize("kind", ["dense", "sparse"])
