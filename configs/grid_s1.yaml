@@ -6,6 +6,9 @@ corpus:
   kind: grid
   path: ../shared/corpora/grid_s1
   fps: 25
+stabilize:
+  metric_phases: 6          # the residual motion measured on every 30th frame of each utterance (751 frames of the
+                            # corpus): half the flows of 3, the medians within 0.003 px (docs/preprocessing.md)
 articulation:
   global_variance: 1.0      # chosen for the default mouths (render.synthesis: samples) on the validation split (benchmarks/mouth.py): at 2 they open 1.31x the real, at 1 1.15x with the best teeth recall; MMM synthesis wants 2
 render:

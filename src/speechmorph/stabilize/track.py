@@ -58,8 +58,10 @@ class Window:
 
 def window_flow(est: FlowEstimator, ref: np.ndarray, grey: np.ndarray, *, region: np.ndarray,
                 window: Window) -> np.ndarray:
-    """Flow (2, h, w) from ``ref`` to ``grey`` (brightness-matched inside ``region``), in the window."""
-    return est(window.cut(ref), window.cut(match_brightness(grey, ref, region)))
+    """Flow (2, h, w) from ``ref`` to ``grey`` (brightness-matched inside ``region``, which the
+    window holds), in the window."""
+    ref, region = window.cut(ref), window.cut(region)
+    return est(ref, match_brightness(window.cut(grey), ref, region))
 
 
 def median_motion(flow: np.ndarray, region: np.ndarray, window: Window) -> float:
@@ -89,11 +91,11 @@ class SparseMatches:
 
     def __init__(self, ref: np.ndarray, region: np.ndarray, window: Window):
         self.ref, self.region, self.window = ref, region, window
-        self.ref_window = window.cut(ref)
-        self.points = homography.grid_points(window.cut(region))
+        self.ref_window, self.region_window = window.cut(ref), window.cut(region)
+        self.points = homography.grid_points(self.region_window)
 
     def __call__(self, grey: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
-        image = self.window.cut(match_brightness(grey, self.ref, self.region))
+        image = match_brightness(self.window.cut(grey), self.ref_window, self.region_window)
         found, status, _ = cv2.calcOpticalFlowPyrLK(self.ref_window, image, self.points[:, None], None,
                                                     winSize=(LK_WINDOW_PX, LK_WINDOW_PX), maxLevel=LK_LEVELS,
                                                     criteria=LK_STOP)
