@@ -53,6 +53,9 @@ stabilize:                  # 5.2
   metric_every: 5           # residual motion measured on every n-th frame of the corpus,
   metric_phases: 3          # each utterance measuring a 1/k share of them (every (n k)-th frame from a phase set
                             # by its id): k times fewer flows, the same sample proportions (README "Preprocessing")
+  track_every: 2            # frames 0, n, 2n, ... and the last tracked, the poses between interpolated (1: every frame;
+                            # 2: half the tracking flows, residual 0.2753 px against 0.2709 on GRID: docs/preprocessing.md)
+  retrack_above_px: 2.0     # unless the head moved more than this between two tracked frames: then those between are tracked
   refine_iterations: 1      # flow + residual-homography passes per frame (tracking from the previous frame)
   max_jump_share: 0.05      # larger head-box jumps between frames (share of the smaller side) are rejected
 

@@ -11,7 +11,8 @@ from speechmorph.media import iter_frames, read_frames
 from speechmorph.stabilize import homography, stage, warp
 from speechmorph.flow import FlowEstimator
 
-STAB = {"flow_backend": "dis", "correspondences": "dense", "tracking_flow_scale": 0, "metric_every": 5,
+STAB = {"flow_backend": "dis", "correspondences": "dense", "tracking_flow_scale": 0, "track_every": 1,
+        "retrack_above_px": 2.0, "metric_every": 5,
         "metric_phases": 1, "refine_iterations": 1, "max_jump_share": 0.05}
 H_TRUE = np.array([[1.01, -0.02, 3.0], [0.015, 0.995, -2.0], [2e-5, -1e-5, 1.0]])
 
@@ -71,10 +72,10 @@ def test_flow_convention(backend):
     assert np.median(flow[inner][1]) == pytest.approx(1.0, abs=0.15)
 
 
-@pytest.mark.parametrize("kind, scale", [("dense", 0), ("dense", 1), ("sparse", 0)])
-def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path, kind, scale):
+@pytest.mark.parametrize("kind, scale, every", [("dense", 0, 1), ("dense", 1, 1), ("sparse", 0, 1), ("dense", 1, 2)])
+def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path, kind, scale, every):
     c = synthetic_corpus
-    cfg = STAB | {"correspondences": kind, "tracking_flow_scale": scale}
+    cfg = STAB | {"correspondences": kind, "tracking_flow_scale": scale, "track_every": every}
     face_truth = np.load(c["root"] / "truth" / "face.npz")
     ref_frame = 0
     ref_pose = np.load(c["truth"][0])["homographies"][ref_frame]
@@ -93,6 +94,7 @@ def test_synthetic_head_motion_is_recovered(synthetic_corpus, tmp_path, kind, sc
     err = np.array([homography.corner_error(a, b, (h, w)).mean() for a, b in zip(est, true)])
     # measured (mean / max px): dense 0.12 / 0.22, its tracking flow at half resolution 0.17 / 0.35, sparse 0.12 / 0.24
     assert err.mean() < 0.25 and err.max() < 1.0
+    assert record["interpolated_frames"] == (0 if every == 1 else (record["frames"] - 1) // 2)
     assert record["max_head_shift_px"] > 0.5                # there was motion to recover
     box = {"x": 10, "y": 30, "width": 40, "height": 24, "margin_px": 4}
     out = stage.stabilize_utterance(ingest, tmp_path / "motion", masks, cfg=cfg, out_dir=tmp_path / "stable",
@@ -215,3 +217,29 @@ def test_a_blank_first_frame_is_not_the_utterance_reference():
     assert stage.own_reference_frame([blank, blank, textured, textured], textured, window) == 2
     with pytest.raises(ValueError, match="blank"):
         stage.own_reference_frame([blank], textured, window)
+
+
+def test_frames_between_tracked_ones_are_interpolated_unless_the_head_moved_far():
+    """A stub tracker whose frame i is the translation x = shift(i): linear motion is
+    interpolated exactly; a 5 px jump between two tracked frames gets the frames between tracked."""
+    from speechmorph.stabilize.track import Pose, track_frames
+
+    def shift(i):
+        return 0.5 * i + (5.0 if i >= 6 else 0.0)
+
+    class Stub:
+        def __init__(self):
+            self.previous, self.calls = np.eye(3), []
+
+        def __call__(self, i):
+            self.calls.append(i)
+            return Pose(np.array([[1, 0, shift(i)], [0, 1, 0], [0, 0, 1.0]]), 1.0, "tracked")
+
+    stub = Stub()
+    poses = track_frames(stub, list(range(9)), every=2, retrack_above_px=2.0, points=np.zeros((1, 2)))
+    assert stub.calls == [0, 2, 4, 6, 5, 8]               # 4 -> 6 moved 6 px: frame 5 tracked too
+    assert [p.how for p in poses] == ["tracked", "interpolated", "tracked", "interpolated", "tracked", "tracked",
+                                      "tracked", "interpolated", "tracked"]
+    assert all(p.h[0, 2] == pytest.approx(shift(i)) for i, p in enumerate(poses))
+    every = track_frames(Stub(), list(range(5)), every=1, retrack_above_px=2.0, points=np.zeros((1, 2)))
+    assert [p.how for p in every] == ["tracked"] * 5

@@ -4,7 +4,15 @@
 
 STAB = config["stabilize"]
 #: The settings of the head tracking, and of the residual-motion measurement (tracking and warping jobs).
-TRACKING_KEYS = ("correspondences", "flow_backend", "max_jump_share", "refine_iterations", "tracking_flow_scale")
+TRACKING_KEYS = (
+    "correspondences",
+    "flow_backend",
+    "max_jump_share",
+    "refine_iterations",
+    "retrack_above_px",
+    "track_every",
+    "tracking_flow_scale",
+)
 RESIDUAL_KEYS = ("metric_every", "metric_phases")
 MASKS_INPUT, MASKS_DIGEST = corpus_wide("derive_masks", "masks")
 CROP_INPUT, CROP_DIGEST = corpus_wide("choose_crop", "crop")

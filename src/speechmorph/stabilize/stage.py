@@ -41,7 +41,7 @@ from ..timing import untimed
 from . import homography, warp
 from ..flow import FlowEstimator, to_grey
 from .register import Registrar
-from .track import HeadTracker, Window, matcher, median_motion, window_flow
+from .track import HeadTracker, Window, matcher, median_motion, track_frames, window_flow
 
 log = logging.getLogger(__name__)
 GROW_PX = 3
@@ -103,7 +103,9 @@ def estimate_motion(ingest_dir: Path, masks: dict, *, cfg: dict, out_dir: Path) 
     the reference when that fit is plausible (same session); that frame, warped onto the
     reference, is then the image every frame is tracked against (:mod:`.track`), by a flow whose
     finest level is ``tracking_flow_scale`` (the registration's flow and the residual measure's are
-    full resolution). ``cfg`` is the ``stabilize`` params block.
+    full resolution), on every ``track_every``-th frame, the poses between interpolated unless the
+    head moved more than ``retrack_above_px`` (:func:`.track.track_frames`). ``cfg`` is the
+    ``stabilize`` params block.
     """
     ingest = IngestedUtterance(ingest_dir)
     if not ingest.ok:
@@ -127,14 +129,14 @@ def estimate_motion(ingest_dir: Path, masks: dict, *, cfg: dict, out_dir: Path) 
     tracker = HeadTracker(matcher(kind, tracking, own_ref, region), box, iterations, jump, start=start.h)
     first_region = cv2.warpPerspective(region.astype(np.uint8), start.h, region.shape[::-1]).astype(bool)
     first_window = Window.around(first_region)
-    poses, before, within = [], [], []
-    measured = measured_frames(rec["id"], len(greys), cfg)
-    for i, grey in enumerate(greys):
-        poses.append(tracker(grey))
-        if i in measured:
-            before.append(median_motion(window_flow(est, ref, grey, region=region, window=window), region, window))
-            within.append(median_motion(window_flow(est, first, grey, region=first_region, window=first_window),
-                                        first_region, first_window))
+    poses = track_frames(tracker, greys, every=cfg["track_every"], retrack_above_px=cfg["retrack_above_px"],
+                         points=window.corners())
+    before, within = [], []
+    for i in measured_frames(rec["id"], len(greys), cfg):
+        grey = greys[i]
+        before.append(median_motion(window_flow(est, ref, grey, region=region, window=window), region, window))
+        within.append(median_motion(window_flow(est, first, grey, region=first_region, window=first_window),
+                                    first_region, first_window))
     seconds = time.perf_counter() - t0
     homs = np.stack([p.h for p in poses])
     shifts = [float(np.linalg.norm(homography.apply(h, box) - box, axis=1).max()) for h in homs]
@@ -144,8 +146,9 @@ def estimate_motion(ingest_dir: Path, masks: dict, *, cfg: dict, out_dir: Path) 
                                "how": "flow" if start.how == "tracked" else "face core"},
               "residual_before_px": _rounded(before), "within_before_px": _rounded(within),
               "max_head_shift_px": round(max(shifts), 3),
-              "min_inlier_share": round(min(p.inlier_share for p in poses), 4),
-              "restarted_frames": how.count("restarted"), "held_frames": how.count("held")}
+              "min_inlier_share": round(min(p.inlier_share for p in poses if p.how != "interpolated"), 4),
+              "restarted_frames": how.count("restarted"), "held_frames": how.count("held"),
+              "interpolated_frames": how.count("interpolated")}
     with atomic_dir(out_dir) as tmp:
         out = Motion(tmp)
         np.save(out.homographies, homs)
@@ -298,7 +301,8 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingests: dict[st
                          "face_core_only": sum(m["registration"]["how"] != "flow" for m, _, _ in ok),
                          "correlation_min": min(m["registration"]["correlation"] for m, _, _ in ok)},
         "tracking": {"restarted_frames": sum(m["restarted_frames"] for m, _, _ in ok),
-                     "held_frames": sum(m["held_frames"] for m, _, _ in ok)},
+                     "held_frames": sum(m["held_frames"] for m, _, _ in ok),
+                     "interpolated_frames": sum(m.get("interpolated_frames", 0) for m, _, _ in ok)},
     }
     acc = MeanStd()
     for _, _, d in ok:

@@ -18,6 +18,10 @@ A fit is *implausible* when fewer than :data:`MIN_INLIER_SHARE` of the grid poin
 it, or when it moves the head box by more than ``max_jump_px`` from the previous pose; the
 tracker then retries from its start pose, and if that fails too it keeps the previous pose
 (the frame is counted as *held*).
+
+:func:`track_frames` tracks every ``every``-th frame (and the last) and interpolates the poses of
+the frames between two tracked ones, unless the head moved more than a threshold between them;
+then those frames are tracked too (``stabilize.track_every``, ``stabilize.retrack_above_px``).
 """
 
 from __future__ import annotations
@@ -54,6 +58,10 @@ class Window:
 
     def cut(self, image: np.ndarray) -> np.ndarray:
         return np.ascontiguousarray(image[self.y0:self.y1, self.x0:self.x1])
+
+    def corners(self) -> np.ndarray:
+        """The box's corners (4, 2), x then y (px)."""
+        return np.array([[self.x0, self.y0], [self.x1, self.y0], [self.x0, self.y1], [self.x1, self.y1]], float)
 
 
 def window_flow(est: FlowEstimator, ref: np.ndarray, grey: np.ndarray, *, region: np.ndarray,
@@ -167,3 +175,39 @@ class HeadTracker:
             pose = Pose(self.previous.copy(), share, "held")
         self.previous = pose.h
         return pose
+
+
+def interpolated(a: np.ndarray, b: np.ndarray, share: float) -> np.ndarray:
+    """The homography a fraction ``share`` of the way from ``a`` to ``b`` (both (3, 3), H[2, 2] = 1):
+    the entries interpolated linearly, renormalised."""
+    h = (1 - share) * a + share * b
+    return h / h[2, 2]
+
+
+def track_frames(tracker: HeadTracker, greys: list[np.ndarray], *, every: int, retrack_above_px: float,
+                 points: np.ndarray) -> list[Pose]:
+    """The pose of every grey frame. Frames 0, ``every``, 2 ``every``, ... and the last are tracked
+    in order, each from the previous tracked one; the frames between two tracked ones get
+    :func:`interpolated` poses (``how`` ``interpolated``, inlier share NaN) unless the two tracked
+    poses send some of ``points`` (N, 2), reference coordinates, more than ``retrack_above_px``
+    apart: then they are tracked too, in order from the first. ``every`` 1 tracks every frame."""
+    if not greys:
+        return []
+    poses: list[Pose | None] = [None] * len(greys)
+    poses[0] = tracker(greys[0])
+    anchors = sorted(set(range(0, len(greys), every)) | {len(greys) - 1})
+    for a, b in zip(anchors, anchors[1:]):
+        tracker.previous = poses[a].h
+        poses[b] = tracker(greys[b])
+        if b - a == 1:
+            continue
+        moved = float(np.linalg.norm(homography.apply(poses[b].h, points) - homography.apply(poses[a].h, points),
+                                     axis=1).max())
+        if moved > retrack_above_px:
+            tracker.previous = poses[a].h
+            for i in range(a + 1, b):
+                poses[i] = tracker(greys[i])
+        else:
+            for i in range(a + 1, b):
+                poses[i] = Pose(interpolated(poses[a].h, poses[b].h, (i - a) / (b - a)), float("nan"), "interpolated")
+    return poses
