@@ -26,6 +26,16 @@ def test_a_sharp_edge_survives_the_median_of_shifted_copies():
     assert not np.array_equal(stack.mean(0), edge)
 
 
+def test_a_repeated_image_counts_as_one_with_the_summed_weight():
+    """What the texture relies on to warp a candidate nearest to several frames once."""
+    rng = np.random.default_rng(4)
+    images = rng.random((4, 6, 7, 3)).astype(np.float32)
+    picks, weights = [2, 0, 2, 3, 0, 2], rng.random(6) + 0.1
+    merged = np.bincount([0, 1, 0, 2, 1, 0], weights=weights)               # 2, 0, 3 in order of first use
+    assert np.array_equal(weighted_median(images[picks], weights), weighted_median(images[[2, 0, 3]], merged))
+    assert not np.array_equal(weighted_median(images[picks], weights), weighted_median(images[[2, 0, 3]], np.ones(3)))
+
+
 def test_bad_weights_are_refused():
     with pytest.raises(ValueError, match="2 images for 3 weights"):
         weighted_median(np.zeros((2, 3)), np.ones(3))

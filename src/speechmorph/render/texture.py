@@ -198,6 +198,8 @@ def textures(bank: SampleBank, frames: np.ndarray, mmm: MMM, z: np.ndarray, alph
         near = range(max(t - w, 0), min(t + w, len(z) - 1) + 1)
         chosen = np.concatenate([idx[s_] for s_ in near])
         weight = np.concatenate([weights[s_] / (1 + abs(s_ - t)) for s_ in near])
+        chosen, inverse = np.unique(chosen, return_inverse=True)      # a frame nearest to several: warped once,
+        weight = np.bincount(inverse, weights=weight)                 # its weights summed (the same median)
         warped = np.stack([warp_to_shape(*source[j], target, points, settings.warp_smoothing, keep) for j in chosen])
         out.append(weighted_median(warped, weight))
     return np.clip(np.stack(out), 0, 1).astype(np.float32)
