@@ -7,7 +7,7 @@ a little wider than the eyes: eyes, brows, nose, cheeks; no hair, no lips) is se
 for in the frame by normalised cross-correlation (insensitive to gain and offset) over
 a grid of scales and in-plane rotations, coarse then fine, with a sub-pixel peak. The
 grids are searched at full resolution in a window around where a half-resolution pass of the
-coarse grid puts the face (:data:`WINDOW_PAD_PX` either side; the whole frame costs 4x as much and
+coarse grid puts the face (:data:`WINDOW_PAD_PX` either side; the whole frame costs 3x as much and
 gave the same picks on the 300 GRID utterances: ``benchmarks/registration.py``). The
 result is a similarity transform (translation, rotation, uniform scale: what a zoom
 and a head shift produce). Within an utterance the tracker (:mod:`.track`) then

@@ -98,7 +98,7 @@ class SparseMatches:
     inlier share)."""
 
     def __init__(self, ref: np.ndarray, region: np.ndarray, window: Window):
-        self.ref, self.region, self.window = ref, region, window
+        self.window = window
         self.ref_window, self.region_window = window.cut(ref), window.cut(region)
         self.points = homography.grid_points(self.region_window)
 
