@@ -192,3 +192,9 @@ def test_the_configuration_page_is_current_and_describes_every_setting():
     undocumented = [k for k, t, _, m in config_docs.rows(config_docs.yaml.safe_load(config_docs.SCHEMA.read_text()))
                     if not m]
     assert not undocumented, f"settings without a description in the params schema: {undocumented}"
+
+
+def test_a_figure_that_rounds_to_zero_is_printed_without_a_sign():
+    key = next(f.key for f in summary.FIGURES if f.key.endswith("frozen.opening_r"))
+    assert (summary.formatted(key, -0.0001), summary.formatted(key, -0.5), summary.formatted(key, 0.0)) == \
+        ("0.000", "-0.500", "0.000")

@@ -157,8 +157,9 @@ def summarize(metrics_dir: Path) -> dict:
 
 
 def formatted(key: str, value: float) -> str:
-    """``value`` printed with its figure's digits."""
-    return f"{value:.{BY_KEY[key].digits}f}"
+    """``value`` printed with its figure's digits (a value that rounds to zero without a sign)."""
+    text = f"{value:.{BY_KEY[key].digits}f}"
+    return text[1:] if text.startswith("-") and not text.strip("-0.") else text
 
 
 def group_table(figures: dict, group: str, pivot: bool = False) -> str:
