@@ -21,7 +21,7 @@ import cv2
 import numpy as np
 
 from speechmorph import media
-from speechmorph.artifacts import IngestedUtterance
+from speechmorph.artifacts import CorpusMasks, IngestedUtterance
 from speechmorph.flow import to_grey
 from speechmorph.stabilize import homography
 from speechmorph.stabilize.register import Registrar
@@ -37,15 +37,14 @@ def main() -> None:
     ap.add_argument("--utterances", type=int, default=300)
     args = ap.parse_args()
     cv2.setNumThreads(1)
-    masks = dict(np.load(args.results / "masks" / "masks.npz"))
+    masks = CorpusMasks.of(args.results).arrays()
     ref = to_grey(masks["reference"])
     reg = Registrar(ref, masks["eyes"], masks["mouth"])
     window = Window.around(rigid_region(masks))
-    dirs = sorted((args.results / "corpus" / "utterances").iterdir())[: args.utterances]
+    ingests = IngestedUtterance.every(args.results)[: args.utterances]
     n = 0
     corner, score_diff, t_window, t_whole = [], [], 0.0, 0.0
-    for d in dirs:
-        ingest = IngestedUtterance(d)
+    for ingest in ingests:
         if not ingest.ok:
             continue
         greys = [to_grey(f) for f in media.iter_frames(ingest.frames)]
