@@ -210,7 +210,7 @@ def analyze_shard(region_dir: Path, flows_dir: Path, correspondences: Path, out:
     region = Region(region_dir)
     utterances = region.index()["utterance"]
     model = load_model(flows_dir)
-    among = None if candidates is None else Candidates(model.count, candidates)
+    among = Candidates(model.count, candidates)
     with (NpyRows.open(region.frames_path) as frames,          # read row by row: RSS stays bounded
           NpyRows.open(Correspondences(correspondences).path) as corr):
         rows = shard_rows(len(frames), shards, shard)
@@ -219,8 +219,7 @@ def analyze_shard(region_dir: Path, flows_dir: Path, correspondences: Path, out:
         progress = Progress(log, f"analysis shard {shard + 1}/{shards}", len(rows))
         t0 = time.perf_counter()
         for n, r in enumerate(rows):
-            if among is not None:
-                among.next_frame(utterances[r])
+            among.next_frame(utterances[r])
             alpha[n], beta[n] = model.analyze(frames[r].astype(np.float32) / 255, corr[r], solver, among)
             progress.step()
         seconds = time.perf_counter() - t0

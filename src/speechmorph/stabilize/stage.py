@@ -302,7 +302,7 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingests: dict[st
                          "correlation_min": min(m["registration"]["correlation"] for m, _, _ in ok)},
         "tracking": {"restarted_frames": sum(m["restarted_frames"] for m, _, _ in ok),
                      "held_frames": sum(m["held_frames"] for m, _, _ in ok),
-                     "interpolated_frames": sum(m.get("interpolated_frames", 0) for m, _, _ in ok)},
+                     "interpolated_frames": sum(m["interpolated_frames"] for m, _, _ in ok)},
     }
     acc = MeanStd()
     for _, _, d in ok:
