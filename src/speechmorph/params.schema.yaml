@@ -254,7 +254,7 @@ properties:
       window_frames: {type: integer, minimum: 0, default: 3, description: "Half-width w (frames) of the window regression's phone window t - w .. t + w."}
       window_ridge: {type: number, exclusiveMinimum: 0, default: 1.0, description: "Ridge penalty of the window regression."}
       min_frames: {type: integer, minimum: 1, default: 30, description: "Training frames a context-dependent label needs; rarer labels back off to less specific ones."}
-      global_variance: {type: number, minimum: 0, default: 0.0, description: "Strength s of the global-variance compensation (Toda & Tokuda 2007): deviations scaled by 1 + s (g - 1), g the ratio of analysed to synthesised standard deviations; 0: none, 1: the plain compensation, 2: also the MMM's own under-articulation (configs/grid_s1.yaml sets 0.5 for the texture of real frames). Larger s opens the mouth wider and raises the articulation error."}
+      global_variance: {type: number, minimum: 0, default: 0.0, description: "Strength s of the global-variance compensation (Toda & Tokuda 2007): deviations scaled by 1 + s (g - 1), g the ratio of analysed to synthesised standard deviations; 0: none, 1: the plain compensation, 2: also the MMM's own under-articulation (configs/grid_s1.yaml). Larger s opens the mouth wider and raises the articulation error."}
       beta_neighbours: {type: integer, minimum: 1, default: 8, description: "beta is the mean beta of this many training frames nearest to the synthesised shape."}
       beta_smooth_frames: {type: number, minimum: 0, default: 0.0, description: "Gaussian smoothing of beta over time (frames)."}
 
