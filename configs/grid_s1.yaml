@@ -9,10 +9,8 @@ corpus:
 stabilize:
   metric_phases: 6          # the residual motion measured on every 30th frame of each utterance (751 frames of the
                             # corpus): half the flows of 3, the medians within 0.003 px (docs/preprocessing.md)
-articulation:               # the default's space and compensation, chosen for its mouths (render.synthesis: samples)
-  shape_dims: 9             # on the validation split (benchmarks/mouth.py; docs/beyond-the-thesis.md): against 6, 6
-  appearance_dims: 12       # and 1, re-synthesis SSIM 0.869 -> 0.883, opening r 0.840 -> 0.853, LMD 1.88 -> 1.81,
-  global_variance: 0.5      # teeth recall 0.65 -> 0.70, observer 61.8 -> 63.4 %; MMM synthesis wants s = 2
+articulation:
+  global_variance: 1.0      # chosen for the default mouths (render.synthesis: samples) on the validation split (benchmarks/mouth.py): at 2 they open 1.31x the real, at 1 1.15x with the best teeth recall; MMM synthesis wants 2
 render:
   heldout_utterances: 30    # every held-out utterance re-synthesised: the lip-sync, appearance and observer figures on 30
   noise_level: 0.6          # the default's camera noise at 0.6 of its cheek-fitted level and its clips' temporal
