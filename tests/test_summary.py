@@ -172,6 +172,27 @@ def test_check_command_prints_the_table_and_exits_by_the_verdict(tmp_path, capsy
            "(33.80 -> 33.50)" in capsys.readouterr().out
 
 
+def test_check_command_says_when_the_run_rendered_from_audio_onto_another_background(tmp_path, capsys,
+                                                                                     monkeypatch):
+    run = tmp_path / "results" / "x"
+    (run / "metrics").mkdir(parents=True)
+    (run / "render").mkdir()
+    (run / "metrics" / "summary.json").write_text(json.dumps({"figures": {"corpus.utterances": 300}}))
+    ref = tmp_path / "x.json"
+    ref.write_text(json.dumps(_reference({"corpus.utterances": 300}) | {"background": "pbivzp"}))
+    (run / "render" / "background.json").write_text(json.dumps({"id": "lrik4p", "rule": "the rule"}))
+    assert cli.main(["check", str(run), "--reference", str(ref)]) == 0
+    out = capsys.readouterr().out
+    assert "composited onto utterance lrik4p, the reference's onto pbivzp" in out
+    assert "--config 'render={background: pbivzp}'" in out
+    (run / "render" / "background.json").write_text(json.dumps({"id": "pbivzp", "rule": "the rule"}))
+    assert cli.main(["check", str(run), "--reference", str(ref)]) == 0
+    assert "composited onto" not in capsys.readouterr().out
+    monkeypatch.setattr(reference, "cost", lambda *args: {})           # the run's timing files are not needed here
+    written = reference.write(run, "c0ffee0", "m", "cmd", None, None, tmp_path / "new.json")
+    assert written["background"] == json.loads((tmp_path / "new.json").read_text())["background"] == "pbivzp"
+
+
 def test_check_command_names_a_missing_summary_and_a_missing_reference(tmp_path, capsys):
     run = tmp_path / "results" / "x"
     run.mkdir(parents=True)

@@ -10,7 +10,9 @@ Run it from the repository (or give ``--repo``).
 
 ``check`` compares a finished run's headline figures (``metrics/summary.json``) with the committed
 reference (``docs/reference/<corpus>.json``): each figure, the reference, the difference and
-whether it is within the figure's tolerance; exit 1 when one moved or is missing.
+whether it is within the figure's tolerance; exit 1 when one moved or is missing. When the run's
+renders from audio went onto another background utterance than the reference's, it says so and
+how to rerun them onto that one.
 """
 
 from __future__ import annotations
@@ -191,6 +193,9 @@ def check(args) -> bool:
     rows = reference.check(reference.run_figures(results), ref)
     print(f"{results} against {path} (commit {ref['commit']}, {ref['machine']})\n")
     print(reference.check_table(rows), end="")
+    note = reference.background_note(results, ref)
+    if note:
+        print(f"\n{note}")
     return all(r["verdict"] == "ok" for r in rows)
 
 

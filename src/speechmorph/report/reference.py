@@ -2,8 +2,10 @@
 the README's and docs' tables generated from them, and a new run checked against them.
 
 A reference file: ``{"corpus", "commit", "machine", "command", "figures": {key: value},
-"cost": {name: value}}``; ``figures`` is a run's ``metrics/summary.json`` figures
-(:mod:`.summary`), ``cost`` what the run took (not compared: machines of one kind differ 2x).
+"cost": {name: value}, "background"}``; ``figures`` is a run's ``metrics/summary.json`` figures
+(:mod:`.summary`), ``cost`` what the run took (not compared: machines of one kind differ 2x),
+``background`` the utterance its renders from audio were composited onto (``render/background.json``'s
+rule can tie nearly on GRID: when a run's differs, :func:`background_note` says so).
 ``sweeps``, ``sweeps_commit`` (and ``sweeps_machine``): the points of ``snakemake sweeps`` after
 the run (or after a later run whose figures all equal the reference's within tolerance, :func:`add_sweeps`).
 
@@ -28,6 +30,7 @@ import re
 import sys
 from pathlib import Path
 
+from ..artifacts import Background
 from ..atomic import read_json, write_json, write_text
 from ..errors import InputError
 from . import sweep_tables
@@ -57,6 +60,24 @@ def run_figures(results: Path) -> dict:
         raise InputError(path, f"missing; make the run's summary first "
                                f"(`snakemake {path} --cores all` with the run's --configfile)")
     return read_json(path)["figures"]
+
+
+def run_background(results: Path) -> str | None:
+    """The background utterance of the run at ``results`` (``render/background.json``), or None."""
+    found = Background.of(results)
+    return found.utterance() if found.path.is_file() else None
+
+
+def background_note(results: Path, reference: dict) -> str | None:
+    """A paragraph when the run's background utterance is not the reference's (else None): the
+    figures from audio + transcript are then of other footage, and how to rerun them onto the
+    reference's (only the renders from audio and what reads them run again)."""
+    ran, ref = run_background(results), reference.get("background")
+    if ran is None or ref is None or ran == ref:
+        return None
+    return (f"The run's renders from audio + transcript were composited onto utterance {ran}, the reference's "
+            f"onto {ref} (render/background.json's rule chose another): their figures are of other footage. To "
+            f"compare them, run snakemake all again with --config 'render={{background: {ref}}}' added.")
 
 
 def cost(results: Path, wall_s: float | None, peak_rss_mb: float | None, sweeps_wall_s: float | None = None) -> dict:
@@ -185,6 +206,8 @@ def write(results: Path, commit: str, machine: str, command: str, wall_s: float 
     """Write the reference of the run at ``results`` to ``out``; returns it."""
     reference = {"corpus": Path(results).name, "commit": commit, "machine": machine, "command": command,
                  "figures": run_figures(results), "cost": cost(results, wall_s, peak_rss_mb, sweeps_wall_s)}
+    if run_background(results) is not None:
+        reference["background"] = run_background(results)
     sweeps = Path(results) / "metrics" / "sweeps.json"
     if sweeps.is_file():                # `snakemake sweeps` after the run: the README's sweep tables
         reference.update(_sweeps_of(sweeps, commit))
