@@ -76,7 +76,7 @@ def background_note(results: Path, reference: dict) -> str | None:
     if ran is None or ref is None or ran == ref:
         return None
     return (f"The run's renders from audio + transcript were composited onto utterance {ran}, the reference's "
-            f"onto {ref} (render/background.json's rule chose another): their figures are of other footage. To "
+            f"onto {ref} ({Background.PATTERN}'s rule chose another): their figures are of other footage. To "
             f"compare them, run snakemake all again with --config 'render={{background: {ref}}}' added.")
 
 
