@@ -206,8 +206,9 @@ def write(results: Path, commit: str, machine: str, command: str, wall_s: float 
     """Write the reference of the run at ``results`` to ``out``; returns it."""
     reference = {"corpus": Path(results).name, "commit": commit, "machine": machine, "command": command,
                  "figures": run_figures(results), "cost": cost(results, wall_s, peak_rss_mb, sweeps_wall_s)}
-    if run_background(results) is not None:
-        reference["background"] = run_background(results)
+    background = run_background(results)
+    if background is not None:
+        reference["background"] = background
     sweeps = Path(results) / "metrics" / "sweeps.json"
     if sweeps.is_file():                # `snakemake sweeps` after the run: the README's sweep tables
         reference.update(_sweeps_of(sweeps, commit))
