@@ -18,9 +18,8 @@ SUPPORT_MIN = 1e-9
 
 class Candidates:
     """The rows of the prototypes a frame's QP runs over (``analysis.candidates`` k; None: all, the
-    thesis' QP, as for every utterance's first frame). Per frame,
-    in order: :meth:`next_frame` with its utterance, the call with its α (N,), :meth:`solved`
-    with its β (N,)."""
+    thesis' QP, as for every utterance's first frame). Per frame, in order: :meth:`next_frame` with
+    its utterance, the call with its α (N,), :meth:`solved` with its β (N,)."""
 
     def __init__(self, count: int, k: int | None):
         self.count, self.k = count, k
