@@ -12,6 +12,9 @@ core (numba, BLAS and OpenCV single-threaded):
   the analysis costs the same whatever the flow);
 - the baseline measured in the same run: a bilinear backward warp of one region image
   with OpenCV (``cv2.remap``), and the ratios against it;
+- the β QP alone on the consecutive frames of a few utterances: from the best vertex (cold) against
+  from the previous frame's support (warm, as the analysis stage solves it), and on how many frames
+  both give the same β, bit for bit;
 - the wall time and peak memory of the flows stage, from Snakemake's benchmark file.
 """
 
@@ -33,6 +36,7 @@ import numpy as np  # noqa: E402
 
 from speechmorph.artifacts import Analysis, Flows, Prototypes, Region  # noqa: E402
 from speechmorph.flow import FlowEstimator  # noqa: E402
+from speechmorph.mmm import qp  # noqa: E402
 from speechmorph.mmm.flows import direct  # noqa: E402
 from speechmorph.mmm.model import load_model  # noqa: E402
 
@@ -44,6 +48,27 @@ def _rate(fn, items) -> float:
     for item in items:
         fn(item)
     return len(items) / (time.perf_counter() - t0)
+
+
+def qp_starts(model, frames, alpha: np.ndarray, utterances: np.ndarray, count: int) -> tuple[float, float, int, int]:
+    """(ms per solve cold, warm, frames with the same β, frames) over every frame of the first
+    ``count`` utterances of the region index' ``utterances`` column."""
+    problems, cold_s, warm_s, same = [], 0.0, 0.0, 0
+    for uid in list(dict.fromkeys(utterances.tolist()))[:count]:
+        for n, r in enumerate(np.flatnonzero(utterances == uid)):
+            a = model.warped_prototypes(alpha[r]).reshape(model.count, -1)
+            image = np.asarray(frames[r], np.float32).ravel() / 255
+            problems.append((n == 0, (a @ a.T).astype(np.float64), (a @ image).astype(np.float64)))
+    support = None
+    for first, gram, c in problems:
+        t0 = time.perf_counter()
+        cold = qp.solve_active_set(gram, c)
+        t1 = time.perf_counter()
+        warm = qp.solve_active_set(gram, c, warm=None if first else support)
+        cold_s, warm_s = cold_s + t1 - t0, warm_s + time.perf_counter() - t1
+        same += bool(np.array_equal(cold, warm))
+        support = np.flatnonzero(warm > 1e-9)
+    return 1000 * cold_s / len(problems), 1000 * warm_s / len(problems), same, len(problems)
 
 
 def main() -> None:
@@ -75,6 +100,9 @@ def main() -> None:
     print(f"synthesis, top-{args.top_k} beta: {synth:.1f} frames/s on one core ({base / synth:.1f}x the baseline time)")
     print(f"analysis (alpha, {model.count} warps, beta QP): {analysis:.1f} frames/s on one core "
           f"({base / analysis:.1f}x the baseline time)")
+    cold, warm, same, solved = qp_starts(model, frames, alpha, Region.of(r).index()["utterance"], 4)
+    print(f"beta QP on the {solved} consecutive frames of 4 utterances: {cold:.2f} ms cold, {warm:.2f} ms from the "
+          f"previous frame's support ({warm / cold:.2f}x); the same beta on {same} of {solved}")
     bench = args.results / "benchmarks" / "compute_flows" / "job.tsv"
     if bench.exists():
         with open(bench) as fh:

@@ -8,7 +8,9 @@ Needs the MMM analysis and the alignment under ``--results``. Reports:
   each) with the banded solver, against the dense Gaussian elimination of the same
   system (``numpy.linalg.solve``, the thesis' method) as the baseline in the same run;
 - the time of one training run (sample models + online gradient descent with the
-  params' η and iterations, α and β) on the corpus' training utterances.
+  params' η and iterations, α and β) on the corpus' training utterances: each kind alone (the
+  baseline) and both in one system per step (:func:`speechmorph.trajectory.training.train_together`,
+  as the sweep trains them), and whether both give the same models.
 """
 
 from __future__ import annotations
@@ -74,14 +76,22 @@ def main() -> None:
     print(f"synthesis of a 75-frame (3 s) utterance, alpha and beta ({n} dimensions each), lambda {lam:g}, "
           f"order {order}: banded {banded_ms:.2f} ms, dense Gaussian elimination {dense_ms:.2f} ms "
           f"(the dense solve takes {dense_ms / banded_ms:.1f}x the banded time)")
+    steps = {"learning_rate": params["learning_rate"], "iterations": params["iterations"]}
+    starts = [training.fit_sample([(u.phones, u.params(k)) for u in train]) for k in data.KINDS]
     t0 = time.perf_counter()
-    for k in ("alpha", "beta"):
-        pairs = [(u.phones, u.params(k)) for u in train]
-        training.train(training.fit_sample(pairs), pairs, lam=lam, order=order, learning_rate=params["learning_rate"],
-                       iterations=params["iterations"])
+    alone = [training.train(s, [(u.phones, u.params(k)) for u in train], lam=lam, order=order, **steps)
+             for s, k in zip(starts, data.KINDS)]
+    alone_s = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    both = training.train_together(starts, [(u.phones, [u.params(k) for k in data.KINDS]) for u in train], lam=lam,
+                                   order=order, **steps)
+    both_s = time.perf_counter() - t0
+    same = all(np.array_equal(a.means, b.means) and np.array_equal(a.variances, b.variances) and ha == hb
+               for (a, ha), (b, hb) in zip(alone, both))
     frames = sum(len(u.phones) for u in train)
     print(f"training on {len(train)} utterances ({frames} frames), {params['iterations']} iterations, alpha and beta: "
-          f"{time.perf_counter() - t0:.1f} s")
+          f"each alone {alone_s:.1f} s, together (one system per step, as the sweep trains them) {both_s:.1f} s "
+          f"({both_s / alone_s:.2f}x); the same models: {same}")
 
 
 if __name__ == "__main__":

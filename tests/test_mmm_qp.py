@@ -48,3 +48,16 @@ def test_an_image_equal_to_one_prototype_gets_that_prototype():
 def test_unknown_solver_is_named():
     with pytest.raises(ValueError, match="unknown beta solver 'quadprog'"):
         qp.solve(np.eye(2), np.zeros(2), "quadprog")
+
+
+@pytest.mark.parametrize("seed,mix", [(2, 7), (6, 4)])
+def test_a_warm_start_reaches_the_cold_starts_optimum(seed, mix):
+    gram, c, _, _ = _problem(seed, mix=mix)
+    cold = qp.solve_active_set(gram, c)
+    support = np.flatnonzero(cold > 1e-9)
+    assert np.array_equal(qp.solve_active_set(gram, c, warm=support), cold)
+    wrong = np.random.default_rng(seed).choice(46, 10, replace=False)      # mostly outside the support
+    warm = qp.solve_active_set(gram, c, warm=wrong)
+    assert np.abs(warm - cold).max() < 1e-10
+    v = qp.kkt_violation(gram, c, warm)
+    assert v["dual_infeasibility"] < 1e-9 and v["complementarity"] < 1e-9

@@ -129,6 +129,20 @@ def test_training_lowers_the_training_error_and_keeps_variances_positive():
     assert not np.allclose(trained.means, start.means)
 
 
+def test_models_trained_together_equal_each_trained_alone():
+    rng = np.random.default_rng(4)
+    alpha = [(_stream(), rng.normal(0, 1, (len(_stream()), 3))) for _ in range(4)]
+    beta = [(p, rng.normal(0, 2, (len(p), 2))) for p, _ in alpha]
+    starts = [training.fit_sample(alpha), training.fit_sample(beta)]
+    both = training.train_together(starts, [(p, [za, zb]) for (p, za), (_, zb) in zip(alpha, beta)], lam=10.0,
+                                   order=2, learning_rate=1e-3, iterations=5)
+    for start, data, (models, history) in zip(starts, (alpha, beta), both):
+        alone, alone_history = training.train(start, data, lam=10.0, order=2, learning_rate=1e-3, iterations=5)
+        assert np.array_equal(models.means, alone.means) and np.array_equal(models.variances, alone.variances)
+        assert history == alone_history
+    assert not np.array_equal(both[0][0].means, starts[0].means)
+
+
 def test_dominance_model_recovers_targets_of_a_blend():
     from speechmorph.trajectory import dominance
 

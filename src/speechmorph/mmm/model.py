@@ -75,12 +75,14 @@ class MMM:
         images, flows = (self.images, self.flows) if rows is None else (self.images[rows], self.flows[rows])
         return warp_prototypes(images, flows, self.synth_flow(alpha), fill=True)[0]
 
-    def beta(self, image: np.ndarray, warped: np.ndarray, solver: str = "active_set") -> np.ndarray:
-        """β (M,) of the QP 6.11 for ``image`` (H, W, 3) against ``warped`` (M, H, W, 3)."""
+    def beta(self, image: np.ndarray, warped: np.ndarray, solver: str = "active_set",
+             warm: np.ndarray | None = None) -> np.ndarray:
+        """β (M,) of the QP 6.11 for ``image`` (H, W, 3) against ``warped`` (M, H, W, 3); ``warm``:
+        rows likely in the support (:func:`.qp.solve_active_set`)."""
         a = warped.reshape(len(warped), -1)
         gram = (a @ a.T).astype(np.float64)
         c = (a @ np.asarray(image, np.float32).ravel()).astype(np.float64)
-        return qp.solve(gram, c, solver)
+        return qp.solve(gram, c, solver, warm)
 
     def analyze(self, image: np.ndarray, correspondence: np.ndarray, solver: str = "active_set",
                 among=None) -> tuple[np.ndarray, np.ndarray]:
@@ -89,7 +91,8 @@ class MMM:
         alpha = self.alpha(correspondence)
         rows = None if among is None else among(alpha)
         if rows is None:
-            beta = self.beta(image, self.warped_prototypes(alpha), solver)
+            warm = None if among is None else among.support
+            beta = self.beta(image, self.warped_prototypes(alpha), solver, warm)
         else:
             beta = np.zeros(self.count)
             beta[rows] = self.beta(image, self.warped_prototypes(alpha, rows), solver)

@@ -39,8 +39,11 @@ def _equality_solve(gram: np.ndarray, c: np.ndarray, free: np.ndarray) -> np.nda
     return beta
 
 
-def solve_active_set(gram: np.ndarray, c: np.ndarray, max_iter: int = 500) -> np.ndarray:
-    """β (N,) minimising βᵀGβ - 2cᵀβ on the simplex, by a primal active-set method."""
+def solve_active_set(gram: np.ndarray, c: np.ndarray, max_iter: int = 500,
+                     warm: np.ndarray | None = None) -> np.ndarray:
+    """β (N,) minimising βᵀGβ - 2cᵀβ on the simplex, by a primal active-set method. It starts at
+    the best vertex of the simplex with that vertex free, and ``warm`` (indices, e.g. the previous
+    frame's support) free too: the same optimum in fewer steps when the supports are alike."""
     gram = _ridge(np.asarray(gram, np.float64))
     c = np.asarray(c, np.float64)
     n = len(c)
@@ -49,6 +52,8 @@ def solve_active_set(gram: np.ndarray, c: np.ndarray, max_iter: int = 500) -> np
     beta[start] = 1.0
     free = np.zeros(n, bool)
     free[start] = True
+    if warm is not None:
+        free[np.asarray(warm, int)] = True
     for _ in range(max_iter):
         target = _equality_solve(gram, c, free)
         if (target[free] >= -_TOL).all():
@@ -112,10 +117,10 @@ def solve_cvxpy(gram: np.ndarray, c: np.ndarray) -> np.ndarray:
     return _CVXPY[n](gram, c)
 
 
-def solve(gram: np.ndarray, c: np.ndarray, solver: str = "active_set") -> np.ndarray:
-    """β by the named solver (see :data:`SOLVERS`)."""
+def solve(gram: np.ndarray, c: np.ndarray, solver: str = "active_set", warm: np.ndarray | None = None) -> np.ndarray:
+    """β by the named solver (see :data:`SOLVERS`); ``warm``: :func:`solve_active_set`'s."""
     if solver == "active_set":
-        return solve_active_set(gram, c)
+        return solve_active_set(gram, c, warm=warm)
     if solver == "cvxpy":
         return solve_cvxpy(gram, c)
     raise ValueError(f"unknown beta solver {solver!r}; expected one of {SOLVERS}")

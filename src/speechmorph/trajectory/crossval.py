@@ -43,10 +43,10 @@ def evaluate_setting(utts: list[Utterance], test_sets: list[set[str]], *, lam: f
     for k, test in enumerate(test_sets):
         train_u, test_u = split(utts, test)
         fold = {"fold": k, "test_utterances": len(test_u), "frames": int(sum(len(u.phones) for u in test_u))}
-        for kind in KINDS:
-            start = training.fit_sample(pairs(train_u, kind))
-            trained, history = training.train(start, pairs(train_u, kind), lam=lam, order=order,
-                                              learning_rate=learning_rate, iterations=iterations)
+        starts = [training.fit_sample(pairs(train_u, kind)) for kind in KINDS]
+        both = training.train_together(starts, [(u.phones, [u.params(kind) for kind in KINDS]) for u in train_u],
+                                       lam=lam, order=order, learning_rate=learning_rate, iterations=iterations)
+        for kind, start, (trained, history) in zip(KINDS, starts, both):
             fold[kind] = {"untrained_sse": sse(start, test_u, kind=kind, lam=lam, order=order),
                           "trained_sse": sse(trained, test_u, kind=kind, lam=lam, order=order),
                           "training_sse_history": [round(h, 6) for h in history]}

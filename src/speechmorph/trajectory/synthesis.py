@@ -160,16 +160,36 @@ def _fixed_part(phones: tuple, lam: float, order: int) -> tuple[np.ndarray, np.n
     return duration_weights(phones), bands
 
 
+@dataclass(frozen=True)
+class Layout:
+    """What the system 7.6 of one phone stream does not owe to the models' values: ``rows`` (T,)
+    each frame's phone row in the models, ``weights`` (T,) D_t², ``bands`` λ W_nᵀ W_n in banded form
+    (shared arrays: never written to). Training builds it once per utterance, not once per step."""
+
+    rows: np.ndarray
+    weights: np.ndarray
+    bands: np.ndarray
+
+
+def layout(phones, phone_index: dict[str, int], *, lam: float, order: int) -> Layout:
+    """The :class:`Layout` of ``phones`` (T,) for models whose rows ``phone_index`` names."""
+    missing = sorted({p for p in phones if p not in phone_index})
+    if missing:
+        raise KeyError(f"no model for phone(s) {', '.join(missing)}")
+    weights, bands = _fixed_part(tuple(phones), float(lam), int(order))
+    return Layout(np.array([phone_index[p] for p in phones]), weights, bands)
+
+
+def system(fixed: Layout, means: np.ndarray, variances: np.ndarray) -> System:
+    """The system 7.6 of a :class:`Layout` under ``means``, ``variances`` (P, d) per phone."""
+    return System(fixed.weights[:, None] / variances[fixed.rows], fixed.bands, means[fixed.rows], fixed.rows)
+
+
 def build(phones, means: np.ndarray, variances: np.ndarray, phone_index: dict[str, int], *, lam: float,
           order: int) -> System:
     """The system 7.6 of one utterance. ``means``, ``variances`` (P, d) per phone, rows named by
     ``phone_index``; ``phones`` (T,) the frame phones."""
-    missing = sorted({p for p in phones if p not in phone_index})
-    if missing:
-        raise KeyError(f"no model for phone(s) {', '.join(missing)}")
-    idx = np.array([phone_index[p] for p in phones])
-    weights, bands = _fixed_part(tuple(phones), float(lam), int(order))
-    return System(weights[:, None] / variances[idx], bands, means[idx], idx)
+    return system(layout(phones, phone_index, lam=lam, order=order), means, variances)
 
 
 def synthesize(phones, means: np.ndarray, variances: np.ndarray, phone_index: dict[str, int], *, lam: float,

@@ -24,7 +24,8 @@ from dataclasses import dataclass, field
 import numba
 import numpy as np
 
-from .synthesis import build, synthesize
+from .synthesis import Layout, layout, synthesize
+from .synthesis import system as synthesis_system
 
 VARIANCE_FLOOR_SHARE = 1e-3
 
@@ -103,7 +104,15 @@ def _add_rows(out, idx, rows):
 
 def error_and_gradients(models: PhoneModels, phones, z: np.ndarray, *, lam: float, order: int):
     """E (7.7) of one utterance, and ∂E/∂μ, ∂E/∂σ² (P, d)."""
-    system = build(phones, models.means, models.variances, models.index, lam=lam, order=order)
+    fixed = layout(phones, models.index, lam=lam, order=order)
+    errors, d_mu, d_var = _errors_and_gradients(models, fixed, z, [z.shape[1]])
+    return errors[0], d_mu, d_var
+
+
+def _errors_and_gradients(models: PhoneModels, fixed: Layout, z: np.ndarray, widths: list[int]):
+    """E (7.7) of one utterance per block of ``widths`` columns (the models of :func:`train_together`),
+    and ∂E/∂μ, ∂E/∂σ² (P, d). Every column's numbers are those of its block trained alone."""
+    system = synthesis_system(fixed, models.means, models.variances)
     y = system.solve(system.a * system.mu)
     resid = z - y
     g = system.solve(-2 * resid)
@@ -114,7 +123,9 @@ def error_and_gradients(models: PhoneModels, phones, z: np.ndarray, *, lam: floa
     d_var = np.zeros_like(models.variances)
     _add_rows(d_mu, system.rows, d_mu_t)
     _add_rows(d_var, system.rows, d_var_t)
-    return float((resid ** 2).sum()), d_mu, d_var
+    bounds = np.cumsum([0, *widths])
+    errors = [float((np.ascontiguousarray(resid[:, a:b]) ** 2).sum()) for a, b in zip(bounds, bounds[1:])]
+    return errors, d_mu, d_var
 
 
 def train(models: PhoneModels, utterances: list[tuple[list[str], np.ndarray]], *, lam: float, order: int,
@@ -122,18 +133,38 @@ def train(models: PhoneModels, utterances: list[tuple[list[str], np.ndarray]], *
     """Online gradient descent (7.13-7.14) for ``iterations`` passes over the utterances (in the
     given order); returns the trained copy and the summed training error of each pass (while
     the models change) and after the last."""
-    m = models.copy()
+    return train_together([models], [(phones, [z]) for phones, z in utterances], lam=lam, order=order,
+                          learning_rate=learning_rate, iterations=iterations)[0]
+
+
+def train_together(parts: list[PhoneModels], utterances: list[tuple[list[str], list[np.ndarray]]], *, lam: float,
+                   order: int, learning_rate: float, iterations: int) -> list[tuple[PhoneModels, list[float]]]:
+    """:func:`train` of several models of the same phones (α and β) side by side, each on its own
+    trajectories (``utterances``: phones (T,) and one z (T, d_k) per part): one system per utterance
+    and step for all of them, the same numbers as training each alone (the dimensions of 7.6 are
+    independent). Returns (trained copy, history) per part."""
+    if any(p.phones != parts[0].phones for p in parts):
+        raise ValueError("train_together: the models' phones differ")
+    widths = [p.means.shape[1] for p in parts]
+    m = PhoneModels(list(parts[0].phones), *(np.hstack([getattr(p, k) for p in parts]) for k in ("means", "variances")),
+                    np.concatenate([p.floor for p in parts]))
+    data = [(layout(phones, m.index, lam=lam, order=order), np.hstack(zs)) for phones, zs in utterances]
     history = []
     for _ in range(iterations):
-        total = 0.0
-        for phones, z in utterances:
-            err, d_mu, d_var = error_and_gradients(m, phones, z, lam=lam, order=order)
-            total += err
+        totals = [0.0] * len(parts)
+        for fixed, z in data:
+            errors, d_mu, d_var = _errors_and_gradients(m, fixed, z, widths)
+            totals = [t + e for t, e in zip(totals, errors)]
             m.means -= learning_rate * d_mu
             m.variances = np.maximum(m.variances - learning_rate * d_var, m.floor)
-        history.append(total)
-    history.append(sum(error_and_gradients(m, p, z, lam=lam, order=order)[0] for p, z in utterances))
-    return m, history
+        history.append(totals)
+    final = [0] * len(parts)
+    for fixed, z in data:
+        final = [t + e for t, e in zip(final, _errors_and_gradients(m, fixed, z, widths)[0])]
+    history.append(final)
+    bounds = np.cumsum([0, *widths])
+    return [(PhoneModels(list(p.phones), m.means[:, a:b].copy(), m.variances[:, a:b].copy(), p.floor.copy(), p.pooled),
+             [h[k] for h in history]) for k, (p, a, b) in enumerate(zip(parts, bounds, bounds[1:]))]
 
 
 def load_models(path, kind: str, trained: bool = True) -> tuple[PhoneModels, float, int]:
