@@ -89,8 +89,10 @@ def fit_sample(utterances: list[tuple[list[str], np.ndarray]]) -> PhoneModels:
     names = sorted(set(phones.tolist()))
     pooled = z.var(0)
     floor = np.maximum(VARIANCE_FLOOR_SHARE * pooled, 1e-12)
-    means = np.stack([z[phones == p].mean(0) for p in names])
-    variances = np.stack([z[phones == p].var(0) if (phones == p).sum() > 1 else pooled for p in names])
+    order = np.argsort(np.searchsorted(names, phones), kind="stable")     # each phone's frames, in order
+    groups = np.split(order, np.cumsum(np.unique(phones, return_counts=True)[1])[:-1])
+    means = np.stack([z[g].mean(0) for g in groups])
+    variances = np.stack([z[g].var(0) if len(g) > 1 else pooled for g in groups])
     return PhoneModels(names, means, np.maximum(variances, floor), floor, (z.mean(0), np.maximum(pooled, floor)))
 
 
