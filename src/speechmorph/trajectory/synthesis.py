@@ -19,8 +19,8 @@ dimension (bandwidth n), solved in O(T n²) by a banded Cholesky factorisation (
 kernels over all dimensions; a system is factorised once however many right-hand sides it
 solves; the tests compare it with a dense solve). The kernels use numpy's error model, without
 Python's zero-division checks in their loops (they divide only by the factor's diagonal, positive
-once the matrix is found positive definite): the same numbers, the sweep 0.9 x the time. An utterance of T ≤ n frames uses order
-T - 1.
+once the matrix is found positive definite): the same numbers, the sweep 0.9 x the time. An
+utterance of T ≤ n frames uses order T - 1.
 """
 
 from __future__ import annotations
