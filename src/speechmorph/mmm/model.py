@@ -87,7 +87,8 @@ class MMM:
     def analyze(self, image: np.ndarray, correspondence: np.ndarray, solver: str = "active_set",
                 among=None) -> tuple[np.ndarray, np.ndarray]:
         """(α, β) of ``image`` (H, W, 3) float32 with its correspondence (2, H, W) from I_1;
-        ``among`` (:class:`.candidates.Candidates`, optional): the QP over its rows only."""
+        ``among`` (:class:`.candidates.Candidates`, optional): the QP over its rows only, or, when it
+        gives all rows, the full QP started from its previous frame's support (the same β, sooner)."""
         alpha = self.alpha(correspondence)
         rows = None if among is None else among(alpha)
         if rows is None:

@@ -107,12 +107,12 @@ def _add_rows(out, idx, rows):
 def error_and_gradients(models: PhoneModels, phones, z: np.ndarray, *, lam: float, order: int):
     """E (7.7) of one utterance, and ∂E/∂μ, ∂E/∂σ² (P, d)."""
     fixed = layout(phones, models.index, lam=lam, order=order)
-    errors, d_mu, d_var = _errors_and_gradients(models, fixed, z, [z.shape[1]])
+    errors, d_mu, d_var = _errors_and_gradients(models, fixed, z, [slice(None)])
     return errors[0], d_mu, d_var
 
 
-def _errors_and_gradients(models: PhoneModels, fixed: Layout, z: np.ndarray, widths: list[int]):
-    """E (7.7) of one utterance per block of ``widths`` columns (the models of :func:`train_together`),
+def _errors_and_gradients(models: PhoneModels, fixed: Layout, z: np.ndarray, blocks: list[slice]):
+    """E (7.7) of one utterance per block of columns (``blocks``: the models of :func:`train_together`),
     and ∂E/∂μ, ∂E/∂σ² (P, d). Every column's numbers are those of its block trained alone."""
     system = synthesis_system(fixed, models.means, models.variances)
     y = system.solve(system.a * system.mu)
@@ -125,8 +125,7 @@ def _errors_and_gradients(models: PhoneModels, fixed: Layout, z: np.ndarray, wid
     d_var = np.zeros_like(models.variances)
     _add_rows(d_mu, system.rows, d_mu_t)
     _add_rows(d_var, system.rows, d_var_t)
-    bounds = np.cumsum([0, *widths])
-    errors = [float((np.ascontiguousarray(resid[:, a:b]) ** 2).sum()) for a, b in zip(bounds, bounds[1:])]
+    errors = [float((np.ascontiguousarray(resid[:, block]) ** 2).sum()) for block in blocks]
     return errors, d_mu, d_var
 
 
@@ -147,7 +146,8 @@ def train_together(parts: list[PhoneModels], utterances: list[tuple[list[str], l
     independent). Returns (trained copy, history) per part."""
     if any(p.phones != parts[0].phones for p in parts):
         raise ValueError("train_together: the models' phones differ")
-    widths = [p.means.shape[1] for p in parts]
+    bounds = np.cumsum([0, *(p.means.shape[1] for p in parts)])
+    blocks = [slice(a, b) for a, b in zip(bounds, bounds[1:])]
     m = PhoneModels(list(parts[0].phones), *(np.hstack([getattr(p, k) for p in parts]) for k in ("means", "variances")),
                     np.concatenate([p.floor for p in parts]))
     data = [(layout(phones, m.index, lam=lam, order=order), np.hstack(zs)) for phones, zs in utterances]
@@ -155,18 +155,17 @@ def train_together(parts: list[PhoneModels], utterances: list[tuple[list[str], l
     for _ in range(iterations):
         totals = [0.0] * len(parts)
         for fixed, z in data:
-            errors, d_mu, d_var = _errors_and_gradients(m, fixed, z, widths)
+            errors, d_mu, d_var = _errors_and_gradients(m, fixed, z, blocks)
             totals = [t + e for t, e in zip(totals, errors)]
             m.means -= learning_rate * d_mu
             m.variances = np.maximum(m.variances - learning_rate * d_var, m.floor)
         history.append(totals)
     final = [0] * len(parts)
     for fixed, z in data:
-        final = [t + e for t, e in zip(final, _errors_and_gradients(m, fixed, z, widths)[0])]
+        final = [t + e for t, e in zip(final, _errors_and_gradients(m, fixed, z, blocks)[0])]
     history.append(final)
-    bounds = np.cumsum([0, *widths])
-    return [(PhoneModels(list(p.phones), m.means[:, a:b].copy(), m.variances[:, a:b].copy(), p.floor.copy(), p.pooled),
-             [h[k] for h in history]) for k, (p, a, b) in enumerate(zip(parts, bounds, bounds[1:]))]
+    return [(PhoneModels(list(p.phones), m.means[:, block].copy(), m.variances[:, block].copy(), p.floor.copy(),
+                         p.pooled), [h[k] for h in history]) for k, (p, block) in enumerate(zip(parts, blocks))]
 
 
 def load_models(path, kind: str, trained: bool = True) -> tuple[PhoneModels, float, int]:
