@@ -34,7 +34,7 @@ from speechmorph.artifacts import (Alignment, Analysis, Articulator, Flows, Inge
                                    TextureBank)
 from speechmorph.render.encode import write_mp4  # noqa: E402
 from speechmorph.render.stage import Renderer  # noqa: E402
-from speechmorph.render.renderer import audio_of  # noqa: E402
+from speechmorph.render.real_clip import audio_of  # noqa: E402
 from speechmorph.trajectory.data import read_frame_phones  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]

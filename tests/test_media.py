@@ -70,6 +70,12 @@ def _mpeg2_with_b_frames(path, frames: np.ndarray) -> None:
         out.mux(stream.encode(None))
 
 
+def test_every_nth_frame_is_the_frame_decoding_in_turn_gives(tmp_path):
+    frames = make_clip(tmp_path / "c.mkv", n_frames=11, size=(20, 24), audio=False)
+    got = list(media.iter_frames(tmp_path / "c.mkv", every=4))
+    assert len(got) == 3 and all(np.array_equal(g, frames[i]) for g, i in zip(got, (0, 4, 8)))
+
+
 def test_frames_at_equals_decoding_in_turn(tmp_path):
     """The frame cache (keyframes every 12 frames) decodes only the GOPs of the wanted frames;
     a stream with B-frames (packets out of display order) is decoded in turn; both give the

@@ -119,6 +119,19 @@ def test_each_utterance_measures_one_interleaved_share_of_the_sampled_frames():
     assert stage.measured_frames("utt000", 75, {"metric_every": 5, "metric_phases": 1}) == range(0, 75, 5)
 
 
+def test_mean_and_std_of_images_are_numpys_in_any_order():
+    images = np.random.default_rng(3).integers(0, 256, (40, 6, 5, 3), dtype=np.uint8)
+    images[0] = 255  # squares of 255 overflow uint8 and int16 accumulators
+    forward, backward = stage.MeanStd(), stage.MeanStd()
+    for img in images:
+        forward.add(img)
+    for img in images[::-1]:
+        backward.add(img)
+    mean, std = forward.result()
+    assert np.allclose(mean, images.mean(0)) and np.allclose(std, images.std(0))
+    assert all(np.array_equal(a, b) for a, b in zip(forward.result(), backward.result()))
+
+
 def test_crop_margin_from_the_measured_motion():
     records = [{"status": "ok", "max_head_shift_px": 2.3}, {"status": "ok", "max_head_shift_px": 4.01},
                {"status": "skipped"}]

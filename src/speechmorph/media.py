@@ -226,12 +226,14 @@ def frames_at(path: str | Path, indices: Iterable[int]) -> dict[int, np.ndarray]
     return out
 
 
-def iter_frames(path: str | Path) -> Iterator[np.ndarray]:
-    """Yield the (H, W, 3) uint8 RGB frames of a video file one at a time."""
+def iter_frames(path: str | Path, every: int = 1) -> Iterator[np.ndarray]:
+    """Yield the (H, W, 3) uint8 RGB frames of a video file one at a time: frames 0, ``every``,
+    2 ``every``, ... (the others are decoded but not converted)."""
     path = Path(path)
     with _open(path) as container:
-        for frame in container.decode(video=0):
-            yield frame.to_ndarray(format="rgb24")
+        for i, frame in enumerate(container.decode(video=0)):
+            if i % every == 0:
+                yield frame.to_ndarray(format="rgb24")
 
 
 def read_frames(path: str | Path) -> np.ndarray:

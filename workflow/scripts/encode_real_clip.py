@@ -2,7 +2,7 @@
 AAC, the same settings), so that compression gives no cue in the Turing tests."""
 
 from speechmorph.logs import start_job
-from speechmorph.render.stage import encode_real_clip
+from speechmorph.render.real_clip import encode_real_clip
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)

@@ -2,7 +2,7 @@
 
 from speechmorph.artifacts import IngestedUtterance
 from speechmorph.logs import start_job
-from speechmorph.render.renderer import audio_of
+from speechmorph.render.real_clip import audio_of
 from speechmorph.report.side_by_side import side_by_side
 
 sm = snakemake  # noqa: F821 (injected by Snakemake)

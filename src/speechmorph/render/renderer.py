@@ -24,8 +24,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from .. import media
-from ..artifacts import Analysis, Flows, IngestedUtterance, NoiseModel, Region
+from ..artifacts import Analysis, Flows, NoiseModel, Region
 from ..image_metrics import psnr, ssim
 from ..mmm.model import MMM, load_model
 from ..trajectory import METHODS
@@ -180,12 +179,6 @@ def compare(real: np.ndarray, synthetic: np.ndarray, mouth: np.ndarray) -> dict:
     corr = float(np.corrcoef(lo_real, lo_syn)[0, 1]) if lo_real.std() > 0 and lo_syn.std() > 0 else float("nan")
     return {"psnr_db": p, "ssim": s_, "lip_opening_real": lo_real.tolist(), "lip_opening_synthetic": lo_syn.tolist(),
             "lip_opening_correlation": corr}
-
-
-def audio_of(ingest_dir: Path) -> tuple[np.ndarray, int]:
-    """The utterance's original audio (C, N) float32 and rate."""
-    samples, rate = media.read_wav(IngestedUtterance(ingest_dir).audio_orig)
-    return samples, rate
 
 
 def fit_noise_of_corpus(region_dir: Path, flows_dir: Path, analysis_dir: Path, *, count: int, clips: int, top_k: int,

@@ -1,6 +1,6 @@
 """The render stage's jobs on the earlier stages' outputs: held-out re-synthesis measured against
 the real video, renders from audio + transcript and of new inputs onto the background sequence,
-real clips through the renders' encoder, and the held-out evaluation with its figures."""
+and the held-out evaluation with its figures."""
 
 from __future__ import annotations
 
@@ -21,10 +21,10 @@ from ..trajectory import articulator
 from ..trajectory.data import read_frame_phones
 from . import selection, texture
 from .bank import FrameBank
-from .encode import write_mp4
 from .evaluation import markdown, summarize
 from .novel import phones_from_audio, phones_of, ping_pong
-from .renderer import MouthModel, audio_of, compare, render
+from .real_clip import audio_of
+from .renderer import MouthModel, compare, render
 
 log = logging.getLogger(__name__)
 
@@ -177,18 +177,6 @@ def render_from_audio(renderer: Renderer, ingest_dirs: list[Path], background_di
                 "alignment_failed": failed}
         write_json(tmp / "renders.json", info)
     return info
-
-
-def encode_real_clip(ingest_dir: Path, out: Path) -> int:
-    """A real utterance re-encoded exactly as the synthetic clips are (H.264 + AAC, the same
-    settings), so that compression gives no cue; returns the frame count."""
-    ingest = IngestedUtterance(ingest_dir)
-    if not ingest.ok:
-        raise ValueError(f"{ingest.path}: utterance {ingest.name} was skipped at ingest, it has no real clip")
-    frames = media.read_frames(ingest.frames)
-    samples, rate = audio_of(ingest.path)
-    return write_mp4(out, iter(frames), fps=ingest.record["fps"], size=frames.shape[1:3], audio=samples,
-                     audio_rate=rate)
 
 
 def evaluate_heldout(folders: list[Path], timings: list[Path], *, method: str, metrics: Path, table: Path,

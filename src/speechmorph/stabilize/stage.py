@@ -254,18 +254,19 @@ def truth_corner_errors(motion_dirs: list[Path], truth: SyntheticTruth, referenc
 
 
 class MeanStd:
-    """Streaming per-pixel mean and standard deviation of images (float64 accumulators)."""
+    """Streaming per-pixel mean and standard deviation of uint8 images (exact integer sums:
+    the same images in any order give the same result)."""
 
     def __init__(self):
         self.n, self.total, self.squares = 0, None, None
 
     def add(self, img: np.ndarray) -> None:
-        x = img.astype(np.float64)
         if self.total is None:
-            self.total, self.squares = np.zeros_like(x), np.zeros_like(x)
+            self.total, self.squares = np.zeros(img.shape, np.uint64), np.zeros(img.shape, np.uint64)
         self.n += 1
-        self.total += x
-        self.squares += x * x
+        self.total += img
+        wide = img.astype(np.uint16)
+        self.squares += wide * wide
 
     def result(self) -> tuple[np.ndarray, np.ndarray]:
         mean = self.total / self.n
@@ -307,9 +308,8 @@ def summarize(motion_dirs: list[Path], stable_dirs: list[Path], ingests: dict[st
     acc = MeanStd()
     for _, _, d in ok:
         homs = np.load(d.homographies)
-        for i, frame in enumerate(media.iter_frames(ingests[d.name].frames)):
-            if i % every == 0:
-                acc.add(stabilized(warp.to_reference(frame, homs[i]), masks, crop["margin_px"]))
+        for i, frame in zip(range(0, len(homs), every), media.iter_frames(ingests[d.name].frames, every)):
+            acc.add(stabilized(warp.to_reference(frame, homs[i]), masks, crop["margin_px"]))
     mean, std = acc.result()
     worst_m, _, worst_d = max(ok, key=lambda t: t[0]["max_head_shift_px"])
     return metrics, {"worst_id": worst_d.name, "mean": mean, "std": std}
