@@ -11,9 +11,15 @@ LIPSYNC_SETS = {
 }
 
 
+def real_clip_ids():
+    """The utterances whose real clips are measured: the held-out ones and the background."""
+    return sorted({*heldout_ids(), background_uid()})
+
+
 rule lipsync_real_landmarks:
     input:
-        videos=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=sorted({*heldout_ids(), background_uid()})),
+        videos=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=real_clip_ids()),
+        reencoded=lambda wc: expand(rules.encode_real_clip.output.video, uid=real_clip_ids()),
     output:
         landmarks=f"{LIPSYNC_DIR}/landmarks/real.npz",
         reencoded=f"{LIPSYNC_DIR}/landmarks/reencoded.npz",
@@ -29,7 +35,6 @@ rule lipsync_real_landmarks:
     resources:
         mem_mb=1000,
     params:
-        fps=CORPUS["fps"],
         code=code_digest("lipsync_real_landmarks.py"),
     script:
         "../scripts/lipsync_real_landmarks.py"

@@ -1,5 +1,7 @@
 """Rule lipsync_real_landmarks: landmarks and mouth appearance of the real held-out clips (and the
-background utterance's), and of the same frames through the renders' encoder (the ceiling)."""
+background utterance's), and of their clips through the renders' encoder (the ceiling)."""
+
+from pathlib import Path
 
 from speechmorph.lipsync import stage
 from speechmorph.lipsync.landmarks import LandmarkDetector
@@ -8,7 +10,8 @@ from speechmorph.logs import Progress, start_job
 sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
 paths = stage.real_clip_paths(sm.input.videos)
-real, reencoded = stage.real_and_reencoded_landmarks(paths, fps=sm.params.fps, detector=LandmarkDetector(),
+encoded = {Path(p).stem: Path(p) for p in sm.input.reencoded}
+real, reencoded = stage.real_and_reencoded_landmarks(paths, encoded, detector=LandmarkDetector(),
                                                      progress=Progress(log, "landmarks of the real clips", len(paths)))
 o = sm.output
 stage.save_measured(o.landmarks, o.appearance, *real)

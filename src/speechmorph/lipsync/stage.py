@@ -12,7 +12,6 @@ lips set the colour a render from audio should have (its lighting is the footage
 
 from __future__ import annotations
 
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -20,7 +19,6 @@ import numpy as np
 from .. import media
 from ..artifacts import IngestedUtterance
 from ..atomic import write_json, write_npz, write_text
-from ..render.encode import write_mp4
 from . import appearance, evaluation
 from .landmarks import LandmarkDetector
 
@@ -48,21 +46,18 @@ def landmarks_of_videos(paths: dict[str, Path], detector: LandmarkDetector,
     return landmarks, looks
 
 
-def real_and_reencoded_landmarks(paths: dict[str, Path], *, fps: float, detector: LandmarkDetector,
+def real_and_reencoded_landmarks(paths: dict[str, Path], reencoded: dict[str, Path], *, detector: LandmarkDetector,
                                  progress=None) -> tuple[tuple[dict, dict], tuple[dict, dict]]:
-    """(landmarks, appearance) of every video (uid -> path), and of the same frames after a round
-    trip through :func:`..render.encode.write_mp4` (each video decoded once)."""
-    real, reencoded = ({}, {}), ({}, {})
-    with tempfile.TemporaryDirectory() as tmp:
-        for uid, path in sorted(paths.items()):
-            frames = media.read_frames(path)
-            real[0][uid], real[1][uid] = measured_clip(frames, detector)
-            clip = Path(tmp) / f"{uid}.mp4"
-            write_mp4(clip, iter(frames), fps=fps, size=frames.shape[1:3])
-            reencoded[0][uid], reencoded[1][uid] = measured_clip(media.iter_frames(clip), detector)
-            if progress:
-                progress.step()
-    return real, reencoded
+    """(landmarks, appearance) of every video (uid -> path), and of the same utterances' clips
+    through the renders' encoder (uid -> path: the Turing stage's real clips; their video is that
+    of the frames through :func:`..render.encode.write_mp4`)."""
+    real, again = ({}, {}), ({}, {})
+    for uid, path in sorted(paths.items()):
+        real[0][uid], real[1][uid] = measured_clip(media.iter_frames(path), detector)
+        again[0][uid], again[1][uid] = measured_clip(media.iter_frames(reencoded[uid]), detector)
+        if progress:
+            progress.step()
+    return real, again
 
 
 def save(path: Path, landmarks: dict[str, np.ndarray]) -> None:
