@@ -263,6 +263,11 @@ def background_uid() -> str:
         return json.load(fh)["id"]
 
 
+def real_clip_ids() -> list[str]:
+    """The utterances whose real clips the lip-sync stage measures: the held-out ones and the background."""
+    return sorted({*heldout_ids(), background_uid()})
+
+
 def synthesis_of(method):
     """The render params of the mouths' synthesis for ``method`` (None: the rule's method
     wildcard). render.synthesis, the settings of the synthesis it names, render.compositing and the

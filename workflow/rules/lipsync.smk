@@ -11,11 +11,6 @@ LIPSYNC_SETS = {
 }
 
 
-def real_clip_ids():
-    """The utterances whose real clips are measured: the held-out ones and the background."""
-    return sorted({*heldout_ids(), background_uid()})
-
-
 rule lipsync_real_landmarks:
     input:
         videos=lambda wc: expand(IngestedUtterance.pattern(RESULTS), uid=real_clip_ids()),

@@ -46,15 +46,16 @@ def landmarks_of_videos(paths: dict[str, Path], detector: LandmarkDetector,
     return landmarks, looks
 
 
-def real_and_reencoded_landmarks(paths: dict[str, Path], reencoded: dict[str, Path], *, detector: LandmarkDetector,
+def real_and_reencoded_landmarks(paths: dict[str, Path], reencoded: list[Path], *, detector: LandmarkDetector,
                                  progress=None) -> tuple[tuple[dict, dict], tuple[dict, dict]]:
     """(landmarks, appearance) of every video (uid -> path), and of the same utterances' clips
-    through the renders' encoder (uid -> path: the Turing stage's real clips; their video is that
-    of the frames through :func:`..render.encode.write_mp4`)."""
+    through the renders' encoder (``reencoded``: ``<uid>.mp4``, the Turing stage's real clips, whose
+    video is that of the frames through :func:`..render.encode.write_mp4`)."""
+    encoded = {Path(p).stem: Path(p) for p in reencoded}
     real, again = ({}, {}), ({}, {})
     for uid, path in sorted(paths.items()):
         real[0][uid], real[1][uid] = measured_clip(media.iter_frames(path), detector)
-        again[0][uid], again[1][uid] = measured_clip(media.iter_frames(reencoded[uid]), detector)
+        again[0][uid], again[1][uid] = measured_clip(media.iter_frames(encoded[uid]), detector)
         if progress:
             progress.step()
     return real, again
