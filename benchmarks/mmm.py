@@ -12,6 +12,9 @@ core (numba, BLAS and OpenCV single-threaded):
   the analysis costs the same whatever the flow);
 - the baseline measured in the same run: a bilinear backward warp of one region image
   with OpenCV (``cv2.remap``), and the ratios against it;
+- the analysis' warps of the N prototypes (6.10), the reorientation's splat planned once
+  (:class:`speechmorph.mmm.warping.SplatPlan`, as the stage runs them): ms a frame, the plan's
+  cost, and on how many frames they equal the unplanned warps of one prototype at a time;
 - the β QP alone on the consecutive frames of a few utterances: from the best vertex (cold) against
   from the previous frame's support (warm, as the analysis stage solves it), and on how many frames
   both give the same β, bit for bit;
@@ -39,6 +42,7 @@ from speechmorph.flow import FlowEstimator  # noqa: E402
 from speechmorph.mmm import qp  # noqa: E402
 from speechmorph.mmm.flows import direct  # noqa: E402
 from speechmorph.mmm.model import load_model  # noqa: E402
+from speechmorph.mmm.warping import SplatPlan, warp_prototype, warp_prototypes  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -48,6 +52,22 @@ def _rate(fn, items) -> float:
     for item in items:
         fn(item)
     return len(items) / (time.perf_counter() - t0)
+
+
+def planned_warps(model, alpha: np.ndarray, rows: np.ndarray) -> tuple[float, float, int]:
+    """(ms a frame of the analysis' warps, ms to make the reorientation's plan once, frames on
+    which the warps equal :func:`~speechmorph.mmm.warping.warp_prototype`'s, one prototype at a
+    time without a plan, bit for bit)."""
+    synth = [model.synth_flow(alpha[r]) for r in rows]
+    t0 = time.perf_counter()
+    plan = SplatPlan(model.flows)
+    plan_ms = 1000 * (time.perf_counter() - t0)
+    warps = [None] * len(synth)
+    ms = 1000 / _rate(lambda k: warps.__setitem__(k, warp_prototypes(model.images, model.flows, synth[k], fill=True,
+                                                                     plan=plan)[0]), range(len(synth)))
+    same = sum(all(np.array_equal(w[i], warp_prototype(model.images[i], s, model.flows[i], fill=True)[0])
+                   for i in range(model.count)) for w, s in zip(warps, synth))
+    return ms, plan_ms, same
 
 
 def qp_starts(model, frames, alpha: np.ndarray, utterances: np.ndarray, count: int) -> tuple[float, float, int, int]:
@@ -100,6 +120,9 @@ def main() -> None:
     print(f"synthesis, top-{args.top_k} beta: {synth:.1f} frames/s on one core ({base / synth:.1f}x the baseline time)")
     print(f"analysis (alpha, {model.count} warps, beta QP): {analysis:.1f} frames/s on one core "
           f"({base / analysis:.1f}x the baseline time)")
+    warps_ms, plan_ms, same = planned_warps(model, alpha, rows)
+    print(f"analysis' {model.count} warps: {warps_ms:.2f} ms a frame (the reorientation's plan made once: "
+          f"{plan_ms:.1f} ms); equal to one warp_prototype at a time on {same} of {len(rows)} frames")
     cold, warm, same, solved = qp_starts(model, frames, alpha, Region.of(r).index()["utterance"], 4)
     print(f"beta QP on the {solved} consecutive frames of 4 utterances: {cold:.2f} ms cold, {warm:.2f} ms from the "
           f"previous frame's support ({warm / cold:.2f}x); the same beta on {same} of {solved}")

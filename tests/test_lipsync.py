@@ -31,15 +31,19 @@ def test_landmark_opening_follows_the_true_jaw(jaw_sweep):
     assert np.corrcoef(jaw, opening)[0, 1] >= 0.9
 
 
-def test_the_face_detected_on_every_third_frame_gives_the_points_of_every_frame(jaw_sweep):
-    """Between detections the box follows the head (here drifting 6 px): the points stay within a
-    small fraction of a pixel of those of a detection on every frame."""
-    from speechmorph.lipsync.landmarks import LandmarkDetector
+def test_the_face_is_detected_on_every_nth_frame_and_its_box_kept_between(jaw_sweep):
+    """The detector runs on frames 0, n, 2n, ... only; the frames between keep its box, which on a
+    head drifting 6 px gives points within a small fraction of a pixel of a detection on every frame."""
+    from speechmorph.lipsync.landmarks import DETECT_EVERY, LandmarkDetector
 
     _, landmarks, frames = jaw_sweep
+    detector = LandmarkDetector()
+    calls, detect = [], detector._detect
+    detector._detect = lambda image, upsample: calls.append(upsample) or detect(image, upsample)
+    again = detector.clip(frames)
     every_frame = LandmarkDetector().clip(frames, every=1)
-    shift = np.linalg.norm(landmarks - every_frame, axis=2)
-    assert shift.mean() < 0.25 and not np.array_equal(landmarks, every_frame)
+    assert len(calls) == -(-len(frames) // DETECT_EVERY) and np.array_equal(again, landmarks)
+    assert np.linalg.norm(landmarks - every_frame, axis=2).mean() < 0.25
 
 
 def test_a_clip_against_itself_is_the_ceiling_and_a_frozen_mouth_the_floor(jaw_sweep):

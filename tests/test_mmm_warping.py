@@ -119,10 +119,15 @@ def test_post_blend_hole_filling_averages_only_non_holes():
 
 @pytest.mark.parametrize("fill", [True, False])
 def test_the_compiled_prototype_loop_equals_one_warp_at_a_time(fill):
+    """The loop (reorienting along each prototype's planned splat) gives the numbers of
+    warp_prototype bit for bit, for all prototypes and for a subset of rows, in any order."""
     images = np.stack([_smooth_image(seed=s) for s in range(3)])
-    flows = np.stack([_smooth_flow(seed=s + 20, amp=2.0) for s in range(3)])
-    synth = _smooth_flow(seed=30, amp=1.5)
+    flows = np.stack([_smooth_flow(seed=s + 20, amp=4.0) for s in range(3)])
+    synth = _smooth_flow(seed=30, amp=3.0)
     warped, holes = warping.warp_prototypes(images, flows, synth, fill=fill)
+    some, some_holes = warping.warp_prototypes(images, flows, synth, fill=fill, rows=np.array([2, 0]),
+                                               plan=warping.SplatPlan(flows))
     for i in range(3):
         one, hole = warping.warp_prototype(images[i], synth, flows[i], fill=fill)
-        assert np.allclose(warped[i], one, atol=1e-5) and (holes[i] == hole).all()
+        assert np.array_equal(warped[i], one) and (holes[i] == hole).all()
+    assert np.array_equal(some, warped[[2, 0]]) and (some_holes == holes[[2, 0]]).all()

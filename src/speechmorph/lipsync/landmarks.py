@@ -6,9 +6,10 @@ package (found on disk without importing that package, whose ``__init__`` needs
 ``pkg_resources``). Nothing is downloaded.
 
 The face detector takes about nine tenths of the time; it runs on every :data:`DETECT_EVERY`-th
-frame of a clip, and the 68-point fit on every frame (on GRID's held-out renders and their real
-clips, every 3rd against every frame: opening r 0.834 against 0.833, LMD 1.941 against 1.942,
-amplitude 1.017 against 1.012; about 6.5 against 13 ms a frame).
+frame of a clip, the frames in between keeping its box, and the 68-point fit on every frame. On
+six GRID clips (450 frames), every 12th frame against every frame: 3.3 against 15.0 ms a frame,
+the points 0.04 px apart on average (0.26 px when the box was moved with the face's points
+between detections: the detector's box is steadier than that).
 
 Points follow the iBUG 300-W convention, 0-based: jaw 0-16, brows 17-26, nose 27-35, eyes
 36-47, outer lips 48-59, inner lips 60-67. Coordinates are pixels, x right, y down.
@@ -23,7 +24,7 @@ import numpy as np
 
 POINTS = 68
 #: A clip's face is detected on every this-many-th frame (:meth:`LandmarkDetector.clip`).
-DETECT_EVERY = 3
+DETECT_EVERY = 12
 MODEL_FILE = "shape_predictor_68_face_landmarks.dat"
 
 
@@ -68,22 +69,12 @@ class LandmarkDetector:
     def clip(self, frames, every: int = DETECT_EVERY) -> np.ndarray:
         """Landmarks (T, 68, 2) of an iterable of frames; NaN where no face was found. The face is
         detected on every ``every``-th frame (1: every frame) and on any frame after one where no
-        face was found; in between the last box is moved with the nose and eye points (the 68-point
-        fit takes about a tenth of the detector's time)."""
-        import dlib
-
-        out, box, anchor = [], None, None
+        face was found; the frames in between keep the last box (the 68-point fit takes about a
+        tenth of the detector's time)."""
+        out, box = [], None
         for t, image in enumerate(frames):
             image = np.ascontiguousarray(image)
             if t % every == 0 or box is None:
-                box, anchor = self.face(image), None
-            pts = None if box is None else self.points(image, box)
-            if pts is not None and every > 1:
-                centre = pts[27:48].mean(0)
-                if anchor is None:
-                    anchor = (box, centre)
-                dx, dy = np.round(centre - anchor[1]).astype(int)
-                b = anchor[0]
-                box = dlib.rectangle(b.left() + dx, b.top() + dy, b.right() + dx, b.bottom() + dy)
-            out.append(np.full((POINTS, 2), np.nan) if pts is None else pts)
+                box = self.face(image)
+            out.append(np.full((POINTS, 2), np.nan) if box is None else self.points(image, box))
         return np.stack(out) if out else np.zeros((0, POINTS, 2))

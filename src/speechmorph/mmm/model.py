@@ -22,7 +22,7 @@ import numpy as np
 
 from ..artifacts import Flows
 from . import qp
-from .warping import Blender, warp_prototypes
+from .warping import Blender, SplatPlan, warp_prototypes
 
 
 def top_k(beta: np.ndarray, k: int | None) -> tuple[np.ndarray, np.ndarray]:
@@ -43,10 +43,18 @@ class MMM:
     images: np.ndarray
     flows: np.ndarray
     _pinv: np.ndarray | None = field(default=None, repr=False)
+    _plan: SplatPlan | None = field(default=None, repr=False)
 
     @property
     def count(self) -> int:
         return len(self.images)
+
+    @property
+    def plan(self) -> SplatPlan:
+        """The :class:`.warping.SplatPlan` of the prototype flows (made on first use)."""
+        if self._plan is None:
+            self._plan = SplatPlan(self.flows)
+        return self._plan
 
     def synth_flow(self, alpha: np.ndarray) -> np.ndarray:
         """C_synth = Σ α_j C_j (6.3); (2, H, W) float32."""
@@ -57,7 +65,7 @@ class MMM:
         """I_morph(α, β) (6.7) with the top-``k`` β and post-blend hole filling; (H, W, 3) float32."""
         flow = self.synth_flow(alpha)
         idx, weights = top_k(np.asarray(beta, np.float64), k)
-        warped, holes = warp_prototypes(self.images[idx], self.flows[idx], flow, fill=False)
+        warped, holes = warp_prototypes(self.images, self.flows, flow, fill=False, rows=idx, plan=self.plan)
         blend = Blender(self.images.shape[1:])
         for w, hole, b in zip(warped, holes, weights):
             blend.add(float(b), w, hole)
@@ -72,8 +80,7 @@ class MMM:
     def warped_prototypes(self, alpha: np.ndarray, rows: np.ndarray | None = None) -> np.ndarray:
         """The N prototypes (or those of ``rows`` (M,)) warped to the shape α and hole-filled
         (6.10); (N or M, H, W, 3) float32."""
-        images, flows = (self.images, self.flows) if rows is None else (self.images[rows], self.flows[rows])
-        return warp_prototypes(images, flows, self.synth_flow(alpha), fill=True)[0]
+        return warp_prototypes(self.images, self.flows, self.synth_flow(alpha), fill=True, rows=rows, plan=self.plan)[0]
 
     def beta(self, image: np.ndarray, warped: np.ndarray, solver: str = "active_set",
              warm: np.ndarray | None = None) -> np.ndarray:
