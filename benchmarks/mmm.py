@@ -62,9 +62,9 @@ def planned_warps(model, alpha: np.ndarray, rows: np.ndarray) -> tuple[float, fl
     t0 = time.perf_counter()
     plan = SplatPlan(model.flows)
     plan_ms = 1000 * (time.perf_counter() - t0)
-    warps = [None] * len(synth)
-    ms = 1000 / _rate(lambda k: warps.__setitem__(k, warp_prototypes(model.images, model.flows, synth[k], fill=True,
-                                                                     plan=plan)[0]), range(len(synth)))
+    t0 = time.perf_counter()
+    warps = [warp_prototypes(model.images, model.flows, s, fill=True, plan=plan)[0] for s in synth]
+    ms = 1000 * (time.perf_counter() - t0) / len(synth)
     same = sum(all(np.array_equal(w[i], warp_prototype(model.images[i], s, model.flows[i], fill=True)[0])
                    for i in range(model.count)) for w, s in zip(warps, synth))
     return ms, plan_ms, same

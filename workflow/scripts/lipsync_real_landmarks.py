@@ -9,7 +9,7 @@ sm = snakemake  # noqa: F821 (injected by Snakemake)
 log = start_job(sm)
 paths = stage.real_clip_paths(sm.input.videos)
 real, reencoded = stage.real_and_reencoded_landmarks(paths, sm.input.reencoded, detector=LandmarkDetector(),
-                                                     progress=Progress(log, "landmarks of the real clips", len(paths)))
+                                                     progress=Progress(log, "clips (real, re-encoded)", 2 * len(paths)))
 o = sm.output
 stage.save_measured(o.landmarks, o.appearance, *real)
 stage.save_measured(o.reencoded, o.reencoded_appearance, *reencoded)

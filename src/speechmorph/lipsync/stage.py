@@ -48,17 +48,13 @@ def landmarks_of_videos(paths: dict[str, Path], detector: LandmarkDetector,
 
 def real_and_reencoded_landmarks(paths: dict[str, Path], reencoded: list[Path], *, detector: LandmarkDetector,
                                  progress=None) -> tuple[tuple[dict, dict], tuple[dict, dict]]:
-    """(landmarks, appearance) of every video (uid -> path), and of the same utterances' clips
+    """:func:`landmarks_of_videos` of every video (uid -> path), and of the same utterances' clips
     through the renders' encoder (``reencoded``: ``<uid>.mp4``, the Turing stage's real clips, whose
-    video is that of the frames through :func:`..render.encode.write_mp4`)."""
+    video is that of the frames through :func:`..render.encode.write_mp4`); ``progress`` steps
+    once per clip, 2 x len(paths) in all."""
     encoded = {Path(p).stem: Path(p) for p in reencoded}
-    real, again = ({}, {}), ({}, {})
-    for uid, path in sorted(paths.items()):
-        real[0][uid], real[1][uid] = measured_clip(media.iter_frames(path), detector)
-        again[0][uid], again[1][uid] = measured_clip(media.iter_frames(encoded[uid]), detector)
-        if progress:
-            progress.step()
-    return real, again
+    return (landmarks_of_videos(paths, detector, progress),
+            landmarks_of_videos({uid: encoded[uid] for uid in paths}, detector, progress))
 
 
 def save(path: Path, landmarks: dict[str, np.ndarray]) -> None:

@@ -266,9 +266,9 @@ class SplatPlan:
         n, _, h, w = flows.shape
         self.targets = np.empty((n, h * w, 4), np.int32)
         self.weights = np.empty((n, h * w, 4), np.float64)
-        self.weight = np.zeros((n, h, w), np.float64)
+        self.sums = np.zeros((n, h, w), np.float64)            # the weights each pixel receives
         for i in range(n):
-            _plan_splat(np.ascontiguousarray(flows[i], np.float32), self.targets[i], self.weights[i], self.weight[i])
+            _plan_splat(np.ascontiguousarray(flows[i], np.float32), self.targets[i], self.weights[i], self.sums[i])
 
 
 @numba.njit(cache=True, nogil=True)
@@ -312,7 +312,7 @@ def warp_prototypes(images: np.ndarray, flows: np.ndarray, synth_flow: np.ndarra
     out = np.empty((len(rows),) + images.shape[1:], np.float32)
     holes = np.empty((len(rows),) + images.shape[1:3], np.bool_)
     _warp_prototypes(images, flows, np.ascontiguousarray(synth_flow, np.float32), rows, plan.targets, plan.weights,
-                     plan.weight, fill, out, holes)
+                     plan.sums, fill, out, holes)
     return out, holes
 
 
