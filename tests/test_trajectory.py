@@ -52,16 +52,6 @@ def test_a_system_factorised_once_solves_every_right_hand_side():
             assert np.allclose(got[:, k], np.linalg.solve(dense, rhs[:, k]), atol=1e-10)
 
 
-def test_gradient_rows_are_summed_as_np_add_at_sums_them():
-    rng = np.random.default_rng(2)
-    idx = rng.integers(0, 5, 200)                          # many frames per phone row
-    rows = rng.normal(size=(200, 3)) * 10.0 ** rng.integers(-8, 8, (200, 1))
-    expected, got = np.zeros((5, 3)), np.zeros((5, 3))
-    np.add.at(expected, idx, rows)
-    training._add_rows(got, idx, rows)
-    assert np.array_equal(got, expected)
-
-
 def test_duration_weights_follow_7_4():
     w = synthesis.duration_weights(["a", "a", "b", "a"])
     assert np.allclose(w, [0.5, 0.5, 0.75, 0.75])
@@ -117,6 +107,49 @@ def test_gradients_match_finite_differences(order):
             numeric = (training.error_and_gradients(plus, _stream(), z, lam=3.0, order=order)[0]
                        - training.error_and_gradients(minus, _stream(), z, lam=3.0, order=order)[0]) / (2 * eps)
             assert grad[p, k] == pytest.approx(numeric, rel=1e-5, abs=1e-8)
+
+
+def _numpy_gradients(m, phones, z, *, lam, order):
+    """The gradients of the module docstring in plain NumPy: y = A⁻¹ (a ∘ μ), g = A⁻¹ (-2 (z - y))."""
+    fixed = synthesis.layout(phones, m.index, lam=lam, order=order)
+    system = synthesis.system(fixed, m.means, m.variances)
+    y = system.solve(system.a * system.mu)
+    g = system.solve(-2 * (z - y))
+    d_mu, d_var = np.zeros_like(m.means), np.zeros_like(m.variances)
+    np.add.at(d_mu, system.rows, system.a * g)
+    np.add.at(d_var, system.rows, g * system.a * (y - system.mu) / m.variances[system.rows])
+    return float(((z - y) ** 2).sum()), d_mu, d_var
+
+
+@pytest.mark.parametrize("order", [1, 2, 4])
+def test_the_compiled_gradient_step_is_the_numpy_one_bit_for_bit(order):
+    m = _models(d=5, seed=4)
+    z = np.random.default_rng(5).normal(0, 1, (len(_stream()), 5))
+    err, d_mu, d_var = training.error_and_gradients(m, _stream(), z, lam=7.0, order=order)
+    ref_err, ref_mu, ref_var = _numpy_gradients(m, _stream(), z, lam=7.0, order=order)
+    assert np.array_equal(d_mu, ref_mu) and np.array_equal(d_var, ref_var)
+    assert err == ref_err
+    assert np.abs(d_mu).max() > 0 and np.abs(d_var).max() > 0
+
+
+def test_a_compiled_training_pass_steps_as_the_utterance_by_utterance_loop():
+    rng = np.random.default_rng(6)
+    streams = [_stream(), ["t", "t"], _stream()[::-1], ["sil", "b", "b", "aa", "aa", "t"]]   # one shorter than order 4
+    utts = [(s, rng.normal(0, 1, (len(s), 3))) for s in streams]
+    start = training.fit_sample(utts)
+    trained, history = training.train(start, utts, lam=10.0, order=4, learning_rate=1e-3, iterations=5)
+    ref, ref_history = start.copy(), []
+    for _ in range(5):
+        total = 0.0
+        for phones, z in utts:
+            err, d_mu, d_var = training.error_and_gradients(ref, phones, z, lam=10.0, order=4)
+            total += err
+            ref.means -= 1e-3 * d_mu
+            ref.variances = np.maximum(ref.variances - 1e-3 * d_var, ref.floor)
+        ref_history.append(total)
+    assert np.array_equal(trained.means, ref.means) and np.array_equal(trained.variances, ref.variances)
+    assert history[:-1] == ref_history
+    assert not np.allclose(trained.means, start.means)
 
 
 def test_training_lowers_the_training_error_and_keeps_variances_positive():

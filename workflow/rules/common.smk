@@ -268,6 +268,13 @@ def real_clip_ids() -> list[str]:
     return sorted({*heldout_ids(), background_uid()})
 
 
+def render_priority(wildcards):
+    """Scheduling priority of a render job (render_heldout, render_from_audio): the renders are the
+    run's last long jobs, so they start before the small ones that can wait, the default method's
+    (the slower: it selects and blends textures) first; longest first packs two cores best."""
+    return 4 if wildcards.method == "default" else 3
+
+
 def synthesis_of(method):
     """The render params of the mouths' synthesis for ``method`` (None: the rule's method
     wildcard). render.synthesis, the settings of the synthesis it names, render.compositing and the

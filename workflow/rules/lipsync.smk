@@ -24,6 +24,7 @@ rule lipsync_real_landmarks:
         f"{RESULTS}/logs/lipsync/landmarks_real.log",
     benchmark:
         benchmark_of("lipsync_real_landmarks")
+    priority: 5  # above the renders': the landmarks lead to the run's last jobs (evaluate_lipsync)
     conda:
         ENV
     threads: 1
@@ -47,6 +48,7 @@ rule lipsync_landmarks:
         benchmark_of("lipsync_landmarks", "clips")
     wildcard_constraints:
         clips="|".join(LIPSYNC_SETS),
+    priority: 5  # above the renders': the landmarks lead to the run's last jobs (evaluate_lipsync)
     conda:
         ENV
     threads: 1

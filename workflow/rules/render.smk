@@ -104,6 +104,7 @@ rule render_heldout:
         benchmark_of("render_heldout", "method")
     wildcard_constraints:
         method="|".join(METHODS),
+    priority: render_priority
     conda:
         ENV
     threads: 1
@@ -152,6 +153,7 @@ checkpoint choose_background:
         background=Background.pattern(RESULTS),
     log:
         f"{RESULTS}/logs/render/choose_background.log",
+    priority: 10  # one second, and the renders from audio wait for it
     conda:
         ENV
     params:
@@ -286,6 +288,7 @@ rule render_from_audio:
         benchmark_of("render_from_audio", "method")
     wildcard_constraints:
         method="|".join(METHODS),
+    priority: render_priority
     conda:
         ENV
     threads: 1

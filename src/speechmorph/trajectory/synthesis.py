@@ -79,24 +79,31 @@ def smoothness_bands(t: int, order: int) -> np.ndarray:
 def _factor_batch(ab, a, low):
     """Per dimension d, the banded Cholesky factor L of banded(ab) + diag(a[:, d]) into
     ``low[:, :, d]`` (T, n + 1), ``low[i, m - i + n, d]`` = L(i, m); False if a matrix is not
-    positive definite. The dimensions are independent: the innermost loop runs over them."""
+    positive definite. The dimensions are independent: the innermost loop runs over them (without
+    a branch, so that it vectorises), row i's entries left of the diagonal first, then L(i, i)."""
     n = ab.shape[0] - 1
     t, dims = a.shape
     s = np.empty(dims)
     for i in range(t):
-        for k in range(max(0, i - n), i + 1):
+        first = max(0, i - n)
+        for k in range(first, i):
             for d in range(dims):
-                s[d] = ab[n, i] + a[i, d] if k == i else ab[n - (i - k), i]
-            for m in range(max(0, i - n), k):
+                s[d] = ab[n - (i - k), i]
+            for m in range(first, k):
                 for d in range(dims):
                     s[d] -= low[i, m - i + n, d] * low[k, m - k + n, d]
             for d in range(dims):
-                if k == i:
-                    if s[d] <= 0.0:
-                        return False
-                    low[i, n, d] = np.sqrt(s[d])
-                else:
-                    low[i, k - i + n, d] = s[d] / low[k, n, d]
+                low[i, k - i + n, d] = s[d] / low[k, n, d]
+        for d in range(dims):
+            s[d] = ab[n, i] + a[i, d]
+        for m in range(first, i):
+            for d in range(dims):
+                s[d] -= low[i, m - i + n, d] * low[i, m - i + n, d]
+        for d in range(dims):
+            if s[d] <= 0.0:
+                return False
+        for d in range(dims):
+            low[i, n, d] = np.sqrt(s[d])
     return True
 
 

@@ -24,8 +24,7 @@ from dataclasses import dataclass, field
 import numba
 import numpy as np
 
-from .synthesis import Layout, layout, synthesize
-from .synthesis import system as synthesis_system
+from .synthesis import Layout, _factor_batch, _substitute_batch, layout, synthesize
 
 VARIANCE_FLOOR_SHARE = 1e-3
 
@@ -96,12 +95,85 @@ def fit_sample(utterances: list[tuple[list[str], np.ndarray]]) -> PhoneModels:
     return PhoneModels(names, means, np.maximum(variances, floor), floor, (z.mean(0), np.maximum(pooled, floor)))
 
 
-@numba.njit(cache=True, nogil=True)
-def _add_rows(out, idx, rows):
-    """out[idx[t]] += rows[t] for t = 0, 1, ... in turn (``np.add.at``'s order, so its sums)."""
-    for t in range(len(idx)):
-        for k in range(rows.shape[1]):
-            out[idx[t], k] += rows[t, k]
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _gradients(weights, bands, rows, means, variances, z, resid, d_mu, d_var):
+    """One utterance's step of 7.13-7.14 in one compiled pass: the system 7.6 (a_t = D_t² / σ²_t,
+    ``weights`` (T,) D_t², ``bands`` λ W_nᵀ W_n, ``rows`` (T,) each frame's phone), y, ``resid`` (T, d)
+    = z - y written, the adjoint g and the gradients summed into ``d_mu``, ``d_var`` (P, d, zeros in)
+    frame by frame. The same operations, in the same order, as the NumPy expressions of the module
+    docstring (bit for bit: tests/test_trajectory.py), without their temporaries; False when the
+    system is not positive definite."""
+    t, dims = z.shape
+    a, mu, var = np.empty((t, dims)), np.empty((t, dims)), np.empty((t, dims))
+    for i in range(t):
+        for d in range(dims):
+            var[i, d] = variances[rows[i], d]
+            mu[i, d] = means[rows[i], d]
+            a[i, d] = weights[i] / var[i, d]
+    low = np.empty((t, bands.shape[0], dims))
+    if not _factor_batch(bands, a, low):
+        return False
+    y, g = np.empty((t, dims)), np.empty((t, dims))
+    _substitute_batch(low, a * mu, y)
+    for i in range(t):
+        for d in range(dims):
+            resid[i, d] = z[i, d] - y[i, d]
+    _substitute_batch(low, -2.0 * resid, g)
+    for i in range(t):
+        for d in range(dims):
+            d_mu[rows[i], d] += a[i, d] * g[i, d]
+            d_var[rows[i], d] += g[i, d] * a[i, d] * (y[i, d] - mu[i, d]) / var[i, d]
+    return True
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _train_pass(starts, weights, bands, rows, z, means, variances, floor, learning_rate, resid):
+    """One pass of online gradient descent (7.13-7.14) over the utterances in order, compiled:
+    utterance u is rows ``starts[u]:starts[u + 1]`` of the concatenated ``weights`` (S,), ``bands``
+    (n + 1, S), ``rows`` (S,) and ``z`` (S, d) (:class:`_Utterances`); ``means``, ``variances`` (P, d)
+    are stepped in place (μ -= η ∂E/∂μ, σ² = max(σ² - η ∂E/∂σ², floor)) and ``resid`` (S, d) gets
+    each utterance's z - y before its step. False when a system is not positive definite."""
+    d_mu, d_var = np.zeros_like(means), np.zeros_like(variances)
+    for u in range(len(starts) - 1):
+        a, b = starts[u], starts[u + 1]
+        d_mu[:] = 0.0
+        d_var[:] = 0.0
+        if not _gradients(weights[a:b], bands[:, a:b], rows[a:b], means, variances, z[a:b], resid[a:b], d_mu, d_var):
+            return False
+        for p in range(means.shape[0]):
+            for k in range(means.shape[1]):
+                means[p, k] -= learning_rate * d_mu[p, k]
+                v = variances[p, k] - learning_rate * d_var[p, k]
+                variances[p, k] = floor[k] if v < floor[k] else v
+    return True
+
+
+@dataclass(frozen=True)
+class _Utterances:
+    """Training utterances concatenated along time for :func:`_train_pass`: ``starts`` (U + 1,),
+    ``weights`` (S,), ``bands`` (n + 1, S) (an utterance shorter than the order, whose system has fewer
+    bands, padded with zero bands: the same factor), ``rows`` (S,), ``z`` (S, d)."""
+
+    starts: np.ndarray
+    weights: np.ndarray
+    bands: np.ndarray
+    rows: np.ndarray
+    z: np.ndarray
+
+    @classmethod
+    def of(cls, data: list[tuple[Layout, np.ndarray]]) -> "_Utterances":
+        width = max(fixed.bands.shape[0] for fixed, _ in data)
+        bands = [np.vstack([np.zeros((width - f.bands.shape[0], len(f.rows))), f.bands]) for f, _ in data]
+        return cls(np.cumsum([0, *(len(f.rows) for f, _ in data)]), np.concatenate([f.weights for f, _ in data]),
+                   np.hstack(bands), np.concatenate([f.rows for f, _ in data]),
+                   np.ascontiguousarray(np.vstack([z for _, z in data]), np.float64))
+
+    def errors(self, resid: np.ndarray, blocks: list[slice]) -> list[float]:
+        """E (7.7) summed over the utterances per block of columns, utterance by utterance."""
+        totals = [0.0] * len(blocks)
+        for a, b in zip(self.starts[:-1], self.starts[1:]):
+            totals = [t + float((np.ascontiguousarray(resid[a:b, block]) ** 2).sum()) for t, block in zip(totals, blocks)]
+        return totals
 
 
 def error_and_gradients(models: PhoneModels, phones, z: np.ndarray, *, lam: float, order: int):
@@ -114,17 +186,11 @@ def error_and_gradients(models: PhoneModels, phones, z: np.ndarray, *, lam: floa
 def _errors_and_gradients(models: PhoneModels, fixed: Layout, z: np.ndarray, blocks: list[slice]):
     """E (7.7) of one utterance per block of columns (``blocks``: the models of :func:`train_together`),
     and ∂E/∂μ, ∂E/∂σ² (P, d). Every column's numbers are those of its block trained alone."""
-    system = synthesis_system(fixed, models.means, models.variances)
-    y = system.solve(system.a * system.mu)
-    resid = z - y
-    g = system.solve(-2 * resid)
-    var_t = models.variances[system.rows]
-    d_mu_t = system.a * g
-    d_var_t = g * system.a * (y - system.mu) / var_t
-    d_mu = np.zeros_like(models.means)
-    d_var = np.zeros_like(models.variances)
-    _add_rows(d_mu, system.rows, d_mu_t)
-    _add_rows(d_var, system.rows, d_var_t)
+    resid = np.empty(z.shape)
+    d_mu, d_var = np.zeros_like(models.means), np.zeros_like(models.variances)
+    if not _gradients(fixed.weights, fixed.bands, fixed.rows, models.means, models.variances,
+                      np.ascontiguousarray(z, np.float64), resid, d_mu, d_var):
+        raise ValueError("trajectory synthesis: the system 7.6 is not positive definite")
     errors = [float((np.ascontiguousarray(resid[:, block]) ** 2).sum()) for block in blocks]
     return errors, d_mu, d_var
 
@@ -151,15 +217,13 @@ def train_together(parts: list[PhoneModels], utterances: list[tuple[list[str], l
     m = PhoneModels(list(parts[0].phones), *(np.hstack([getattr(p, k) for p in parts]) for k in ("means", "variances")),
                     np.concatenate([p.floor for p in parts]))
     data = [(layout(phones, m.index, lam=lam, order=order), np.hstack(zs)) for phones, zs in utterances]
-    history = []
+    joined, history = _Utterances.of(data), []
     for _ in range(iterations):
-        totals = [0.0] * len(parts)
-        for fixed, z in data:
-            errors, d_mu, d_var = _errors_and_gradients(m, fixed, z, blocks)
-            totals = [t + e for t, e in zip(totals, errors)]
-            m.means -= learning_rate * d_mu
-            m.variances = np.maximum(m.variances - learning_rate * d_var, m.floor)
-        history.append(totals)
+        resid = np.empty(joined.z.shape)
+        if not _train_pass(joined.starts, joined.weights, joined.bands, joined.rows, joined.z, m.means, m.variances,
+                           m.floor, float(learning_rate), resid):
+            raise ValueError("trajectory synthesis: the system 7.6 is not positive definite")
+        history.append(joined.errors(resid, blocks))
     final = [0] * len(parts)
     for fixed, z in data:
         final = [t + e for t, e in zip(final, _errors_and_gradients(m, fixed, z, blocks)[0])]
