@@ -6,7 +6,7 @@ corpus:
   kind: grid
   path: ../shared/corpora/grid_s1
   fps: 25
-  shard_size: 25            # 12 jobs per per-utterance step, not 25: half the jobs' start-up (benchmarks/pipeline.py)
+  shard_size: 50            # 6 jobs per per-utterance step on its 300 utterances (12 at 25): fewer jobs to start (benchmarks/pipeline.py)
 stabilize:
   metric_phases: 6          # the residual motion measured on every 30th frame of each utterance (751 frames of the
                             # corpus): half the flows of 3, the medians within 0.003 px (docs/preprocessing.md)
