@@ -172,7 +172,7 @@ class _Utterances:
         """E (7.7) summed over the utterances per block of columns, utterance by utterance."""
         totals = [0.0] * len(blocks)
         for a, b in zip(self.starts[:-1], self.starts[1:]):
-            totals = [t + float((np.ascontiguousarray(resid[a:b, block]) ** 2).sum()) for t, block in zip(totals, blocks)]
+            totals = [t + float((np.ascontiguousarray(resid[a:b, k]) ** 2).sum()) for t, k in zip(totals, blocks)]
         return totals
 
 
