@@ -433,6 +433,7 @@ stages:
     - src/speechmorph/render/composite.py
     - src/speechmorph/render/encode.py
     - src/speechmorph/render/evaluation.py
+    - src/speechmorph/render/jaw.py
     - src/speechmorph/render/median.py
     - src/speechmorph/render/noise.py
     - src/speechmorph/render/novel.py
@@ -600,6 +601,7 @@ stages:
     - src/speechmorph/render/__init__.py
     - src/speechmorph/render/composite.py
     - src/speechmorph/render/encode.py
+    - src/speechmorph/render/jaw.py
     - src/speechmorph/render/noise.py
     - src/speechmorph/render/real_clip.py
     - src/speechmorph/render/renderer.py

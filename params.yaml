@@ -137,6 +137,8 @@ render:                     # chapter 8
     warp_smoothing: 2.0     # px: each frame's displacement to the trajectory's shape smoothed (keeps the teeth whole)
     rigid_below: 0.5        # inside the opening lips (area squeezed below 0.5 onto the reference) the pixels stay put
   compositing: lanczos      # articulation.method default: the compositing warp's kernel (linear | lanczos); thesis: linear
+  jaw_gain: 1.5             # articulation.method default: the background's chin moved with the synthetic mouth by this times
+                            # the MMM flows' difference below the mouth mask (0: kept; render/jaw.py); thesis: 0
   selection:                # render.synthesis selection: the Viterbi search's costs (whitened units of the space)
     candidates: 40          # nearest training frames considered per frame
     jump_cost: 2.0          # for not continuing with the next frame of the same utterance

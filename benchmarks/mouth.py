@@ -46,7 +46,9 @@ from speechmorph.lipsync import appearance, measures  # noqa: E402
 from speechmorph.lipsync import stage as lipsync_stage  # noqa: E402
 from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
 from speechmorph.render import texture  # noqa: E402
+from speechmorph.render.composite import corner_of  # noqa: E402
 from speechmorph.render.encode import write_mp4  # noqa: E402
+from speechmorph.render.jaw import Jaw, follow  # noqa: E402
 from speechmorph.render.novel import ping_pong  # noqa: E402
 from speechmorph.render.selection import SampleBank  # noqa: E402
 from speechmorph.render.renderer import MouthModel, colour_matched, compare, composited, positive_beta  # noqa: E402
@@ -58,19 +60,27 @@ LANCZOS = cv2.INTER_LANCZOS4
 SAMPLES = texture.TextureSettings()                 # the render.samples defaults
 
 
-def samples(compensation: float | None = None, **changes) -> tuple:
+def samples(compensation: float | None = None, jaw: float | None = None, **changes) -> tuple:
     """A variant of the default's texture: the render.samples defaults with ``changes``."""
-    return "samples", "lanczos", replace(SAMPLES, **changes), LANCZOS, compensation
+    return "samples", "lanczos", replace(SAMPLES, **changes), LANCZOS, compensation, jaw
 
 
 #: name -> (mouths: mmm | samples | oracle (samples along the utterance's own analysed coordinates), texture bank:
-#: region | lanczos, the texture settings, the compositing kernel, articulation.global_variance (None: the run's))
+#: region | lanczos, the texture settings, the compositing kernel, articulation.global_variance, render.jaw_gain
+#: (None: the run's params), applied onto other footage only, as the pipeline does)
 VARIANTS = {
-    "MMM synthesis (the default before)": ("mmm", None, None, cv2.INTER_LINEAR, None),
-    "MMM synthesis, Lanczos compositing": ("mmm", None, None, LANCZOS, None),
+    "MMM synthesis (the default before)": ("mmm", None, None, cv2.INTER_LINEAR, None, 0.0),
+    "MMM synthesis, Lanczos compositing": ("mmm", None, None, LANCZOS, None, 0.0),
     "samples (render.samples defaults)": samples(),
-    "samples, region bank, bilinear compositing": ("samples", "region", SAMPLES, cv2.INTER_LINEAR, None),
-    "samples, oracle trajectory": ("oracle", "lanczos", SAMPLES, LANCZOS, None),
+    "samples, region bank, bilinear compositing": ("samples", "region", SAMPLES, cv2.INTER_LINEAR, None, None),
+    "samples, oracle trajectory": ("oracle", "lanczos", SAMPLES, LANCZOS, None, None),
+    "samples, oracle trajectory, no jaw": ("oracle", "lanczos", SAMPLES, LANCZOS, None, 0.0),
+    "samples, oracle trajectory, jaw 1": ("oracle", "lanczos", SAMPLES, LANCZOS, None, 1.0),
+    "samples, no jaw": samples(jaw=0.0),
+    "samples, jaw 1": samples(jaw=1.0),
+    "samples, jaw 1.5": samples(jaw=1.5),
+    "samples, jaw 2": samples(jaw=2.0),
+    "samples, jaw 0.5": samples(jaw=0.5),
     "samples, no warp smoothing": samples(warp_smoothing=0.0),
     "samples, warp smoothing 1.5": samples(warp_smoothing=1.5),
     "samples, warp smoothing 3": samples(warp_smoothing=3.0),
@@ -170,8 +180,9 @@ def main() -> None:
     detector, frames, fps = LandmarkDetector(), region.frames(), params["corpus"]["fps"]
     real_of, real_seen = {}, {}
     backgrounds = (args.background or [Background.of(r).utterance()]) if args.onto == "background" else [None]
-    footage_of = {b: (media.read_frames(IngestedUtterance.of(r, uid=b).frames),
-                      np.load(Motion.of(r, uid=b).homographies)) for b in backgrounds if b is not None}
+    alpha_all = Analysis.of(r).alpha()
+    footage_of = {b: (media.read_frames(IngestedUtterance.of(r, uid=b).frames), np.load(Motion.of(r, uid=b).homographies),
+                      alpha_all[np.flatnonzero(index["utterance"] == b)]) for b in backgrounds if b is not None}
     for u in test:
         video = media.read_frames(IngestedUtterance.of(r, uid=u.id).frames)
         lm = real_lm.get(u.id)
@@ -184,7 +195,9 @@ def main() -> None:
           f"{'teeth':>6s} {'sharp':>6s} {'change':>6s} {'ΔE':>5s} {'obs.':>5s} {'fps':>5s}")
     dumped = {f"real|{u}": f for u, f in real_seen.items()}
     for onto, name in [(b, v) for b in backgrounds for v in args.variant or VARIANTS]:
-        kind, which, settings, kernel, gv = VARIANTS[name]
+        kind, which, settings, kernel, gv, jaw_gain = VARIANTS[name]
+        jaw_gain = params["render"]["jaw_gain"] if jaw_gain is None else jaw_gain
+        follows = Jaw.of(mouth.masks["mouth"], corner_of(mouth.box), jaw_gain) if jaw_gain else None
         art = art_of(gv)
         rows, lips, images, seen, spent, count = [], [], [], {}, 0.0, 0
         for u in test:
@@ -193,9 +206,11 @@ def main() -> None:
                  else art.trajectory(u.phones))
             footage = u.id if onto is None else onto
             if onto is not None:
-                frames_of, homs_of = footage_of[onto]
-                order = ping_pong(min(len(frames_of), len(homs_of)), len(z))
-                video, homs = frames_of[order], homs_of[order]
+                frames_of, homs_of, alpha_of = footage_of[onto]
+                order = ping_pong(min(len(frames_of), len(homs_of), len(alpha_of)), len(z))
+                video, homs, own_alpha = frames_of[order], homs_of[order], alpha_of[order]
+            else:
+                own_alpha = u.alpha
             alpha, beta = art.parameters_of(z, footage)
             t1 = time.perf_counter()
             if kind == "mmm":
@@ -206,7 +221,8 @@ def main() -> None:
                 session = art.space.place(np.zeros((1, z.shape[1])), footage)[0] / art.space.scale
                 syn = texture.textures(bank, banks[which], mouth.mmm, z, alpha, session, settings)
             shown = colour_matched(syn, video, homs, mouth)
-            out = list(composited(shown, video, homs, mouth, kernel))
+            moved = follow(follows, mouth.mmm, video, homs, alpha, own_alpha) if follows and onto else video
+            out = list(composited(shown, moved, homs, mouth, kernel))
             spent, count = spent + time.perf_counter() - t1, count + len(out)
             out = encoded(out, fps)
             got = detector.clip(out)

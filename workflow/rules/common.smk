@@ -277,18 +277,18 @@ def render_priority(wildcards):
 
 def synthesis_of(method):
     """The render params of the mouths' synthesis for ``method`` (None: the rule's method
-    wildcard). render.synthesis, the settings of the synthesis it names, render.compositing and the
-    camera noise's level and temporal contrast apply to the default method only; the thesis-exact
-    path is MMM synthesis composited bilinearly with the thesis' noise, so that a change to them
-    reruns only the default's renders."""
-    keys = ("synthesis", "selection", "samples", "compositing", "noise_level", "temporal_contrast")
+    wildcard). render.synthesis, the settings of the synthesis it names, render.compositing, the
+    camera noise's level and temporal contrast and render.jaw_gain apply to the default method
+    only; the thesis-exact path is MMM synthesis composited bilinearly with the thesis' noise and
+    the background's chin, so that a change to them reruns only the default's renders."""
+    keys = ("synthesis", "selection", "samples", "compositing", "noise_level", "temporal_contrast", "jaw_gain")
     if method is None:
         return {k: (lambda wc, k=k: synthesis_of(wc.method)[k]) for k in keys}
     render = config["render"]
     if method == "default":
         chosen = render["synthesis"]
         return {
-            **pick(render, "synthesis", "compositing", "noise_level", "temporal_contrast"),
+            **pick(render, "synthesis", "compositing", "noise_level", "temporal_contrast", "jaw_gain"),
             "selection": canonical(render["selection"]) if chosen == "selection" else {},
             "samples": canonical(render["samples"]) if chosen == "samples" else {},
         }
@@ -299,6 +299,7 @@ def synthesis_of(method):
         "compositing": "linear",
         "noise_level": 1.0,
         "temporal_contrast": 0.0,
+        "jaw_gain": 0.0,
     }
 
 

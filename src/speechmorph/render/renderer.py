@@ -29,6 +29,7 @@ from ..image_metrics import psnr, ssim
 from ..mmm.model import MMM, load_model
 from ..trajectory import METHODS
 from . import composite, noise
+from .jaw import Jaw, follow
 from .encode import write_mp4
 
 
@@ -120,7 +121,8 @@ def ring_of(mouth: np.ndarray) -> np.ndarray:
 
 def render(phones: list[str], articulator, mouth: MouthModel, backgrounds: np.ndarray, homographies: np.ndarray,
            *, out: Path, fps: float, top_k: int, seed: int, audio: tuple[np.ndarray, int] | None = None,
-           session: str | None = None, selector=None, interpolation: int = cv2.INTER_LINEAR) -> dict:
+           session: str | None = None, selector=None, interpolation: int = cv2.INTER_LINEAR,
+           jaw: Jaw | None = None, background_alpha: np.ndarray | None = None) -> dict:
     """Render ``phones`` (T,) onto ``backgrounds`` (at least T frames (H, W, 3) uint8) whose
     homographies (>= T, 3, 3) map reference -> frame; write ``out`` (mp4). ``articulator`` gives
     α, β (``parameters(phones, session)``; ``session``: the corpus utterance the backgrounds are
@@ -132,6 +134,7 @@ def render(phones: list[str], articulator, mouth: MouthModel, backgrounds: np.nd
     if len(backgrounds) < len(phones):
         raise ValueError(f"{out}: {len(backgrounds)} background frames for {len(phones)} phone frames")
     t0 = time.perf_counter()
+    alpha = None
     if selector is not None:
         mouths = selector.mouths(articulator, phones, session)
     else:
@@ -140,6 +143,9 @@ def render(phones: list[str], articulator, mouth: MouthModel, backgrounds: np.nd
                           for t in range(len(phones))])
         mouths = mouth.noise.add_to_clip(clean, np.random.default_rng(seed))
     shown = colour_matched(mouths, backgrounds, homographies, mouth)
+    if jaw is not None and background_alpha is not None:
+        alpha = articulator.parameters(phones, session)[0] if alpha is None else alpha
+        backgrounds = follow(jaw, mouth.mmm, backgrounds, homographies, alpha, background_alpha)
     frames = composited(shown, backgrounds, homographies, mouth, interpolation)
     samples, rate = audio if audio is not None else (None, None)
     n = write_mp4(out, frames, fps=fps, size=backgrounds[0].shape[:2], audio=samples, audio_rate=rate)

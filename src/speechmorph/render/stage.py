@@ -21,7 +21,9 @@ from ..trajectory import articulator
 from ..trajectory.data import read_frame_phones
 from . import selection, texture
 from .bank import FrameBank
+from .composite import corner_of
 from .evaluation import markdown, summarize
+from .jaw import Jaw
 from .novel import phones_from_audio, phones_of, ping_pong
 from .real_clip import audio_of
 from .renderer import MouthModel, compare, render
@@ -39,13 +41,16 @@ class Renderer:
     default method's mouths by ``synthesis`` "mmm", "selection" or "samples" (the ``render``
     params ``synthesis``, ``selection`` and ``samples``; both need the ``analysis``, samples the
     ``texture`` bank too), composited with the ``compositing`` kernel, with its camera noise at
-    ``noise_level`` times the fitted level and the ``temporal_contrast``. The thesis-exact method
-    is always MMM synthesis composited bilinearly, with the thesis' independent noise."""
+    ``noise_level`` times the fitted level and the ``temporal_contrast``, the backgrounds' chins
+    following the mouth by ``jaw_gain`` (:mod:`.jaw`; it needs the ``analysis``). The thesis-exact
+    method is always MMM synthesis composited bilinearly, with the thesis' independent noise, and
+    the chin kept."""
 
     def __init__(self, region: Path, flows: Path, noise: Path, articulator_path: Path, method: str, *, fps: float,
                  top_k: int, seed: int, analysis: Path | None = None, synthesis: str = "mmm",
                  selection_costs: dict | None = None, samples: dict | None = None, texture_bank: Path | None = None,
-                 compositing: str = "linear", noise_level: float = 1.0, temporal_contrast: float = 0.0):
+                 compositing: str = "linear", noise_level: float = 1.0, temporal_contrast: float = 0.0,
+                 jaw_gain: float = 0.0):
         self.mouth = MouthModel.load(Path(region), Path(flows), Path(noise), method=method, level=noise_level,
                                      contrast=temporal_contrast)
         self.articulator = articulator.load(articulator_path)
@@ -56,6 +61,10 @@ class Renderer:
         if compositing not in KERNELS:
             raise ValueError(f"render.compositing {compositing!r}: expected one of {', '.join(KERNELS)}")
         self.interpolation = KERNELS[compositing] if method == "default" else cv2.INTER_LINEAR
+        self.jaw = self.analysed = None
+        if method == "default" and jaw_gain > 0:
+            self.jaw = Jaw.of(self.mouth.masks["mouth"], corner_of(self.mouth.box), jaw_gain)
+            self.analysed = Region(region).index(), Analysis(analysis).alpha()
         if method == "default" and synthesis != "mmm":
             mouth_region = Region(region)
             bank = selection.SampleBank.of(self.articulator, mouth_region.index(), Analysis(analysis).alpha())
@@ -70,22 +79,37 @@ class Renderer:
     def from_rule(cls, inputs, params, method: str, *, fps: float | None) -> "Renderer":
         """The renderer of a render rule's ``inputs`` (region, flows, noise, articulator, analysis,
         texture) and ``params`` (top_k, seed, synthesis, selection, samples, compositing, noise_level,
-        temporal_contrast)."""
+        temporal_contrast, jaw_gain)."""
         bank = list(inputs.get("texture") or [])                # one file, or none (another synthesis)
         return cls(inputs.region, inputs.flows, inputs.noise, inputs.articulator, method, fps=fps, top_k=params.top_k,
                    seed=params.seed, analysis=inputs.analysis, synthesis=params.synthesis,
                    selection_costs=dict(params.selection), samples=dict(params.samples),
                    texture_bank=bank[0] if bank else None, compositing=params.compositing,
-                   noise_level=params.noise_level, temporal_contrast=params.temporal_contrast)
+                   noise_level=params.noise_level, temporal_contrast=params.temporal_contrast, jaw_gain=params.jaw_gain)
 
     def onto(self, phones: list[str], backgrounds: np.ndarray, homographies: np.ndarray, out: Path, *,
-             audio: tuple | None, session: str, fps: float | None = None) -> dict:
+             audio: tuple | None, session: str, fps: float | None = None, own_footage: bool = False) -> dict:
         """:func:`.stage.render` of ``phones`` onto frames of ``session`` (ping-ponged to length),
-        at ``fps`` (default: the renderer's)."""
+        at ``fps`` (default: the renderer's). ``own_footage``: the frames are those of the utterance
+        being re-synthesised, whose chin already moves with this speech (it is then kept)."""
         order = ping_pong(len(backgrounds), len(phones))
+        own = None if own_footage else self.background_alpha(session, len(backgrounds))
         return render(phones, self.articulator, self.mouth, backgrounds[order], homographies[order], out=Path(out),
                       fps=fps or self.fps, top_k=self.top_k, seed=self.seed, audio=audio, session=session,
-                      selector=self.selector or self.texturer, interpolation=self.interpolation)
+                      selector=self.selector or self.texturer, interpolation=self.interpolation, jaw=self.jaw,
+                      background_alpha=None if own is None else own[order])
+
+    def background_alpha(self, session: str, frames: int) -> np.ndarray | None:
+        """The analysed α (frames, N) of the first ``frames`` frames of corpus utterance ``session``
+        (NaN rows: frames the analysis has not), or None without the chin's model."""
+        if self.jaw is None:
+            return None
+        index, alpha = self.analysed
+        rows = np.flatnonzero(index["utterance"] == session)
+        out = np.full((frames, alpha.shape[1]), np.nan)
+        at = index["frame"][rows]
+        out[at[at < frames]] = alpha[rows[at < frames]]
+        return out
 
     def onto_utterance(self, phones: list[str], ingest_dir: Path, motion_dir: Path, out: Path, *,
                        audio: tuple | None) -> dict:
@@ -122,7 +146,7 @@ def render_heldout(renderer: Renderer, ingest_dir: Path, aligned_dir: Path, moti
     backgrounds = media.read_frames(ingest.frames)
     result = renderer.onto(read_frame_phones(Alignment(aligned_dir).frame_phones), backgrounds,
                            np.load(Motion(motion_dir).homographies), video, audio=audio_of(ingest.path),
-                           session=ingest.name, fps=ingest.record["fps"])
+                           session=ingest.name, fps=ingest.record["fps"], own_footage=True)
     real = np.asarray(region.frames()[rows], np.float32) / 255
     cmp = compare(real, result["regions"], renderer.mouth.masks["mouth"])
     mid = len(real) // 2
