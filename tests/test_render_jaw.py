@@ -58,3 +58,18 @@ def test_a_frame_without_its_analysis_keeps_its_chin():
     out = follow(jaw, Flows(), frames, h, np.array([[5.0], [5.0]]), own)
     assert not np.array_equal(out[0], frame) and np.array_equal(out[1], frame)
     assert np.array_equal(follow(jaw, Flows(), frames, h, np.array([[0.0], [0.0]]), own)[0], frame)
+
+
+def test_the_footage_alpha_is_its_valid_analysed_frames_by_frame_number():
+    from speechmorph.render.stage import Renderer
+
+    renderer = Renderer.__new__(Renderer)                 # only the analysis' rows are needed here
+    renderer.jaw = Jaw.of(mask(), (40, 30), 1.0)
+    index = {"utterance": np.array(["a", "b", "b", "b", "b"]), "frame": np.array([0, 2, 0, 1, 3]),
+             "valid": np.array([True, True, True, False, True])}
+    renderer.analysed = index, np.arange(10.0).reshape(5, 2)
+    got = renderer.background_alpha("b", 4)
+    assert np.array_equal(got[[0, 2, 3]], [[4.0, 5.0], [2.0, 3.0], [8.0, 9.0]]) and np.isnan(got[1]).all()
+    assert renderer.background_alpha("b", 2).shape == (2, 2)
+    renderer.jaw = None
+    assert renderer.background_alpha("b", 4) is None

@@ -101,11 +101,11 @@ class Renderer:
 
     def background_alpha(self, session: str, frames: int) -> np.ndarray | None:
         """The analysed α (frames, N) of the first ``frames`` frames of corpus utterance ``session``
-        (NaN rows: frames the analysis has not), or None without the chin's model."""
+        (NaN rows: frames the analysis has not, or not of a valid frame), or None without the chin's model."""
         if self.jaw is None:
             return None
         index, alpha = self.analysed
-        rows = np.flatnonzero(index["utterance"] == session)
+        rows = np.flatnonzero((index["utterance"] == session) & index["valid"])
         out = np.full((frames, alpha.shape[1]), np.nan)
         at = index["frame"][rows]
         out[at[at < frames]] = alpha[rows[at < frames]]
