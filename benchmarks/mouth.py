@@ -98,6 +98,7 @@ VARIANTS = {
     "samples, 8 candidates, no window, query gain 1": samples(candidates=8, window=0, query_gain=1.0),
     "samples, compensation 2": samples(2.0),
     "samples, compensation 1": samples(1.0),
+    "samples, compensation 0.75": samples(0.75),
     "samples, compensation 0.5": samples(0.5),
 }
 
