@@ -3,10 +3,10 @@
 
 The mouth mask (figure 5-1) ends just below the lower lip, so a composite (8.2) keeps the
 background's own chin: it stays put, or moves with the background's own speech, while the
-synthetic mouth opens and closes. Landmark fits see the conflict (on GRID, each training
-utterance's *real* mouth composited onto the background utterance: opening r 0.906 and amplitude
-0.84 of its own, against 0.968 and 0.95 on its own frames: ``benchmarks/jaw.py``), and so does a
-viewer. Here each background frame's lower face is moved by the difference between the synthetic
+synthetic mouth opens and closes. Landmark fits see the conflict (on GRID, 15 validation
+utterances' *real* mouths composited onto the background utterance: opening r 0.906 and amplitude
+0.84, against 0.968 and 0.95 on their own frames; 0.943 and 0.97 with the chin moved at gain 1.5:
+``benchmarks/jaw.py``), and so does a viewer. Here each background frame's lower face is moved by the difference between the synthetic
 mouth's displacement and the background frame's own, both read from the MMM flows (6.3) on a
 band of the region just below the mouth mask:
 
