@@ -8,7 +8,8 @@ regions, as the texture bank resamples them) is composited onto its own frames a
 ``--background`` utterance (default: the run's; ping-ponged as renders from audio are), with the
 background's chin moved by each ``--gain`` (the real mouth's analysed α against the background
 frame's), through the renders' encoder; dlib landmarks of the composite against those of the real
-clip give the opening correlation, LMD (% IOD) and amplitude ratio (:mod:`speechmorph.lipsync.measures`).
+clip give the opening correlation, LMD (% IOD) and amplitude ratio, as the lip-sync table measures
+them (:func:`speechmorph.lipsync.evaluation.rows_for`).
 The rows onto its own frames are the ceiling; the distance from them is what the footage costs.
 Needs a finished run under ``--results`` (default ``results/<corpus.name>``).
 """
@@ -29,11 +30,11 @@ import numpy as np  # noqa: E402
 from mouth import encoded  # noqa: E402
 from speechmorph import config, media  # noqa: E402
 from speechmorph.artifacts import Analysis, Background, CorpusMasks, IngestedUtterance, Motion, Region  # noqa: E402
-from speechmorph.lipsync import measures  # noqa: E402
+from speechmorph.lipsync.evaluation import rows_for  # noqa: E402
 from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
 from speechmorph.render import texture  # noqa: E402
 from speechmorph.render.composite import corner_of  # noqa: E402
-from speechmorph.render.jaw import Jaw, follow  # noqa: E402
+from speechmorph.render.jaw import Jaw, follow, footage_alpha  # noqa: E402
 from speechmorph.render.novel import ping_pong  # noqa: E402
 from speechmorph.render.renderer import MouthModel, colour_matched, composited  # noqa: E402
 
@@ -58,9 +59,10 @@ def main() -> None:
     detector = LandmarkDetector()
 
     def footage(uid: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        rows = np.flatnonzero(index["utterance"] == uid)
-        frames = media.read_frames(IngestedUtterance.of(r, uid=uid).frames)[: len(rows)]
-        return frames, np.load(Motion.of(r, uid=uid).homographies)[: len(rows)], alpha[rows]
+        """An utterance's frames (those of its region rows), homographies and analysed α."""
+        frames = media.read_frames(IngestedUtterance.of(r, uid=uid).frames)[: int((index["utterance"] == uid).sum())]
+        homographies = np.load(Motion.of(r, uid=uid).homographies)[: len(frames)]
+        return frames, homographies, footage_alpha(index, alpha, uid, len(frames))
 
     real = {}
     for uid in training[::10][: args.utterances]:
@@ -73,8 +75,8 @@ def main() -> None:
         clips = None if onto == "own" else footage(onto)
         for gain in args.gain:
             jaw = Jaw.of(mouth.masks["mouth"], corner_of(mouth.box), gain) if gain else None
-            rows = []
-            for frames, homs, own, regions, landmarks in real.values():
+            got = {}
+            for uid, (frames, homs, own, regions, landmarks) in real.items():
                 if clips is not None:
                     order = ping_pong(len(clips[0]), len(regions))
                     frames, homs, back = clips[0][order], clips[1][order], clips[2][order]
@@ -82,11 +84,9 @@ def main() -> None:
                     back = own
                 shown = colour_matched(regions, frames, homs, mouth)
                 moved = follow(jaw, mouth.mmm, frames, homs, own, back) if jaw else frames
-                got = detector.clip(encoded(list(composited(shown, moved, homs, mouth, cv2.INTER_LANCZOS4)),
-                                            params["corpus"]["fps"]))
-                canonical = measures.canonical_rigid(landmarks)
-                rows.append(measures.compare(measures.normalise(landmarks, canonical),
-                                             measures.normalise(measures.fit_length(got, len(landmarks)), canonical)))
+                got[uid] = detector.clip(encoded(list(composited(shown, moved, homs, mouth, cv2.INTER_LANCZOS4)),
+                                                 params["corpus"]["fps"]))
+            rows = rows_for({uid: clip[4] for uid, clip in real.items()}, got)
             print(f"{onto:10s} {gain:5.1f} {np.nanmean([x['opening_r'] for x in rows]):6.3f} "
                   f"{np.nanmean([x['lmd'] for x in rows]):5.2f} {np.nanmean([x['amplitude_ratio'] for x in rows]):5.2f}",
                   flush=True)

@@ -48,7 +48,7 @@ from speechmorph.lipsync.landmarks import LandmarkDetector  # noqa: E402
 from speechmorph.render import texture  # noqa: E402
 from speechmorph.render.composite import corner_of  # noqa: E402
 from speechmorph.render.encode import write_mp4  # noqa: E402
-from speechmorph.render.jaw import Jaw, follow  # noqa: E402
+from speechmorph.render.jaw import Jaw, follow, footage_alpha  # noqa: E402
 from speechmorph.render.novel import ping_pong  # noqa: E402
 from speechmorph.render.selection import SampleBank  # noqa: E402
 from speechmorph.render.renderer import MouthModel, colour_matched, compare, composited, positive_beta  # noqa: E402
@@ -182,8 +182,13 @@ def main() -> None:
     real_of, real_seen = {}, {}
     backgrounds = (args.background or [Background.of(r).utterance()]) if args.onto == "background" else [None]
     alpha_all = Analysis.of(r).alpha()
-    footage_of = {b: (media.read_frames(IngestedUtterance.of(r, uid=b).frames), np.load(Motion.of(r, uid=b).homographies),
-                      alpha_all[np.flatnonzero(index["utterance"] == b)]) for b in backgrounds if b is not None}
+
+    def footage(uid: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """A background utterance's frames, homographies and analysed α (:func:`footage_alpha`)."""
+        video = media.read_frames(IngestedUtterance.of(r, uid=uid).frames)
+        return video, np.load(Motion.of(r, uid=uid).homographies), footage_alpha(index, alpha_all, uid, len(video))
+
+    footage_of = {b: footage(b) for b in backgrounds if b is not None}
     for u in test:
         video = media.read_frames(IngestedUtterance.of(r, uid=u.id).frames)
         lm = real_lm.get(u.id)

@@ -96,6 +96,18 @@ def _apply(h: np.ndarray, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.
     return (h[0, 0] * x + h[0, 1] * y + h[0, 2]) / den, (h[1, 0] * x + h[1, 1] * y + h[1, 2]) / den
 
 
+def footage_alpha(index: dict, alpha: np.ndarray, uid: str, frames: int) -> np.ndarray:
+    """The analysed α (frames, N) of the first ``frames`` frames of corpus utterance ``uid``, by
+    frame number, from the region's ``index`` (its ``utterance``, ``frame`` and ``valid`` columns)
+    and the analysis' ``alpha`` (rows as the index's); NaN rows: frames not analysed, or blank
+    (a blank frame's α means nothing)."""
+    rows = np.flatnonzero((index["utterance"] == uid) & index["valid"])
+    at = index["frame"][rows]
+    out = np.full((frames, alpha.shape[1]), np.nan)
+    out[at[at < frames]] = alpha[rows[at < frames]]
+    return out
+
+
 def follow(jaw: Jaw, mmm, frames: np.ndarray, homographies: np.ndarray, alpha: np.ndarray,
            background_alpha: np.ndarray) -> np.ndarray:
     """The first T background ``frames`` (>= T, H, W, 3) uint8 (``homographies`` (>= T, 3, 3))

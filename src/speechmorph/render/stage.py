@@ -23,7 +23,7 @@ from . import selection, texture
 from .bank import FrameBank
 from .composite import corner_of
 from .evaluation import markdown, summarize
-from .jaw import Jaw
+from .jaw import Jaw, footage_alpha
 from .novel import phones_from_audio, phones_of, ping_pong
 from .real_clip import audio_of
 from .renderer import MouthModel, compare, render
@@ -100,16 +100,9 @@ class Renderer:
                       background_alpha=None if own is None else own[order])
 
     def background_alpha(self, session: str, frames: int) -> np.ndarray | None:
-        """The analysed α (frames, N) of the first ``frames`` frames of corpus utterance ``session``
-        (NaN rows: frames the analysis has not, or not of a valid frame), or None without the chin's model."""
-        if self.jaw is None:
-            return None
-        index, alpha = self.analysed
-        rows = np.flatnonzero((index["utterance"] == session) & index["valid"])
-        out = np.full((frames, alpha.shape[1]), np.nan)
-        at = index["frame"][rows]
-        out[at[at < frames]] = alpha[rows[at < frames]]
-        return out
+        """:func:`.jaw.footage_alpha` of corpus utterance ``session``'s first ``frames`` frames, or
+        None without the chin's model."""
+        return None if self.jaw is None else footage_alpha(*self.analysed, session, frames)
 
     def onto_utterance(self, phones: list[str], ingest_dir: Path, motion_dir: Path, out: Path, *,
                        audio: tuple | None) -> dict:
